@@ -1,0 +1,229 @@
+"""Driving forces ``f(t)``: plain frozen dataclasses; ``+`` makes their sum.
+
+The numeric and symbolic layers read these fields; the classes themselves know
+nothing of numpy or sympy, except :meth:`Force.__call__`, which evaluates the
+force's ordinary (non-impulsive) part on an array for plotting.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from ._numbers import Number, check_number
+
+if TYPE_CHECKING:
+    import numpy as np
+
+__all__ = ["Force", "ForceSum", "Harmonic", "Impulse", "Pulse", "Step"]
+
+
+class Force:
+    """Base class of the driving forces; ``f + g`` is their :class:`ForceSum`.
+
+    Examples
+    --------
+    >>> total = Impulse(at=1) + Step(at=2) + Harmonic(2, 3)
+    >>> len(total.terms)
+    3
+    >>> sum([Impulse(1), Impulse(2)]).terms == (Impulse(1), Impulse(2))
+    True
+    """
+
+    @property
+    def terms(self) -> tuple[Force, ...]:
+        """The elementary forces this force is the sum of."""
+        return (self,)
+
+    def __add__(self, other: object) -> ForceSum:
+        if not isinstance(other, Force):
+            return NotImplemented
+        return ForceSum(self.terms + other.terms)
+
+    def __radd__(self, other: object) -> Force:
+        if isinstance(other, int) and not isinstance(other, bool) and other == 0:
+            return self  # so that sum([...]) works
+        return NotImplemented
+
+    def __call__(self, t: np.typing.ArrayLike) -> np.ndarray:
+        """The force's value at ``t`` (an impulse contributes 0: it has no point values).
+
+        Examples
+        --------
+        >>> Pulse(at=1, width=2, strength=4)([0.5, 1.5, 3.5])
+        array([0., 2., 0.])
+        """
+        import numpy as np
+
+        t = np.asarray(t, dtype=float)
+        out = np.zeros_like(t)
+        for term in self.terms:
+            out += term._values(t)
+        return out
+
+    def _values(self, t: np.ndarray) -> np.ndarray:  # pragma: no cover - overridden
+        raise NotImplementedError
+
+
+@dataclass(frozen=True)
+class Impulse(Force):
+    """A sharp blow ``strength * delta(t - at)`` (the paper's "hammer blow").
+
+    Parameters
+    ----------
+    at : number
+        The time of the blow, ``at >= 0``.
+    strength : number
+        Its impulse (N s): the jump it gives the momentum ``m x'``.
+
+    Examples
+    --------
+    >>> import math
+    >>> Impulse(at=math.pi, strength=5)
+    Impulse(at=3.141592653589793, strength=5)
+    """
+
+    at: Number = 0
+    strength: Number = 1
+
+    def __post_init__(self) -> None:
+        check_number("at", self.at, nonnegative=True)
+        check_number("strength", self.strength)
+
+    def _values(self, t: np.ndarray) -> np.ndarray:
+        import numpy as np
+
+        return np.zeros_like(t)
+
+
+@dataclass(frozen=True)
+class Pulse(Force):
+    """A rectangular pulse ``strength * (u(t - at) - u(t - at - width)) / width``.
+
+    Its area is ``strength`` whatever the width; as ``width -> 0`` it tends to
+    ``Impulse(at, strength)`` (the paper's ``delta_eps``).
+
+    Parameters
+    ----------
+    at : number
+        Start of the pulse, ``at >= 0``.
+    width : number
+        Duration ``eps > 0``.
+    strength : number
+        Area of the pulse (N s).
+
+    Examples
+    --------
+    >>> Pulse(at=3, width=0.5, strength=2).height
+    4.0
+    >>> Pulse(at=3, width=-1)
+    Traceback (most recent call last):
+    ...
+    ValueError: width must be positive, got -1
+    """
+
+    at: Number
+    width: Number
+    strength: Number = 1
+
+    def __post_init__(self) -> None:
+        check_number("at", self.at, nonnegative=True)
+        check_number("width", self.width, positive=True)
+        check_number("strength", self.strength)
+
+    @property
+    def height(self) -> float:
+        """``strength / width``, the force while the pulse lasts."""
+        return float(self.strength) / float(self.width)
+
+    def _values(self, t: np.ndarray) -> np.ndarray:
+        import numpy as np
+
+        a, w = float(self.at), float(self.width)
+        return np.where((t >= a) & (t < a + w), self.height, 0.0)
+
+
+@dataclass(frozen=True)
+class Step(Force):
+    """A constant force switched on at ``at``: ``amplitude * u(t - at)``.
+
+    Examples
+    --------
+    >>> Step(at=1, amplitude=3)([0.0, 2.0])
+    array([0., 3.])
+    """
+
+    at: Number = 0
+    amplitude: Number = 1
+
+    def __post_init__(self) -> None:
+        check_number("at", self.at, nonnegative=True)
+        check_number("amplitude", self.amplitude)
+
+    def _values(self, t: np.ndarray) -> np.ndarray:
+        import numpy as np
+
+        return np.where(t >= float(self.at), float(self.amplitude), 0.0)
+
+
+@dataclass(frozen=True)
+class Harmonic(Force):
+    """A periodic force ``amplitude * cos(omega t)`` (or ``sin`` with ``kind="sin"``), from t = 0.
+
+    Parameters
+    ----------
+    amplitude : number
+        ``F0`` (N).
+    omega : number
+        Angular frequency (rad/s), ``omega > 0``.
+    kind : {"cos", "sin"}
+        Which of the two.
+
+    Examples
+    --------
+    >>> Harmonic(2, 2, kind="sin")([0.0])
+    array([0.])
+    >>> Harmonic(2, 2, kind="tan")
+    Traceback (most recent call last):
+    ...
+    ValueError: kind must be 'cos' or 'sin', got 'tan'
+    """
+
+    amplitude: Number
+    omega: Number
+    kind: str = "cos"
+
+    def __post_init__(self) -> None:
+        check_number("amplitude", self.amplitude)
+        check_number("omega", self.omega, positive=True)
+        if self.kind not in ("cos", "sin"):
+            raise ValueError(f"kind must be 'cos' or 'sin', got {self.kind!r}")
+
+    def _values(self, t: np.ndarray) -> np.ndarray:
+        import numpy as np
+
+        wave = np.cos if self.kind == "cos" else np.sin
+        return float(self.amplitude) * wave(float(self.omega) * t)
+
+
+@dataclass(frozen=True)
+class ForceSum(Force):
+    """The sum of elementary forces; made by ``+``, rarely by hand.
+
+    Examples
+    --------
+    >>> (Step() + Impulse(2)).terms
+    (Step(at=0, amplitude=1), Impulse(at=2, strength=1))
+    """
+
+    parts: tuple[Force, ...]
+
+    def __post_init__(self) -> None:
+        if not self.parts or not all(
+            isinstance(p, Force) and not isinstance(p, ForceSum) for p in self.parts
+        ):
+            raise TypeError(f"parts must be a non-empty tuple of forces, got {self.parts!r}")
+
+    @property
+    def terms(self) -> tuple[Force, ...]:
+        return self.parts

@@ -1,0 +1,384 @@
+"""The mass-spring-dashpot oscillator ``m x'' + r x' + k x = f(t)`` and its derived numbers.
+
+The heavy work lives in other modules (``response``, ``frequency``, ``symbolic``,
+``lti``); the methods here only delegate to them, importing each on first use, so
+that ``import oscillation`` stays light.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import cached_property
+from typing import TYPE_CHECKING, Any
+
+from ._numbers import Number, _is_sympy, check_number, exact, is_exact, to_sympy
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from .forcing import Force, Harmonic
+
+__all__ = ["Damping", "Oscillator"]
+
+
+class Damping(enum.Enum):
+    """The four cases of the free motion, decided by ``r == 0`` and the sign of ``d = r^2 - 4mk``.
+
+    Examples
+    --------
+    >>> Damping.CRITICAL.value
+    'critically damped'
+    """
+
+    UNDAMPED = "undamped"
+    UNDERDAMPED = "underdamped"
+    CRITICAL = "critically damped"
+    OVERDAMPED = "overdamped"
+
+    def __str__(self) -> str:
+        return self.value
+
+
+@dataclass(frozen=True)
+class Oscillator:
+    """A body of mass ``m`` on a spring of constant ``k`` with a dashpot of constant ``r``.
+
+    Parameters
+    ----------
+    m : number
+        Mass (kg), ``m > 0``.
+    r : number
+        Damping constant (N s/m), ``r >= 0``.
+    k : number
+        Spring constant (N/m), ``k > 0``.
+
+    Each may be an int, float, ``fractions.Fraction``, numpy scalar or sympy number;
+    exact inputs keep :attr:`discriminant` and :meth:`solve` exact.
+
+    Examples
+    --------
+    >>> from fractions import Fraction
+    >>> Oscillator(1, 2, 1).damping
+    <Damping.CRITICAL: 'critically damped'>
+    >>> Oscillator(1, Fraction(1, 5), 1).discriminant
+    Fraction(-99, 25)
+    >>> Oscillator(m=1, r=4, k=1).damping
+    <Damping.OVERDAMPED: 'overdamped'>
+    >>> Oscillator(1, -1, 1)
+    Traceback (most recent call last):
+    ...
+    ValueError: r must be non-negative, got -1
+    """
+
+    m: Number
+    r: Number
+    k: Number
+
+    def __post_init__(self) -> None:
+        check_number("m", self.m, positive=True)
+        check_number("r", self.r, nonnegative=True)
+        check_number("k", self.k, positive=True)
+
+    # -- exact values --------------------------------------------------------------
+    @cached_property
+    def _exact(self) -> tuple[Any, Any, Any]:
+        values = tuple(exact(v) for v in (self.m, self.r, self.k))
+        if any(_is_sympy(v) for v in values):
+            values = tuple(to_sympy(v) for v in values)
+        return values
+
+    @cached_property
+    def _discriminant_exact(self) -> Any:
+        m, r, k = self._exact
+        return r**2 - 4 * m * k
+
+    @cached_property
+    def _floats(self) -> tuple[float, float, float]:
+        return float(self.m), float(self.r), float(self.k)
+
+    @property
+    def discriminant(self) -> Any:
+        """``d = r^2 - 4 m k``: exact for exact inputs, a float if any input is a float.
+
+        Computed exactly in every case (a float is taken at its binary value), so its
+        sign, and hence :attr:`damping`, involves no rounding.
+
+        Examples
+        --------
+        >>> Oscillator(1, 4, 1).discriminant
+        12
+        >>> Oscillator(1, 0.25, 4).discriminant
+        -15.9375
+        """
+        if all(is_exact(v) for v in (self.m, self.r, self.k)):
+            if all(isinstance(v, int) for v in (self.m, self.r, self.k)):
+                return int(self._discriminant_exact)
+            return self._discriminant_exact
+        return float(self._discriminant_exact)
+
+    @cached_property
+    def _sign(self) -> int:
+        d = self._discriminant_exact
+        if isinstance(d, Fraction):
+            return (d > 0) - (d < 0)
+        if d.is_zero:
+            return 0
+        if d.is_positive:
+            return 1
+        if d.is_negative:
+            return -1
+        raise ValueError(f"cannot decide the sign of the discriminant r**2 - 4*m*k = {d}")
+
+    @property
+    def damping(self) -> Damping:
+        """The damping case: undamped when ``r == 0``, else by the sign of the discriminant.
+
+        Examples
+        --------
+        >>> Oscillator(1, 0, 1).damping, Oscillator(1, 7, 1).damping
+        (<Damping.UNDAMPED: 'undamped'>, <Damping.OVERDAMPED: 'overdamped'>)
+        """
+        if self._exact[1] == 0:
+            return Damping.UNDAMPED
+        return {1: Damping.OVERDAMPED, 0: Damping.CRITICAL, -1: Damping.UNDERDAMPED}[self._sign]
+
+    # -- derived numbers (floats) --------------------------------------------------
+    @property
+    def natural_frequency(self) -> float:
+        """``sqrt(k/m)`` (rad/s), the undamped angular frequency.
+
+        Examples
+        --------
+        >>> Oscillator(1, 0.25, 4).natural_frequency
+        2.0
+        """
+        m, _, k = self._floats
+        return math.sqrt(k / m)
+
+    @property
+    def damping_ratio(self) -> float:
+        """``zeta = r / (2 sqrt(m k))``: 0 undamped, 1 critical.
+
+        Examples
+        --------
+        >>> Oscillator(1, 2, 1).damping_ratio
+        1.0
+        """
+        m, r, k = self._floats
+        return r / (2.0 * math.sqrt(m) * math.sqrt(k))
+
+    @property
+    def decay_rate(self) -> float:
+        """``a = r / (2 m)`` (1/s): the free motion decays like ``exp(-a t)``.
+
+        Examples
+        --------
+        >>> Oscillator(1, 0.2, 1).decay_rate
+        0.1
+        """
+        m, r, _ = self._floats
+        return r / (2.0 * m)
+
+    @property
+    def damped_frequency(self) -> float:
+        """``sqrt(k/m - r^2/(4 m^2))`` when ``d < 0``, else ``0.0``.
+
+        Computed as ``sqrt(-d) / (2 m)`` from the exact discriminant, so it keeps its
+        digits next to critical damping.
+
+        Examples
+        --------
+        >>> from fractions import Fraction
+        >>> round(Oscillator(1, Fraction(1, 5), 1).damped_frequency, 12)  # 3 sqrt(11)/10
+        0.994987437107
+        """
+        if self._sign >= 0:
+            return 0.0
+        return math.sqrt(float(-self._discriminant_exact)) / (2.0 * self._floats[0])
+
+    @property
+    def resonance_frequency(self) -> float | None:
+        """``sqrt(k/m - r^2/(2 m^2))``, where ``|H(iw)|`` peaks; ``None`` when ``r^2 >= 2 m k``.
+
+        Examples
+        --------
+        >>> Oscillator(1, 0, 4).resonance_frequency
+        2.0
+        >>> Oscillator(1, 3, 4).resonance_frequency is None
+        True
+        """
+        m, r, k = self._exact
+        margin = 2 * m * k - r**2
+        if not margin > 0:
+            return None
+        return math.sqrt(float(margin) / 2.0) / self._floats[0]
+
+    @property
+    def quality_factor(self) -> float:
+        """``Q = sqrt(m k) / r`` (``inf`` when ``r == 0``).
+
+        Examples
+        --------
+        >>> Oscillator(1, 0.25, 4).quality_factor
+        8.0
+        """
+        m, r, k = self._floats
+        return math.inf if r == 0 else math.sqrt(m * k) / r
+
+    # -- time responses (numpy, response.py) ----------------------------------------
+    def response(
+        self,
+        t: np.typing.ArrayLike,
+        x0: Number = 0,
+        v0: Number = 0,
+        force: Force | Any | None = None,
+    ) -> np.ndarray:
+        """The displacement ``x(t)`` from ``x(0) = x0``, ``x'(0) = v0`` under ``force``.
+
+        Exact closed forms for free motion, every force class and their sums; a
+        Python callable ``force(t)`` is integrated numerically (``solve_ivp``).
+        See :func:`oscillation.response.response`.
+
+        Examples
+        --------
+        >>> Oscillator(1, 0, 1).response([0.0, 3.141592653589793], x0=2).round(12)
+        array([ 2., -2.])
+        """
+        from .response import response
+
+        return response(self, t, x0=x0, v0=v0, force=force)
+
+    def velocity(
+        self,
+        t: np.typing.ArrayLike,
+        x0: Number = 0,
+        v0: Number = 0,
+        force: Force | Any | None = None,
+    ) -> np.ndarray:
+        """The velocity ``x'(t)``; see :meth:`response` and :func:`oscillation.response.velocity`.
+
+        Examples
+        --------
+        >>> Oscillator(1, 0, 1).velocity([0.0], x0=0, v0=3)
+        array([3.])
+        """
+        from .response import velocity
+
+        return velocity(self, t, x0=x0, v0=v0, force=force)
+
+    def steady_state(self, force: Harmonic) -> Any:
+        """The periodic part of the response to a :class:`~oscillation.Harmonic` force.
+
+        See :func:`oscillation.response.steady_state`.
+
+        Examples
+        --------
+        >>> from oscillation import Harmonic
+        >>> round(Oscillator(1, 0.25, 4).steady_state(Harmonic(2, 2)).amplitude, 12)
+        4.0
+        """
+        from .response import steady_state
+
+        return steady_state(self, force)
+
+    # -- frequency domain (numpy, frequency.py) -------------------------------------
+    def frequency_response(self, omega: np.typing.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        """``(|H(i w)|, arg H(i w))`` with the phase in ``[-pi, 0]``.
+
+        See :func:`oscillation.frequency.frequency_response`.
+
+        Examples
+        --------
+        >>> mag, phase = Oscillator(1, 0, 4).frequency_response([2.0])
+        >>> float(phase[0])
+        -1.5707963267948966
+        """
+        from .frequency import frequency_response
+
+        return frequency_response(self, omega)
+
+    def peak_amplitude(self, F0: Number = 1) -> float:
+        """The largest steady-state amplitude ``max_w F0 |H(i w)|`` (``inf`` when ``r == 0``).
+
+        See :func:`oscillation.frequency.peak_amplitude`.
+
+        Examples
+        --------
+        >>> round(Oscillator(1, 0.25, 4).peak_amplitude(2), 6)
+        4.015713
+        """
+        from .frequency import peak_amplitude
+
+        return peak_amplitude(self, F0)
+
+    def half_power_band(self) -> tuple[float, float]:
+        """The frequencies where ``|H(i w)|`` is its peak divided by ``sqrt(2)``.
+
+        See :func:`oscillation.frequency.half_power_band`.
+
+        Examples
+        --------
+        >>> lo, hi = Oscillator(1, 0.25, 4).half_power_band()
+        >>> round(hi - lo, 3)
+        0.25
+        """
+        from .frequency import half_power_band
+
+        return half_power_band(self)
+
+    # -- symbolic (sympy, symbolic.py) ------------------------------------------------
+    def equation(self, force: Force | Any | None = None) -> Any:
+        """The equation of motion ``m x'' + r x' + k x = f(t)`` as a sympy ``Eq``.
+
+        See :func:`oscillation.symbolic.equation`.
+
+        Examples
+        --------
+        >>> Oscillator(1, 0, 1).equation()
+        Eq(x(t) + Derivative(x(t), (t, 2)), 0)
+        """
+        from .symbolic import equation
+
+        return equation(self, force)
+
+    def solve(self, x0: Number = 0, v0: Number = 0, force: Force | Any | None = None) -> Any:
+        """The exact solution ``Eq(x(t), ...)``; exact for exact inputs.
+
+        See :func:`oscillation.symbolic.solve`.
+
+        Examples
+        --------
+        >>> Oscillator(1, 0, 1).solve(x0=2)
+        Eq(x(t), 2*cos(t))
+        """
+        from .symbolic import solve
+
+        return solve(self, x0=x0, v0=v0, force=force)
+
+    def transfer_function(self) -> Any:
+        """``H(s) = 1/(m s^2 + r s + k)`` as a sympy expression in ``oscillation.s``.
+
+        Examples
+        --------
+        >>> Oscillator(1, 3, 1).transfer_function()
+        1/(s**2 + 3*s + 1)
+        """
+        from .symbolic import transfer_function
+
+        return transfer_function(self)
+
+    # -- python-control (lti.py) --------------------------------------------------------
+    def to_control(self) -> Any:
+        """This system as a ``control.TransferFunction`` from force to displacement.
+
+        Examples
+        --------
+        >>> Oscillator(1, 3, 1).to_control().poles().real.round(6)
+        array([-2.618034, -0.381966])
+        """
+        from .lti import to_control
+
+        return to_control(self)
