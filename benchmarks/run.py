@@ -13,6 +13,7 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))  # so that each benchmark can import _timing
 
 
 def main(argv: list[str]) -> int:
