@@ -18,8 +18,23 @@ test: $(STAMP)
 	$(VENV)/bin/ruff format --check pkg tests benchmarks
 	$(PY) -m pytest
 
+# The book: chapters executed at build time (cached in _build/.jupyter_cache; OSC_BOOK_FRESH=1,
+# as in CI, clears the cache so every chapter runs afresh); any warning or failing cell fails it.
+MATHJAX_VERSION := 3.2.2
+CHAPTERS := $(wildcard book/*.md)
+
 book: $(STAMP)
-	@echo "The book has no chapters yet."
+	bash book/_tools/fetch_mathjax.sh $(MATHJAX_VERSION)
+	if [ -n "$$OSC_BOOK_FRESH" ]; then rm -rf _build/.jupyter_cache _build/.doctrees _build/jupyter_execute; fi
+	$(VENV)/bin/jupyter-book build . --builder html -W -n --keep-going
+
+# Every chapter as a Jupyter notebook (unexecuted) in notebooks/.
+notebooks: $(STAMP)
+	mkdir -p notebooks
+	for f in $(CHAPTERS); do \
+		$(VENV)/bin/jupytext --quiet --to ipynb -o notebooks/$$(basename $$f .md).ipynb $$f || exit 1; \
+	done
+	@echo "notebooks/: $$(ls notebooks | wc -l) notebooks"
 
 bench: $(STAMP)
 	$(PY) benchmarks/run.py
