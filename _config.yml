@@ -1,0 +1,91 @@
+# Jupyter Book 1.x configuration (pinned in pyproject's [book] extra). Built from the repo
+# root by `make book`: `jupyter-book build . -W -n --keep-going`.
+title: Free and forced harmonic oscillations
+author: The oscillation project
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns:
+  - .venv
+  - .git
+  - .ci
+  - pkg
+  - tests
+  - benchmarks
+  - _build
+  - _vendor
+  - notebooks
+  - README.md
+  - "**.ipynb_checkpoints"
+
+execute:
+  # Executed at build time; the jupyter cache in _build/.jupyter_cache makes a no-change
+  # rebuild fast. `make book` clears it when OSC_BOOK_FRESH is set (CI).
+  execute_notebooks: cache
+  timeout: 300
+  allow_errors: false
+  raise_on_error: true
+  # Anything a chapter writes to stderr (a stray warning) becomes a build warning, and
+  # -W turns that into a failure.
+  stderr_output: remove-warn
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - deflist
+    - dollarmath
+    - substitution
+  myst_dmath_double_inline: true
+
+bibtex_bibfiles:
+  - references.bib
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_multitoc_numbering: true
+  home_page_in_navbar: true
+  extra_footer: "Companion to H. Pleym's paper on free and forced harmonic oscillations."
+
+# No launch buttons: the book reads offline, and nothing on a page reaches the network.
+launch_buttons:
+  notebook_interface: classic
+  binderhub_url: ""
+  jupyterhub_url: ""
+  colab_url: ""
+  thebe: false
+
+latex:
+  latex_documents:
+    targetname: book.tex
+
+sphinx:
+  extra_extensions:
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
+  local_extensions:
+    # Offline MathJax (when vendored) and the .ipynb download of every chapter.
+    offline_book: book/_ext
+  config:
+    nb_execution_raise_on_error: true
+    nb_execution_show_tb: true
+    # A widget state would pull require.js and the widget manager from a CDN.
+    nb_ipywidgets_js: {}
+    numfig: true
+    numfig_secnum_depth: 1
+    math_numfig: true
+    math_eqref_format: "({number})"
+    html_show_sourcelink: true
+    # The API reference: numpydoc sections as plain text (no cross-references to
+    # types such as "number" or "array_like" that have no target).
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    autodoc_default_options:
+      members: true
+      undoc-members: false
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    napoleon_use_ivar: true

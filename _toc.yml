@@ -1,0 +1,15 @@
+# The book's table of contents: the chapters follow the sections of Pleym's paper.
+format: jb-book
+root: book/index
+parts:
+  - caption: Chapters
+    numbered: true
+    chapters:
+      - file: book/intro
+      - file: book/animation
+      - file: book/free
+      - file: book/impulse
+      - file: book/resonance
+      - file: book/summary
+      - file: book/paper_notes
+      - file: book/api

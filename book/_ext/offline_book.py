@@ -1,0 +1,104 @@
+"""Sphinx extension for this book: offline MathJax and an ``.ipynb`` download per chapter.
+
+MathJax
+    ``make book`` unpacks a pinned MathJax 3 (``npm pack``) into
+    ``_vendor/html/book/_mathjax/``. When that copy exists, this extension adds
+    ``_vendor/html`` to ``html_extra_path`` (so the files land in the built site as
+    ``book/_mathjax/``, next to the chapter pages, not in ``_static`` where Jupyter Book
+    would add every ``.js`` to every page) and points ``mathjax_path`` at it. When it
+    does not exist (no npm on the machine), Sphinx's default MathJax URL is kept and the
+    build says so: the pages then need a network connection to typeset math.
+
+No launch service
+    Jupyter Book always loads sphinx-thebe, which writes the address of its JavaScript
+    bundle (on a CDN) into every page and a Binder configuration into every notebook
+    page, for a "launch" button this book does not have. Both are removed here, so that
+    no page names anything to fetch from the network.
+
+Notebook downloads
+    sphinx-book-theme offers a page's executed notebook for download only when a launch
+    service (Binder, JupyterHub, ...) is configured, which this offline book does not
+    use. This extension copies myst-nb's executed notebook of each chapter into
+    ``_sources/`` and tells the theme, so every chapter page has a ``.ipynb`` button.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+from typing import Any
+
+from docutils import nodes
+from sphinx.application import Sphinx
+from sphinx.config import Config
+from sphinx.util import logging
+
+logger = logging.getLogger(__name__)
+
+#: Where ``book/_tools/fetch_mathjax.sh`` puts MathJax, relative to the book's root.
+EXTRA_DIR = Path("_vendor") / "html"
+MATHJAX_FILE = EXTRA_DIR / "book" / "_mathjax" / "tex-mml-chtml.js"
+
+
+def _use_local_mathjax(app: Sphinx, config: Config) -> None:
+    root = Path(app.srcdir)
+    if (root / MATHJAX_FILE).is_file():
+        config.html_extra_path = [*config.html_extra_path, str(root / EXTRA_DIR)]
+        # A relative mathjax_path is taken relative to _static/.
+        config.mathjax_path = "../book/_mathjax/tex-mml-chtml.js"
+        logger.info("offline_book: MathJax served from the book itself (book/_mathjax/)")
+    else:
+        logger.info(
+            "offline_book: no local MathJax in %s (npm was not available); "
+            "falling back to the CDN, so math needs a network connection",
+            root / MATHJAX_FILE.parent,
+        )
+
+
+def _add_ipynb_download(
+    app: Sphinx, pagename: str, templatename: str, context: dict[str, Any], doctree: Any
+) -> None:
+    if doctree is None or context.get("ipynb_source"):
+        return
+    source = app.env.doc2path(pagename)
+    if not str(source).endswith(".md"):
+        return
+    executed = Path(app.outdir).parent / "jupyter_execute" / f"{pagename}.ipynb"
+    if not executed.is_file():
+        return
+    target = Path(app.outdir) / "_sources" / f"{pagename}.ipynb"
+    target.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copy2(executed, target)
+    context["ipynb_source"] = f"{pagename}.ipynb"
+
+
+def _is_thebe_asset(asset: Any) -> bool:
+    filename = str(getattr(asset, "filename", asset) or "")
+    body = str(getattr(asset, "attributes", {}).get("body", ""))
+    return "thebe" in filename or "THEBE" in body
+
+
+def _drop_thebe_assets(
+    app: Sphinx, pagename: str, templatename: str, context: dict[str, Any], doctree: Any
+) -> None:
+    # Sphinx restores its asset lists after each page, so in-place filtering is per page.
+    for key in ("script_files", "css_files"):
+        files = context.get(key)
+        if files is not None:
+            files[:] = [f for f in files if not _is_thebe_asset(f)]
+
+
+def _drop_thebe_config(app: Sphinx, doctree: nodes.document, docname: str) -> None:
+    for node in list(doctree.findall(nodes.raw)):
+        if "x-thebe-config" in node.astext():
+            node.parent.remove(node)
+
+
+def setup(app: Sphinx) -> dict[str, Any]:
+    app.connect("config-inited", _use_local_mathjax)
+    app.connect("html-page-context", _drop_thebe_assets, priority=900)
+    # After sphinx-thebe adds its configuration node (default priority 500).
+    app.connect("doctree-resolved", _drop_thebe_config, priority=900)
+    # Before sphinx-book-theme builds its download menu (default priority 500).
+    app.connect("html-page-context", _add_ipynb_download, priority=400)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
