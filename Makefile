@@ -20,11 +20,10 @@ test: $(STAMP)
 
 # The book: chapters executed at build time (cached in _build/.jupyter_cache; OSC_BOOK_FRESH=1,
 # as in CI, clears the cache so every chapter runs afresh); any warning or failing cell fails it.
-MATHJAX_VERSION := 3.2.2
 CHAPTERS := $(wildcard book/*.md)
 
 book: $(STAMP)
-	bash book/_tools/fetch_mathjax.sh $(MATHJAX_VERSION)
+	bash book/_tools/fetch_mathjax.sh
 	if [ -n "$$OSC_BOOK_FRESH" ]; then rm -rf _build/.jupyter_cache _build/.doctrees _build/jupyter_execute; fi
 	$(VENV)/bin/jupyter-book build . --builder html -W -n --keep-going
 
