@@ -4,7 +4,8 @@
 # es5/tex-mml-chtml.js, its CHTML fonts and the TeX extensions it may autoload (~4 MB).
 # Without npm, nothing is fetched and the book falls back to the CDN (the build says so).
 set -euo pipefail
-version="${1:?usage: fetch_mathjax.sh VERSION}"
+cd "$(dirname "$0")/../.."
+version="${1:-3.2.2}"  # the pinned MathJax 3 release
 dest="_vendor/html/book/_mathjax"
 stamp="$dest/.version"
 if [ -f "$dest/tex-mml-chtml.js" ] && [ "$(cat "$stamp" 2>/dev/null)" = "$version" ]; then

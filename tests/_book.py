@@ -1,0 +1,84 @@
+"""One build of the book per test session, shared by test_book.py and test_browser.py.
+
+The book is built the way ``make book`` builds it (``jupyter-book build . -W -n
+--keep-going``, chapters executed), but into a temporary folder. Unless
+``OSC_BOOK_FRESH`` is set (CI), a copy of the execution cache of an earlier ``make
+book`` is used, so that unchanged chapters are not executed again; the copy keeps the
+test from ever changing the developer's cache.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: The chapters in the order of _toc.yml (docnames under book/).
+CHAPTERS = [
+    "intro",
+    "animation",
+    "free",
+    "impulse",
+    "resonance",
+    "summary",
+    "paper_notes",
+    "api",
+]
+
+#: The paper's figures: which are animations (the others are static images).
+ANIMATED = {2, 4, 6, 8, 11, 12, 16, 18, 19, 20}
+
+MATHJAX = ROOT / "_vendor" / "html" / "book" / "_mathjax" / "tex-mml-chtml.js"
+
+
+@dataclass(frozen=True)
+class BookBuild:
+    html: Path  # the built site (index.html at its root)
+    log: str  # everything the build printed
+    seconds: float  # how long the build took
+    offline_mathjax: bool  # whether MathJax was vendored (served from the book)
+
+    def page(self, chapter: str) -> Path:
+        return self.html / "book" / f"{chapter}.html"
+
+
+_BUILD: BookBuild | None = None
+_FAILURE: str | None = None  # a failed build is not retried by every test
+
+
+def _jupyter_book() -> str:
+    exe = Path(sys.executable).with_name("jupyter-book")
+    return str(exe) if exe.exists() else "jupyter-book"
+
+
+def build_book(tmp_root: Path) -> BookBuild:
+    """Build the book into ``tmp_root`` (once per session); raise if the build fails."""
+    global _BUILD, _FAILURE
+    if _BUILD is not None:
+        return _BUILD
+    if _FAILURE is not None:
+        raise RuntimeError(_FAILURE)
+    subprocess.run(["bash", str(ROOT / "book" / "_tools" / "fetch_mathjax.sh")], check=False)
+    out = tmp_root / "book-build"
+    cache = ROOT / "_build" / ".jupyter_cache"
+    if not os.environ.get("OSC_BOOK_FRESH") and cache.is_dir():
+        shutil.copytree(cache, out / "_build" / ".jupyter_cache")
+    cmd = [_jupyter_book(), "build", str(ROOT), "--path-output", str(out)]
+    cmd += ["--builder", "html", "-W", "-n", "--keep-going"]
+    start = time.perf_counter()
+    proc = subprocess.run(
+        cmd, cwd=ROOT, capture_output=True, text=True, env={**os.environ, "MPLBACKEND": "Agg"}
+    )
+    seconds = time.perf_counter() - start
+    log = proc.stdout + proc.stderr
+    if proc.returncode != 0:
+        _FAILURE = f"the book build failed (exit {proc.returncode}):\n{log[-6000:]}"
+        raise RuntimeError(_FAILURE)
+    _BUILD = BookBuild(out / "_build" / "html", log, seconds, MATHJAX.is_file())
+    return _BUILD

@@ -1,0 +1,218 @@
+"""The built book: every chapter, the paper's 20 figures, offline assets, downloads, sizes.
+
+One build (``jupyter-book build -W -n --keep-going``, chapters executed) into a temporary
+folder serves every test here and in test_browser.py (see ``_book.py``).
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import re
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+from _book import ANIMATED, CHAPTERS, BookBuild, build_book
+
+pytestmark = pytest.mark.slow
+
+PAGE_LIMIT = 5 * 1024 * 1024  # bytes per chapter page
+ANIMATION_LIMIT = 400 * 1024  # bytes per embedded animation (the decoded video)
+TITLES = {
+    "intro": "1. Introduction",
+    "animation": "2. Animating a mass-spring system",
+    "free": "3. Free oscillations",
+    "impulse": "4. The response to a sharp blow",
+    "resonance": "5. Displacement resonance",
+    "summary": "6. Summary",
+    "paper_notes": "7. Notes on the printed paper",
+    "api": "8. API reference",
+}
+EXERCISES = ["free", "impulse", "resonance"]
+
+
+@pytest.fixture(scope="module")
+def book(tmp_path_factory: pytest.TempPathFactory) -> BookBuild:
+    return build_book(tmp_path_factory.mktemp("book"))
+
+
+@pytest.fixture(scope="module")
+def pages(book: BookBuild) -> dict[str, str]:
+    return {name: book.page(name).read_text(encoding="utf-8") for name in CHAPTERS}
+
+
+class _Assets(HTMLParser):
+    """Collect the URLs a page loads: script sources, stylesheets, preloads, media."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.urls: list[tuple[str, str]] = []
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        a = {k: v or "" for k, v in attrs}
+        if tag in {"script", "img", "video", "source", "audio", "iframe"} and a.get("src"):
+            self.urls.append((tag, a["src"]))
+        if tag == "link" and a.get("href"):
+            rel = a.get("rel", "").lower()
+            if any(word in rel for word in ("stylesheet", "preload", "prefetch", "preconnect")):
+                self.urls.append((f"link rel={rel}", a["href"]))
+            if "icon" in rel:
+                self.urls.append((f"link rel={rel}", a["href"]))
+
+
+def _figure_html(page: str, n: int) -> str:
+    """The HTML of the figure labelled fig-paper-NN (up to the end of its <figure>)."""
+    start = page.find(f'id="fig-paper-{n:02d}"')
+    assert start >= 0, f"the paper's Fig. {n} (label fig-paper-{n:02d}) is missing"
+    start = page.rfind("<figure", 0, start)
+    end = page.find("</figure>", start)
+    return page[start:end]
+
+
+def _all_pages(book: BookBuild) -> dict[str, str]:
+    return {
+        str(p.relative_to(book.html)): p.read_text(encoding="utf-8")
+        for p in book.html.rglob("*.html")
+        if "_mathjax" not in p.parts
+    }
+
+
+def test_build_is_clean(book: BookBuild) -> None:
+    assert "Executing notebook failed" not in book.log
+    assert "WARNING" not in book.log.replace("[IPKernelApp] WARNING", "")
+    assert (book.html / "index.html").is_file()
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_chapter_present_and_numbered(pages: dict[str, str], chapter: str) -> None:
+    title = re.search(r"<h1>(.*?)<a class=\"headerlink\"", pages[chapter], re.S)
+    assert title, f"{chapter}: no <h1>"
+    text = re.sub(r"<[^>]+>", "", title.group(1)).replace("\xa0", " ").strip()
+    assert text.startswith(TITLES[chapter]), text
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_no_execution_errors_in_pages(pages: dict[str, str], chapter: str) -> None:
+    page = pages[chapter]
+    assert "Traceback (most recent call last)" not in page
+    assert 'class="output traceback' not in page
+    assert "cell_output docutils container" in page or chapter == "api"
+
+
+@pytest.mark.parametrize("n", range(1, 21))
+def test_paper_figure_present(pages: dict[str, str], n: int) -> None:
+    page = next((p for p in pages.values() if f'id="fig-paper-{n:02d}"' in p), None)
+    assert page is not None, f"the paper's Fig. {n} is in no chapter"
+    fig = _figure_html(page, n)
+    assert "<figcaption" in fig, f"Fig. {n}: no caption"
+    caption = re.sub(r"<[^>]+>", "", fig[fig.index("<figcaption") :]).replace("\xa0", " ")
+    assert f"paper's Fig. {n}." in caption, caption
+    if n in ANIMATED:
+        assert "data:video/mp4;base64," in fig or "data:image/png;base64," in fig, (
+            f"Fig. {n} should be an embedded animation"
+        )
+    else:
+        imgs = re.findall(r"<img[^>]*>", fig)
+        assert imgs, f"Fig. {n} should be an image"
+        assert all(re.search(r'alt="[^"]{10,}"', img) for img in imgs), f"Fig. {n}: no alt text"
+
+
+@pytest.mark.parametrize("n", sorted(ANIMATED))
+def test_animation_within_budget(pages: dict[str, str], n: int) -> None:
+    page = next(p for p in pages.values() if f'id="fig-paper-{n:02d}"' in p)
+    fig = _figure_html(page, n)
+    videos = re.findall(r"data:video/mp4;base64,([A-Za-z0-9+/=\s]+)", fig)
+    if videos:
+        sizes = [len(base64.b64decode(v)) for v in videos]
+        assert len(sizes) == 1, f"Fig. {n}: {len(sizes)} videos"
+        assert sizes[0] <= ANIMATION_LIMIT, f"Fig. {n}: {sizes[0]} bytes"
+    else:  # the frame-by-frame fallback: all its PNG frames together
+        frames = re.findall(r"data:image/png;base64,([A-Za-z0-9+/=\\n]+)", fig)
+        total = sum(len(base64.b64decode(f.replace("\\n", ""))) for f in frames)
+        assert total <= ANIMATION_LIMIT, f"Fig. {n}: {total} bytes in {len(frames)} frames"
+
+
+def test_every_animation_embedded_in_a_page(pages: dict[str, str]) -> None:
+    for name, page in pages.items():
+        for video in re.findall(r"data:video/mp4;base64,([A-Za-z0-9+/=\s]+)", page):
+            size = len(base64.b64decode(video))
+            assert size <= ANIMATION_LIMIT, f"{name}: an animation of {size} bytes"
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_page_size(book: BookBuild, chapter: str) -> None:
+    size = book.page(chapter).stat().st_size
+    assert size <= PAGE_LIMIT, f"{chapter}.html is {size / 2**20:.1f} MB"
+
+
+def test_no_network_assets(book: BookBuild) -> None:
+    remote = []
+    for name, page in _all_pages(book).items():
+        parser = _Assets()
+        parser.feed(page)
+        remote += [(name, tag, url) for tag, url in parser.urls if re.match(r"(https?:)?//", url)]
+        # inline scripts that name a remote script to load later (e.g. thebe)
+        remote += [(name, "inline", u) for u in re.findall(r"['\"](https?://[^'\"]+\.js)", page)]
+    for css in (book.html / "_static").rglob("*.css"):
+        text = css.read_text(encoding="utf-8", errors="replace")
+        found = re.findall(r"(?:url\(|@import\s+)['\"]?(https?://[^'\")\s]+)", text)
+        remote += [(css.name, "css", u) for u in found]
+    if not book.offline_mathjax:
+        remote = [r for r in remote if "mathjax" not in r[2].lower()]
+        assert not remote, remote
+        pytest.skip(
+            "MathJax is not vendored (npm missing: apt-get install -y npm), "
+            "so the pages load it from the CDN; everything else is local"
+        )
+    assert not remote, remote
+
+
+def test_mathjax_served_from_the_book(book: BookBuild, pages: dict[str, str]) -> None:
+    if not book.offline_mathjax:
+        pytest.skip("MathJax is not vendored (npm missing: apt-get install -y npm)")
+    assert (book.html / "book" / "_mathjax" / "tex-mml-chtml.js").is_file()
+    fonts = list((book.html / "book" / "_mathjax" / "output" / "chtml" / "fonts").rglob("*.woff"))
+    assert len(fonts) > 10
+    for name in ("intro", "free", "resonance"):
+        assert "_mathjax/tex-mml-chtml.js" in pages[name], name
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_ipynb_download(book: BookBuild, pages: dict[str, str], chapter: str) -> None:
+    notebook = book.html / "_sources" / "book" / f"{chapter}.ipynb"
+    assert notebook.is_file(), f"no {notebook.name} to download"
+    assert f'href="../_sources/book/{chapter}.ipynb"' in pages[chapter]
+    nb = json.loads(notebook.read_text(encoding="utf-8"))
+    assert nb["metadata"]["kernelspec"]["name"] == "python3"
+    code = [c for c in nb["cells"] if c["cell_type"] == "code"]
+    assert code, f"{chapter}: no code cells"
+    assert any(c.get("outputs") for c in code), f"{chapter}: the notebook was not executed"
+
+
+@pytest.mark.parametrize("chapter", EXERCISES)
+def test_exercises_with_hidden_solutions(pages: dict[str, str], chapter: str) -> None:
+    page = pages[chapter]
+    assert 'id="exercises"' in page
+    exercises = page[page.index('id="exercises"') :]
+    solutions = re.findall(r"<details[^>]*>\s*<summary[^>]*>.*?Show the solution", exercises, re.S)
+    assert len(solutions) >= 3, f"{chapter}: {len(solutions)} hidden solutions"
+
+
+def test_bibliography(pages: dict[str, str]) -> None:
+    text = re.sub(r"<[^>]+>", "", pages["summary"])
+    assert "Visualizing free and forced harmonic oscillations" in text
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["oscillation.Oscillator", "oscillation.Oscillator.response", "oscillation.symbolic.solve"],
+)
+def test_api_reference(pages: dict[str, str], name: str) -> None:
+    assert f'id="{name}"' in pages["api"], f"{name} is not documented"
+
+
+def test_root_index_opens_the_book(book: BookBuild) -> None:
+    index = (book.html / "index.html").read_text(encoding="utf-8")
+    assert "book/index.html" in index
+    assert Path(book.html / "book" / "index.html").is_file()

@@ -1,0 +1,116 @@
+"""The built book in headless Chromium with the network off: math typeset, animations play.
+
+Needs Debian's chromium (``apt-get install -y chromium``) and the Playwright Python
+package; the pages are opened from ``file://`` and every request to anything but a
+local file (or an inline ``data:``/``blob:`` URL) is blocked and recorded. A screenshot
+of each chapter goes to ``_build/screenshots/``.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+from _book import CHAPTERS, ROOT, BookBuild, build_book
+
+pytestmark = pytest.mark.slow
+
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+if not Path(CHROMIUM).exists():
+    pytest.skip("chromium is not installed: apt-get install -y chromium", allow_module_level=True)
+sync_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
+
+SCREENSHOTS = ROOT / "_build" / "screenshots"
+LOCAL = ("file:", "data:", "blob:")
+
+
+@pytest.fixture(scope="module")
+def book(tmp_path_factory: pytest.TempPathFactory) -> BookBuild:
+    return build_book(tmp_path_factory.mktemp("book"))
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with sync_api.sync_playwright() as playwright:
+        chromium = playwright.chromium.launch(
+            executable_path=CHROMIUM,
+            args=["--no-sandbox", "--disable-gpu", "--disable-background-networking"],
+        )
+        yield chromium
+        chromium.close()
+
+
+@pytest.fixture
+def open_page(browser, book: BookBuild):
+    """Open a chapter offline; yields (page, blocked requests, console errors)."""
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    blocked: list[str] = []
+
+    def route(request_route) -> None:
+        url = request_route.request.url
+        if url.startswith(LOCAL):
+            request_route.continue_()
+        else:
+            blocked.append(url)
+            request_route.abort()
+
+    context.route("**/*", route)
+
+    def opener(chapter: str):
+        page = context.new_page()
+        errors: list[str] = []
+        page.on("pageerror", lambda exc: errors.append(str(exc)))
+        page.goto(book.page(chapter).as_uri(), wait_until="load")
+        return page, blocked, errors
+
+    yield opener
+    context.close()
+
+
+def _typeset(page) -> None:
+    page.wait_for_function(
+        "() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30_000
+    )
+    page.evaluate("() => MathJax.startup.promise")
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_math_typeset_offline(open_page, book: BookBuild, chapter: str) -> None:
+    if not book.offline_mathjax:
+        pytest.skip("MathJax is not vendored (npm missing: apt-get install -y npm)")
+    page, blocked, errors = open_page(chapter)
+    _typeset(page)
+    math = page.locator("mjx-container").count()
+    raw = page.locator("main").inner_text()
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(SCREENSHOTS / f"{chapter}.png"), full_page=True)
+    assert not blocked, f"{chapter} tried the network: {blocked}"
+    assert not errors, f"{chapter}: JavaScript errors {errors}"
+    if chapter != "api":
+        assert math > 0, f"{chapter}: no typeset math"
+    for tex in ("$$", "\\(", "\\[", "\\frac", "\\dot", "\\displaystyle"):
+        assert tex not in raw, f"{chapter}: raw TeX {tex!r} left on the page"
+    failed = page.evaluate("() => document.querySelectorAll('mjx-merror').length")
+    assert failed == 0, f"{chapter}: {failed} formulas MathJax could not typeset"
+
+
+@pytest.mark.parametrize("chapter", ["free", "resonance"])
+def test_animation_plays(open_page, chapter: str) -> None:
+    page, blocked, _ = open_page(chapter)
+    video = page.locator("video").first
+    video.scroll_into_view_if_needed()
+    page.wait_for_function(
+        "() => { const v = document.querySelector('video'); return v && v.readyState >= 2; }",
+        timeout=30_000,
+    )
+    start = page.evaluate("() => document.querySelector('video').currentTime")
+    page.evaluate(
+        "() => { const v = document.querySelector('video'); v.muted = true; return v.play(); }"
+    )
+    page.wait_for_function(
+        f"() => document.querySelector('video').currentTime > {start} + 0.3", timeout=30_000
+    )
+    duration = page.evaluate("() => document.querySelector('video').duration")
+    assert duration > 1, duration
+    assert not blocked, blocked
