@@ -720,7 +720,7 @@ def pulse_convergence(
         raise ValueError(f"widths must be a non-empty sequence of positive numbers, got {widths}")
     at = float(at)
     t_max = float(t_max) if t_max is not None else (5 * at if at > 0 else 15.0)
-    t = np.union1d(np.linspace(0.0, t_max, 1201), at + widths[widths < t_max - at])
+    t = np.linspace(0.0, t_max, 1201)
     x_delta = system.response(t, force=Impulse(at, strength))
     x_pulses = [system.response(t, force=Pulse(at, w, strength)) for w in widths]
     errors = np.array([float(np.max(np.abs(xp - x_delta))) for xp in x_pulses])
@@ -763,13 +763,15 @@ def pulse_convergence(
         0.98, 0.6, "", transform=ax.transAxes, ha="right", va="top", fontsize=10, zorder=10.1
     )
     heights = strength / widths
-    ax_p.set_ylim(0.0, 1.1 * float(np.max(heights)))
-    ax_p.set_ylabel("force")
+    floor = 0.5 * float(np.min(heights))
+    ax_p.set_yscale("log")
+    ax_p.set_ylim(floor, 2.0 * float(np.max(heights)))
+    ax_p.set_ylabel("height")
     ax_p.set_xlabel("t")
     from matplotlib.patches import Polygon
 
     shape = Polygon(
-        np.zeros((4, 2)),
+        np.full((4, 2), floor),
         closed=True,
         facecolor=PALETTE["orange"],
         edgecolor="black",
@@ -782,7 +784,7 @@ def pulse_convergence(
         w, hgt = widths[i], heights[i]
         line.set_ydata(x_pulses[i])
         label.set_text(f"ε = {w:.3g}\nmax |difference| = {errors[i]:.3g}")
-        shape.set_xy([[at, 0.0], [at, hgt], [at + w, hgt], [at + w, 0.0]])
+        shape.set_xy([[at, floor], [at, hgt], [at + w, hgt], [at + w, floor]])
 
     update(0)
     if caption is None:

@@ -1,0 +1,773 @@
+"""Static plots: each ``plot_*(..., ax=None)`` draws on ``ax`` (or a new one) and returns it.
+
+Curves are told apart by line style as well as by colour (the Okabe-Ito palette of
+:data:`oscillation.drawing.PALETTE`), so they stay distinct in greyscale and for
+colour-blind readers, and each carries a label (``"r = 4"``) for its legend.
+Nothing here calls ``plt.show()``.
+
+Examples
+--------
+>>> import oscillation as osc
+>>> ax = plot_displacement([osc.Oscillator(1, r, 1) for r in (4, 7, 10)], x0=2)
+>>> [line.get_label() for line in ax.get_lines()]
+['r = 4', 'r = 7', 'r = 10']
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from .animation import _fmt
+from .drawing import PALETTE
+from .forcing import Force, Harmonic, Impulse, Pulse
+from .model import Oscillator
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+__all__ = [
+    "STYLES",
+    "energies",
+    "plot_amplitude",
+    "plot_comparison",
+    "plot_displacement",
+    "plot_energy",
+    "plot_forced_response",
+    "plot_phase",
+    "plot_phase_portrait",
+    "plot_pulse",
+    "plot_pulse_error",
+    "plot_steady_state",
+    "pulse_errors",
+]
+
+#: (colour, line style) pairs, distinguishable without colour.
+STYLES = [
+    (PALETTE["blue"], "-"),
+    (PALETTE["vermillion"], "--"),
+    (PALETTE["green"], "-."),
+    (PALETTE["purple"], ":"),
+    (PALETTE["orange"], (0, (5, 1.5, 1, 1.5, 1, 1.5))),
+    (PALETTE["black"], (0, (8, 2))),
+    (PALETTE["sky"], (0, (1, 1))),
+]
+
+
+def _axes(ax: Axes | None) -> Axes:
+    if ax is not None:
+        return ax
+    import matplotlib.pyplot as plt
+
+    return plt.figure().add_subplot()
+
+
+def _style(i: int) -> dict[str, Any]:
+    color, dash = STYLES[i % len(STYLES)]
+    return {"color": color, "linestyle": dash}
+
+
+def _grid(t: tuple[float, float] | np.typing.ArrayLike, num: int) -> np.ndarray:
+    arr = np.asarray(t, dtype=float)
+    if arr.shape == (2,):
+        return np.linspace(arr[0], arr[1], num)
+    return arr
+
+
+def plot_displacement(
+    systems: Oscillator | Sequence[Oscillator],
+    x0: Any = 0,
+    v0: Any = 0,
+    force: Force | None = None,
+    t: tuple[float, float] | np.typing.ArrayLike = (0.0, 20.0),
+    *,
+    labels: Sequence[str] | None = None,
+    label_at: float | None = None,
+    ax: Axes | None = None,
+    num: int = 801,
+) -> Axes:
+    """``x(t)`` of one or several oscillators from the same initial state.
+
+    Parameters
+    ----------
+    systems : Oscillator or sequence of Oscillator
+        One curve each.
+    x0, v0 : number
+        Initial displacement and velocity.
+    force : Force, optional
+        The driving force.
+    t : (start, stop) or array_like
+        The time span (``num`` points) or the times themselves.
+    labels : sequence of str, optional
+        One per curve (default ``"r = ..."``).
+    label_at : float, optional
+        Also write each label next to its curve at this time (as the paper does).
+    ax : Axes, optional
+        Where to draw.
+    num : int
+        Points per curve when ``t`` is a span.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> ax = plot_displacement(osc.Oscillator(1, 2, 1), x0=2, t=(0, 20))
+    >>> ax.get_lines()[0].get_ydata()[0]
+    2.0
+    """
+    ax = _axes(ax)
+    if isinstance(systems, Oscillator):
+        systems = [systems]
+    tt = _grid(t, num)
+    for i, system in enumerate(systems):
+        label = labels[i] if labels is not None else f"r = {_fmt(system.r)}"
+        x = system.response(tt, x0=x0, v0=v0, force=force)
+        ax.plot(tt, x, linewidth=1.8, label=label, **_style(i))
+        if label_at is not None:
+            xa = float(system.response([label_at], x0=x0, v0=v0, force=force)[0])
+            ax.annotate(
+                label,
+                (label_at, xa),
+                xytext=(4, 4),
+                textcoords="offset points",
+                fontsize=9,
+                color=_style(i)["color"],
+            )
+    ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    ax.set_xlim(tt[0], tt[-1])
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("x(t) (m)")
+    if len(systems) > 1:
+        ax.legend(fontsize=9)
+    return ax
+
+
+def plot_comparison(
+    r_values: Sequence[Any] = (7, 2, 0.5, 0.2),
+    m: Any = 1,
+    k: Any = 1,
+    x0: Any = 2,
+    t: tuple[float, float] = (0.0, 20.0),
+    *,
+    ax: Axes | None = None,
+) -> Axes:
+    """Overdamped, critically damped and underdamped motion on one set of axes (Fig. 9).
+
+    Each label names the damping case, e.g. ``"r = 2 (critically damped)"``.
+
+    Parameters
+    ----------
+    r_values : sequence of number
+        The damping constants to compare.
+    m, k : number
+        Mass and spring constant.
+    x0 : number
+        Initial displacement (released at rest).
+    t : (start, stop)
+        The time span.
+    ax : Axes, optional
+        Where to draw.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> ax = plot_comparison((7, 2))
+    >>> [line.get_label() for line in ax.get_lines()[:2]]
+    ['r = 7 (overdamped)', 'r = 2 (critically damped)']
+    """
+    systems = [Oscillator(m, r, k) for r in r_values]
+    labels = [f"r = {_fmt(s.r)} ({s.damping})" for s in systems]
+    return plot_displacement(systems, x0=x0, t=t, labels=labels, ax=ax)
+
+
+def plot_pulse(
+    pulse: Pulse,
+    t: tuple[float, float] = (0.0, 10.0),
+    *,
+    ax: Axes | None = None,
+) -> Axes:
+    """The rectangular pulse ``strength * delta_eps(t - at)``, its width and area marked.
+
+    Parameters
+    ----------
+    pulse : Pulse
+        The pulse.
+    t : (start, stop)
+        The time span.
+    ax : Axes, optional
+        Where to draw.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import math, oscillation as osc
+    >>> ax = plot_pulse(osc.Pulse(at=math.pi, width=3))
+    >>> round(max(ax.get_lines()[0].get_ydata()), 6)
+    0.333333
+    """
+    ax = _axes(ax)
+    a, w, height = float(pulse.at), float(pulse.width), pulse.height
+    t0, t1 = float(t[0]), float(t[1])
+    xs = [t0, a, a, a + w, a + w, t1]
+    ys = [0.0, 0.0, height, height, 0.0, 0.0]
+    ax.plot(xs, ys, color=PALETTE["blue"], linewidth=3, label="δ_ε(t − a)")
+    ax.fill_between([a, a + w], [height, height], color=PALETTE["sky"], alpha=0.35, linewidth=0)
+    ax.annotate(
+        "",
+        (a, 0.5 * height),
+        (a + w, 0.5 * height),
+        arrowprops={"arrowstyle": "<->", "color": PALETTE["black"]},
+    )
+    ax.text(a + w / 2, 0.5 * height, f"ε = {_fmt(pulse.width)}", ha="center", va="bottom")
+    ax.text(
+        a + w / 2,
+        0.2 * height,
+        f"area = {_fmt(pulse.strength)}",
+        ha="center",
+        va="bottom",
+        fontsize=9,
+    )
+    ax.text(a + w, height, f"  height {_fmt(pulse.strength)}/ε", va="center", fontsize=9)
+    ax.set_xlim(t0, t1)
+    ax.set_ylim(0.0, 1.25 * height)
+    ax.set_xticks([t0, a, a + w, t1])
+    ax.set_xticklabels([f"{t0:g}", f"a = {_fmt(a)}", "a + ε", f"{t1:g}"])
+    ax.set_xlabel("t")
+    ax.set_ylabel("δ_ε(t − a)")
+    return ax
+
+
+def plot_forced_response(
+    system: Oscillator,
+    force: Force,
+    t: tuple[float, float] = (0.0, 40.0),
+    x0: Any = 0,
+    v0: Any = 0,
+    *,
+    steady: bool = False,
+    ax: Axes | None = None,
+    num: int = 2001,
+) -> Axes:
+    """``x(t)`` under a driving force; optionally with the steady state for comparison.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    force : Force
+        The driving force (a :class:`~oscillation.Harmonic` for ``steady=True``).
+    t : (start, stop)
+        The time span.
+    x0, v0 : number
+        Initial state.
+    steady : bool
+        Also draw the steady-state response (dashed).
+    ax : Axes, optional
+        Where to draw.
+    num : int
+        Points on the curve.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> ax = plot_forced_response(osc.Oscillator(1, 0.25, 4), osc.Harmonic(2, 2))
+    >>> ax.get_lines()[0].get_label()
+    'x(t)'
+    """
+    ax = _axes(ax)
+    tt = _grid(t, num)
+    ax.plot(tt, system.response(tt, x0=x0, v0=v0, force=force), label="x(t)", **_style(0))
+    if steady:
+        ss = system.steady_state(force)
+        ax.plot(tt, ss(tt), linewidth=1.4, label="steady state", **_style(1))
+        ax.legend(fontsize=9, loc="lower right")
+    ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    ax.set_xlim(tt[0], tt[-1])
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("x(t) (m)")
+    return ax
+
+
+def plot_steady_state(
+    system: Oscillator,
+    force: Harmonic,
+    t: tuple[float, float] = (30.0, 39.0),
+    *,
+    ax: Axes | None = None,
+    num: int = 1001,
+) -> Axes:
+    """The input ``f(t)`` and the steady-state response, with the phase lag marked.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    force : Harmonic
+        The periodic input.
+    t : (start, stop)
+        The time span.
+    ax : Axes, optional
+        Where to draw.
+    num : int
+        Points per curve.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> ax = plot_steady_state(osc.Oscillator(1, 0.25, 4), osc.Harmonic(2, 2))
+    >>> [line.get_label() for line in ax.get_lines()[:2]]
+    ['input f(t)', 'steady-state response']
+    """
+    ax = _axes(ax)
+    tt = _grid(t, num)
+    ss = system.steady_state(force)
+    ax.plot(tt, force(tt), linewidth=1.2, label="input f(t)", **_style(2))
+    ax.plot(tt, ss(tt), linewidth=2.4, label="steady-state response", **_style(0))
+    # Mark the lag: from a crest of the input to the next crest of the response.
+    w = float(force.omega)
+    offset = 0.0 if force.kind == "cos" else math.pi / 2
+    period = 2 * math.pi / w
+    crest = (offset / w) + period * math.ceil((tt[0] - offset / w) / period)
+    lag = -float(ss.phase) / w
+    if crest + lag <= tt[-1]:
+        y = 1.08 * max(float(ss.amplitude), abs(float(force.amplitude)))
+        ax.annotate(
+            "",
+            (crest + lag, y),
+            (crest, y),
+            arrowprops={"arrowstyle": "->", "color": PALETTE["black"]},
+        )
+        ax.text(crest + lag / 2, y, f" φ = {float(ss.phase):.3g} rad", ha="center", va="bottom")
+        for x_ in (crest, crest + lag):
+            ax.axvline(x_, color=PALETTE["grey"], linestyle=":", linewidth=0.8)
+    ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    top = 1.35 * max(float(ss.amplitude), abs(float(force.amplitude)))
+    ax.set_ylim(-top, top)
+    ax.set_xlim(tt[0], tt[-1])
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("x(t) (m),  f(t) (N)")
+    ax.legend(fontsize=9, loc="lower right")
+    return ax
+
+
+def plot_amplitude(
+    r_values: Sequence[float] = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41),
+    m: float = 1,
+    k: float = 4,
+    amplitude: float = 2,
+    omega: tuple[float, float] = (1.0, 3.0),
+    *,
+    ax: Axes | None = None,
+    num: int = 801,
+) -> Axes:
+    """The steady-state amplitude ``A(ω) = amplitude |H(iω)|`` for several damping constants.
+
+    Parameters
+    ----------
+    r_values : sequence of float
+        One curve per damping constant (the paper's Fig. 15 values by default).
+    m, k : float
+        Mass and spring constant.
+    amplitude : float
+        ``F0`` of the driving force.
+    omega : (start, stop)
+        The frequency span.
+    ax : Axes, optional
+        Where to draw.
+    num : int
+        Points per curve.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> ax = plot_amplitude([1.0])
+    >>> w, a = ax.get_lines()[0].get_data()
+    >>> round(float(a[abs(w - 2).argmin()]), 6)  # 2 / (r w) at w = 2
+    1.0
+    """
+    ax = _axes(ax)
+    w = np.linspace(float(omega[0]), float(omega[1]), num)
+    for i, r in enumerate(r_values):
+        mag, _ = Oscillator(m, r, k).frequency_response(w)
+        ax.plot(w, amplitude * mag, linewidth=1.8, label=f"r = {_fmt(r)}", **_style(i))
+    ax.set_xlim(w[0], w[-1])
+    ax.set_ylim(bottom=0.0)
+    ax.set_xlabel("ω (rad/s)")
+    ax.set_ylabel(f"A = {_fmt(amplitude)} |H(iω)| (m)")
+    ax.legend(fontsize=9, title="N s/m", title_fontsize=8)
+    return ax
+
+
+def plot_phase(
+    r_values: Sequence[float] = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41),
+    m: float = 1,
+    k: float = 4,
+    omega: tuple[float, float] = (1.0, 3.0),
+    *,
+    ax: Axes | None = None,
+    num: int = 801,
+) -> Axes:
+    """The phase shift ``φ(ω) = arg H(iω)`` (in ``[-π, 0]``) for several damping constants.
+
+    Parameters
+    ----------
+    r_values : sequence of float
+        One curve per damping constant (the paper's Fig. 17 values by default).
+    m, k : float
+        Mass and spring constant.
+    omega : (start, stop)
+        The frequency span.
+    ax : Axes, optional
+        Where to draw.
+    num : int
+        Points per curve.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> ax = plot_phase([0.5])
+    >>> w, phi = ax.get_lines()[0].get_data()
+    >>> round(float(phi[abs(w - 2).argmin()]), 6)  # -π/2 at the natural frequency
+    -1.570796
+    """
+    ax = _axes(ax)
+    w = np.linspace(float(omega[0]), float(omega[1]), num)
+    w0 = math.sqrt(float(k) / float(m))
+    if w[0] < w0 < w[-1]:
+        w = np.union1d(w, [w0])
+    for i, r in enumerate(r_values):
+        _, phase = Oscillator(m, r, k).frequency_response(w)
+        ax.plot(w, phase, linewidth=1.8, label=f"r = {_fmt(r)}", **_style(i))
+    ax.axhline(-math.pi / 2, color=PALETTE["grey"], linestyle=":", linewidth=0.8, zorder=0.5)
+    ax.set_xlim(w[0], w[-1])
+    ax.set_ylim(-math.pi * 1.02, 0.05)
+    ax.set_yticks([-math.pi, -3 * math.pi / 4, -math.pi / 2, -math.pi / 4, 0.0])
+    ax.set_yticklabels(["−π", "−3π/4", "−π/2", "−π/4", "0"])
+    ax.set_xlabel("ω (rad/s)")
+    ax.set_ylabel("φ = arg H(iω) (rad)")
+    ax.legend(fontsize=9, title="N s/m", title_fontsize=8)
+    return ax
+
+
+def energies(
+    system: Oscillator,
+    t: np.typing.ArrayLike,
+    x0: Any = 0,
+    v0: Any = 0,
+    force: Force | None = None,
+) -> dict[str, np.ndarray]:
+    """Kinetic, potential and dissipated energy, and the work done by the force, on ``t``.
+
+    ``kinetic = m v²/2``, ``potential = k x²/2``; ``dissipated = ∫ r v² dt`` and
+    ``work = ∫ f v dt + Σ`` (impulse contributions ``J v`` at the blow, with ``v`` the
+    mean of the velocities before and after) are integrated by the trapezoidal rule on
+    ``t`` (which must start at 0 and be increasing; use a fine grid).
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    t : array_like
+        Increasing times from 0.
+    x0, v0 : number
+        Initial state.
+    force : Force, optional
+        The driving force.
+
+    Returns
+    -------
+    dict of ndarray
+        Keys ``"kinetic"``, ``"potential"``, ``"dissipated"``, ``"work"``.
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> t = np.linspace(0, 10, 20001)
+    >>> e = energies(osc.Oscillator(1, 0.2, 1), t, x0=2)
+    >>> total = e["kinetic"] + e["potential"] + e["dissipated"]
+    >>> bool(np.allclose(total, 2.0, atol=1e-6))  # k x0^2 / 2 is conserved overall
+    True
+    """
+    t = np.asarray(t, dtype=float)
+    m, r, k = (float(v) for v in (system.m, system.r, system.k))
+    x = system.response(t, x0=x0, v0=v0, force=force)
+    v = system.velocity(t, x0=x0, v0=v0, force=force)
+    dt = np.diff(t)
+    dissipated = np.concatenate(([0.0], np.cumsum(0.5 * dt * r * (v[1:] ** 2 + v[:-1] ** 2))))
+    work = np.zeros_like(t)
+    if force is not None:
+        fv = force(t) * v
+        work = np.concatenate(([0.0], np.cumsum(0.5 * dt * (fv[1:] + fv[:-1]))))
+        for blow in (f for f in force.terms if isinstance(f, Impulse)):
+            at, j = float(blow.at), float(blow.strength)
+            v_before = float(system.velocity([at], x0=x0, v0=v0, force=force)[0]) - j / m
+            v_mid = v_before + 0.5 * j / m
+            work = work + np.where(t >= at, j * v_mid, 0.0)
+    return {
+        "kinetic": 0.5 * m * v**2,
+        "potential": 0.5 * k * x**2,
+        "dissipated": dissipated,
+        "work": work,
+    }
+
+
+def plot_energy(
+    system: Oscillator,
+    x0: Any = 0,
+    v0: Any = 0,
+    force: Force | None = None,
+    t: tuple[float, float] = (0.0, 20.0),
+    *,
+    ax: Axes | None = None,
+    num: int = 4001,
+) -> Axes:
+    """Kinetic, potential and dissipated energy over time, stacked, with their total.
+
+    The total is the initial energy plus the work done by the force: a check on the
+    solution that the reader can see.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    x0, v0 : number
+        Initial state.
+    force : Force, optional
+        The driving force.
+    t : (start, stop)
+        The time span (starting at 0).
+    ax : Axes, optional
+        Where to draw.
+    num : int
+        Points on the grid.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> ax = plot_energy(osc.Oscillator(1, 0.2, 1), x0=2)
+    >>> [c.get_label() for c in ax.collections]
+    ['kinetic m v²/2', 'potential k x²/2', 'dissipated ∫ r v² dt']
+    """
+    ax = _axes(ax)
+    tt = np.linspace(float(t[0]), float(t[1]), num)
+    e = energies(system, tt, x0=x0, v0=v0, force=force)
+    ax.stackplot(
+        tt, e["kinetic"], e["potential"], e["dissipated"],
+        labels=["kinetic m v²/2", "potential k x²/2", "dissipated ∫ r v² dt"],
+        colors=[PALETTE["vermillion"], PALETTE["sky"], "#bbbbbb"],
+        hatch=["", "//", ".."], edgecolor="white", linewidth=0.3,
+    )  # fmt: skip
+    e0 = 0.5 * float(system.m) * float(v0) ** 2 + 0.5 * float(system.k) * float(x0) ** 2
+    ax.plot(tt, e0 + e["work"], color=PALETTE["black"], linestyle="--", label="initial + work")
+    ax.set_xlim(tt[0], tt[-1])
+    ax.set_ylim(bottom=0.0)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("energy (J)")
+    ax.legend(fontsize=8, loc="center right")
+    return ax
+
+
+def plot_phase_portrait(
+    systems: Oscillator | Sequence[Oscillator],
+    x0: Any = 0,
+    v0: Any = 0,
+    force: Force | None = None,
+    t: tuple[float, float] = (0.0, 20.0),
+    *,
+    labels: Sequence[str] | None = None,
+    ax: Axes | None = None,
+    num: int = 2001,
+) -> Axes:
+    """The trajectory ``(x(t), v(t))`` in the phase plane, its start marked.
+
+    Parameters
+    ----------
+    systems : Oscillator or sequence of Oscillator
+        One trajectory each.
+    x0, v0 : number
+        Initial state.
+    force : Force, optional
+        The driving force.
+    t : (start, stop)
+        The time span.
+    labels : sequence of str, optional
+        One per trajectory (default ``"r = ..."``).
+    ax : Axes, optional
+        Where to draw.
+    num : int
+        Points per trajectory.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> ax = plot_phase_portrait(osc.Oscillator(1, 0, 1), x0=2, t=(0, 6.3))
+    >>> x, v = ax.get_lines()[0].get_data()
+    >>> bool(np.allclose(x**2 + v**2, 4.0))  # a circle of radius 2
+    True
+    """
+    ax = _axes(ax)
+    if isinstance(systems, Oscillator):
+        systems = [systems]
+    tt = _grid(t, num)
+    for i, system in enumerate(systems):
+        label = labels[i] if labels is not None else f"r = {_fmt(system.r)}"
+        x = system.response(tt, x0=x0, v0=v0, force=force)
+        v = system.velocity(tt, x0=x0, v0=v0, force=force)
+        ax.plot(x, v, linewidth=1.5, label=label, **_style(i))
+    ax.plot([float(x0)], [float(v0)], marker="o", color=PALETTE["black"], linestyle="none")
+    ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    ax.axvline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("v = x' (m/s)")
+    ax.legend(fontsize=9)
+    return ax
+
+
+def pulse_errors(
+    system: Oscillator,
+    at: float,
+    widths: np.typing.ArrayLike,
+    strength: float = 1.0,
+    t_max: float | None = None,
+    num: int = 4001,
+) -> np.ndarray:
+    """``max_t |x_pulse(t) - x_impulse(t)|`` for each pulse width ``eps``.
+
+    Both responses come from :meth:`Oscillator.response` (system at rest), on a grid
+    of ``num`` points over ``[0, t_max]`` (default ``5 at``, or 15 when ``at == 0``).
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    at : float
+        Start of the pulse, time of the impulse.
+    widths : array_like
+        Pulse widths.
+    strength : float
+        Area of the pulse, strength of the impulse.
+    t_max : float, optional
+        End of the time span.
+    num : int
+        Grid points.
+
+    Returns
+    -------
+    ndarray
+        One error per width.
+
+    Examples
+    --------
+    >>> import math, oscillation as osc
+    >>> err = pulse_errors(osc.Oscillator(1, 3, 1), math.pi, [0.1, 0.01], 5)
+    >>> round(float(err[0] / err[1]), 1)  # first order in eps
+    10.0
+    """
+    at = float(at)
+    t_max = float(t_max) if t_max is not None else (5 * at if at > 0 else 15.0)
+    widths = np.asarray(widths, dtype=float)
+    t = np.linspace(0.0, t_max, num)
+    x_imp = system.response(t, force=Impulse(at, strength))
+    return np.array(
+        [float(np.max(np.abs(system.response(t, force=Pulse(at, w, strength)) - x_imp)))
+         for w in widths]
+    )  # fmt: skip
+
+
+def plot_pulse_error(
+    system: Oscillator,
+    at: float,
+    widths: np.typing.ArrayLike | None = None,
+    strength: float = 1.0,
+    *,
+    t_max: float | None = None,
+    ax: Axes | None = None,
+) -> Axes:
+    """How fast the pulse response approaches the impulse response, on log-log axes.
+
+    Plots :func:`pulse_errors` against ``eps`` with a slope-1 guide: the error of
+    replacing ``strength * delta_eps(t - a)`` by ``strength * delta(t - a)`` is of
+    first order in ``eps``.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    at : float
+        Start of the pulse.
+    widths : array_like, optional
+        Pulse widths (default 20 from 0.001 to 3, evenly spaced in log).
+    strength : float
+        Area of the pulse.
+    t_max : float, optional
+        End of the time span compared.
+    ax : Axes, optional
+        Where to draw.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import math, oscillation as osc
+    >>> ax = plot_pulse_error(osc.Oscillator(1, 3, 1), math.pi, [0.01, 0.1, 1.0], 5)
+    >>> ax.get_xscale(), ax.get_yscale()
+    ('log', 'log')
+    """
+    ax = _axes(ax)
+    if widths is None:
+        widths = np.logspace(-3, math.log10(3), 20)
+    widths = np.asarray(widths, dtype=float)
+    err = pulse_errors(system, at, widths, strength, t_max)
+    ax.loglog(widths, err, marker="o", label="max |x_ε − x_δ|", **_style(0))
+    i = int(np.argmin(widths))
+    ax.loglog(
+        widths, err[i] * widths / widths[i], label="slope 1 (∝ ε)", linewidth=1.0, **_style(1)
+    )
+    ax.set_xlabel("pulse width ε")
+    ax.set_ylabel("largest difference (m)")
+    ax.set_title(
+        f"{_system_text(system)}: {_fmt(strength)} δ_ε vs {_fmt(strength)} δ at t = {_fmt(at)}",
+        fontsize=10,
+    )
+    ax.legend(fontsize=9)
+    return ax
+
+
+def _system_text(system: Oscillator) -> str:
+    return f"m = {_fmt(system.m)}, r = {_fmt(system.r)}, k = {_fmt(system.k)}"
