@@ -878,8 +878,12 @@ def phase(
     atan2(-omega*r, 4 - omega**2)
     >>> phase(m=1, r=Rational(1, 4), k=4, w=2)
     -pi/2
+    >>> phase(m=1, r=0, k=4)
+    Piecewise((0, omega**2 < 4), (-pi, True))
     """
     mm, rr, kk = _mrk(system, m, r, k)
+    if rr == 0:  # H is real: arg 0 below the natural frequency, -pi above it
+        return sympy.Piecewise((0, mm * w**2 < kk), (-sympy.pi, True))
     return atan2(-rr * w, kk - mm * w**2)
 
 
