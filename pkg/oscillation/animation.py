@@ -277,20 +277,21 @@ class Animation:
             "+faststart",
             str(path),
         ]
-        proc = subprocess.Popen(
+        with subprocess.Popen(
             cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
-        )
-        assert proc.stdin is not None
-        try:
-            for i in range(self.frame_count):
-                data = self._frames[i] if cached else self._blit(i)
-                proc.stdin.write(data)
-        except BrokenPipeError:
-            pass
-        finally:
-            proc.stdin.close()
-        err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
-        if proc.wait() != 0:
+        ) as proc:
+            assert proc.stdin is not None
+            assert proc.stderr is not None
+            try:
+                for i in range(self.frame_count):
+                    proc.stdin.write(self._frames[i] if cached else self._blit(i))
+            except BrokenPipeError:
+                pass
+            finally:
+                proc.stdin.close()
+            err = proc.stderr.read().decode(errors="replace")
+            code = proc.wait()
+        if code != 0:
             raise RuntimeError(f"ffmpeg failed: {err.strip()}")
 
     def to_mp4(self, fps: float | None = None) -> bytes:

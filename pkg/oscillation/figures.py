@@ -54,7 +54,7 @@ class FigureInfo:
 
     Examples
     --------
-    >>> FIGURES[1]
+    >>> FIGURES[1]  # doctest: +ELLIPSIS
     FigureInfo(number=1, animated=False, title='Undamped motion', caption=...)
     """
 

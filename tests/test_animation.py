@@ -1,0 +1,234 @@
+"""Animations: frames follow response(), blitting equals a full redraw, small embeds, export."""
+
+from __future__ import annotations
+
+import base64
+import math
+import re
+
+import matplotlib as mpl
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from PIL import Image
+
+import oscillation as osc
+from oscillation.animation import (
+    Animation,
+    describe_force,
+    mass_spring,
+    phase_sweep,
+    pulse_convergence,
+    resonance_sweep,
+)
+
+DPI = 40  # small frames keep these tests fast
+
+
+@pytest.fixture(scope="module")
+def forced():
+    system = osc.Oscillator(1, 0.25, 4)
+    force = osc.Harmonic(2, 2, kind="sin")
+    return mass_spring(system, force=force, duration=20, frames=12, dpi=DPI), system, force
+
+
+@pytest.fixture(scope="module")
+def blow():
+    system = osc.Oscillator(1, 3, 1)
+    force = osc.Impulse(math.pi, 5)
+    return mass_spring(system, force=force, duration=14, frames=15, dpi=DPI), system, force
+
+
+def test_frame_times_and_count(forced):
+    anim, _, _ = forced
+    assert anim.frame_count == len(anim) == 12
+    assert np.array_equal(anim.times, np.linspace(0.0, 20.0, 12))
+    assert len(anim.frames) == 12
+    w, h = anim.size
+    assert anim.frames[0].shape == (h, w, 3)
+    assert anim.frames[0].dtype == np.uint8
+
+
+def test_marker_and_mass_follow_response(forced):
+    anim, system, force = forced
+    expected = system.response(anim.times, force=force)
+    for i, t in enumerate(anim.times):
+        anim.set_frame(i)
+        mx, my = anim.marker.get_data()
+        assert mx[0] == t
+        assert my[0] == pytest.approx(expected[i], abs=1e-12)
+        left = anim.drawing.mass_left(expected[i])
+        assert anim.drawing.mass.get_x() == pytest.approx(left, abs=1e-12)
+        assert anim.drawing.spring.get_xdata()[-1] == pytest.approx(left, abs=1e-12)
+        _, fy = anim.force_marker.get_data()
+        assert fy[0] == pytest.approx(2 * math.sin(2 * t), abs=1e-12)
+
+
+def test_marker_matches_paper_solution_undamped():
+    # Fig. 2's motion is x(t) = 2 cos t: checked against the formula, not our solver.
+    anim = mass_spring(osc.Oscillator(1, 0, 1), x0=2, duration=14, frames=8, dpi=DPI)
+    for i, t in enumerate(anim.times):
+        anim.set_frame(i)
+        assert anim.marker.get_ydata()[0] == pytest.approx(2 * math.cos(t), abs=1e-12)
+    assert anim.drawing.dashpot is None
+
+
+def test_hammer_flash_only_right_after_the_blow(blow):
+    anim, _, _ = blow
+    star, _ = anim.drawing.flash
+    dt = anim.times[1] - anim.times[0]
+    shown = []
+    for i, t in enumerate(anim.times):
+        anim.set_frame(i)
+        shown.append(star.get_visible())
+        assert star.get_visible() == (math.pi <= t < math.pi + 2.5 * dt)
+    assert any(shown)
+
+
+@pytest.mark.parametrize("which", ["forced", "blow"])
+def test_blitted_frames_equal_full_redraw(which, request):
+    anim, _, _ = request.getfixturevalue(which)
+    for i in (0, anim.frame_count // 2, anim.frame_count - 1):
+        blitted = anim.frame(i) if anim._frames is None else anim.frames[i]
+        assert np.array_equal(blitted, anim.redraw_frame(i))
+    # blitting again after a full redraw still gives the same pixels
+    assert np.array_equal(anim.frame(3), anim.redraw_frame(3))
+
+
+def test_blitting_differs_between_frames(forced):
+    anim, _, _ = forced
+    assert not np.array_equal(anim.frames[0], anim.frames[5])
+
+
+def test_sweeps_and_pulse_blit_equal_redraw():
+    system = osc.Oscillator(1, 3, 1)
+    for anim in (
+        pulse_convergence(system, math.pi, [3.0, 1.0, 0.1], 5, dpi=DPI),
+        resonance_sweep([0.1, 0.7, 1.4], dpi=DPI),
+        phase_sweep([0.1, 0.7, 1.4], dpi=DPI),
+    ):
+        for i in range(anim.frame_count):
+            assert np.array_equal(anim.frame(i), anim.redraw_frame(i))
+
+
+def test_pulse_convergence_tends_to_the_impulse_response():
+    system = osc.Oscillator(1, 3, 1)
+    widths = [3.0, 1.0, 0.3, 0.1]
+    anim = pulse_convergence(system, math.pi, widths, 5, t_max=5 * math.pi, dpi=DPI)
+    assert anim.parameter.tolist() == widths
+    assert anim.parameter_name == "eps"
+    assert np.all(np.diff(anim.errors) < 0)
+    # The paper's Dirac response: sqrt(5) (e^{(-3+sqrt5)(t-pi)/2} - e^{-(3+sqrt5)(t-pi)/2}).
+    t = anim.t
+    s5 = math.sqrt(5)
+    tau = np.clip(t - math.pi, 0, None)
+    paper = np.where(
+        t >= math.pi, s5 * (np.exp((-3 + s5) * tau / 2) - np.exp(-(3 + s5) * tau / 2)), 0.0
+    )
+    delta_line = anim.figure.axes[0].get_lines()[0]
+    assert np.allclose(delta_line.get_ydata(), paper, atol=1e-9)
+    anim.set_frame(3)
+    diff = np.abs(anim.pulse_line.get_ydata() - paper)
+    assert np.max(diff) < 0.3  # about strength * eps / 2 at the start of the pulse
+    assert np.max(diff[t > math.pi + 1]) < 0.1  # and smaller once it is over
+    assert "ε = 0.1" in anim.moving[1].get_text()
+
+
+def test_resonance_sweep_curves_are_the_amplitude():
+    rs = [0.25, 0.5]
+    anim = resonance_sweep(rs, m=1, k=4, amplitude=2)
+    w = anim.omega
+    for i, r in enumerate(rs):
+        anim.set_frame(i)
+        paper = 2 / np.sqrt(w**4 - 8 * w**2 + 16 + r**2 * w**2)
+        assert np.allclose(anim.line.get_ydata(), paper, rtol=1e-12)
+        assert f"r = {r:.2f}" in anim.moving[2].get_text()
+
+
+def test_phase_sweep_curves_are_the_argument():
+    rs = [0.25, 1.0]
+    anim = phase_sweep(rs, m=1, k=4)
+    w = anim.omega
+    for i, r in enumerate(rs):
+        anim.set_frame(i)
+        assert np.allclose(anim.line.get_ydata(), np.arctan2(-r * w, 4 - w**2), atol=1e-12)
+
+
+def test_no_pyplot_figure_is_left_open(forced):
+    plt.close("all")
+    mass_spring(osc.Oscillator(1, 1, 1), x0=1, frames=2, dpi=DPI)
+    resonance_sweep([0.5], dpi=DPI)
+    assert plt.get_fignums() == []
+
+
+def test_repr_html_is_an_h264_video_with_controls():
+    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=10, dpi=DPI)
+    html = anim._repr_html_()
+    assert html.startswith("<video controls")
+    data = base64.b64decode(re.search(r"base64,([A-Za-z0-9+/=]+)", html).group(1))
+    assert data[4:8] == b"ftyp"  # an MP4 container
+    assert b"avc1" in data[:4096] or b"avc1" in data  # H.264
+    assert 'aria-label="Animation of a mass on a spring' in html
+    assert anim._repr_html_() is html  # encoded once
+
+
+def test_jshtml_fallback_keeps_every_frame_past_the_embed_limit(monkeypatch):
+    monkeypatch.setenv("OSCILLATION_FFMPEG", "")
+    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=6, dpi=DPI)
+    with mpl.rc_context({"animation.embed_limit": 1e-4}):  # far below 6 PNG frames
+        html = anim._repr_html_()
+        assert mpl.rcParams["animation.embed_limit"] == 1e-4  # raised for that call only
+    assert html.count("data:image/png;base64,") == 6
+    assert "<video" not in html
+
+
+def test_video_over_the_embed_limit_is_an_error():
+    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=4, dpi=DPI)
+    with (
+        mpl.rc_context({"animation.embed_limit": 1e-4}),
+        pytest.raises(ValueError, match="embed_limit"),
+    ):
+        anim.to_html5_video()
+
+
+def test_save_formats(tmp_path, blow):
+    anim, _, _ = blow
+    gif = anim.save(tmp_path / "a.gif")
+    webp = anim.save(tmp_path / "a.webp")
+    mp4 = anim.save(tmp_path / "a.mp4")
+    for path in (gif, webp):
+        with Image.open(path) as im:
+            assert im.n_frames == anim.frame_count
+            assert im.size == anim.size
+    assert mp4.read_bytes()[4:8] == b"ftyp"
+    with pytest.raises(ValueError, match="unsupported"):
+        anim.save(tmp_path / "a.avi")
+
+
+def test_missing_ffmpeg_is_a_clear_error(monkeypatch, tmp_path):
+    monkeypatch.setenv("OSCILLATION_FFMPEG", "")
+    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=2, dpi=DPI)
+    with pytest.raises(RuntimeError, match="no ffmpeg"):
+        anim.save(tmp_path / "a.mp4")
+
+
+def test_bad_arguments():
+    system = osc.Oscillator(1, 1, 1)
+    with pytest.raises(ValueError, match="frames"):
+        mass_spring(system, frames=0)
+    with pytest.raises(ValueError, match="duration"):
+        mass_spring(system, duration=-1)
+    with pytest.raises(ValueError, match="widths"):
+        pulse_convergence(system, 1.0, [1.0, -1.0])
+    with pytest.raises(ValueError, match="r_values"):
+        resonance_sweep([])
+    anim = resonance_sweep([0.5], dpi=DPI)
+    with pytest.raises(IndexError):
+        anim.set_frame(1)
+
+
+def test_describe_force_and_animation_repr():
+    assert describe_force(osc.Impulse(math.pi, 5) + osc.Harmonic(2, 2)) == "5 δ(t − π) + 2 cos(2t)"
+    assert describe_force(osc.Step(1, 3)) == "3 u(t − 1)"
+    assert isinstance(resonance_sweep([0.5], dpi=DPI), Animation)
+    assert repr(resonance_sweep([0.5, 1], dpi=DPI)).startswith("<Animation: 2 frames")
