@@ -1,0 +1,230 @@
+"""The frequency response ``H(i w) = 1 / (k - m w^2 + i r w)`` and the numbers read off it.
+
+numpy only. Everything is computed in real arithmetic:
+``|H| = 1 / hypot(m (w0 - w)(w0 + w), r w)`` and
+``arg H = atan2(m (w0 - w)(w0 + w), r w) - pi/2``, where ``w0 = sqrt(k/m)`` is the
+float natural frequency. This phase is continuous in ``[-pi, 0]``, exactly ``-pi/2``
+at ``w = w0`` also when ``r = 0`` (then ``0`` below ``w0`` and ``-pi`` above), and the
+magnitude is ``inf`` at ``r = 0``, ``w = w0`` (without a warning).
+
+The peak and the half-power band come in closed form: with ``u = w^2``,
+``|H|^-2 = m^2 (u - u_r)^2 + r^2 w_d^2`` when ``r^2 < 2 m k``, so the band edges are
+``u = w_r^2 +- r w_d / m``; the lower edge is computed from an exact numerator so that
+it keeps its digits.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ._numbers import Number, _is_sympy, check_number, to_sympy
+
+if TYPE_CHECKING:
+    from .model import Oscillator
+
+__all__ = [
+    "frequency_response",
+    "half_power_band",
+    "half_power_bandwidth",
+    "peak_amplitude",
+]
+
+
+def _as_omega(omega: Any) -> tuple[np.ndarray, bool]:
+    if isinstance(omega, np.ndarray) and omega.dtype == np.float64:
+        arr = omega
+    else:
+        if isinstance(omega, (bool, np.bool_, str, bytes)) or omega is None:
+            raise TypeError(f"omega must be a real number or an array of them, got {omega!r}")
+        if _is_sympy(omega) or isinstance(omega, numbers.Number):
+            check_number("omega", omega, nonnegative=True)
+            return np.asarray(float(omega)), True
+        arr = np.asarray(omega)
+        if arr.dtype.kind == "O":
+            for value in arr.flat:
+                check_number("omega", value)
+            arr = np.array([float(v) for v in arr.flat], dtype=np.float64).reshape(arr.shape)
+        elif arr.dtype.kind not in "iuf":
+            raise TypeError(f"omega must be real numbers, got an array of dtype {arr.dtype}")
+        else:
+            arr = arr.astype(np.float64, copy=False)
+    if arr.size:
+        lo, hi = arr.min(), arr.max()
+        if not (lo >= 0 and hi < math.inf):
+            bad = arr.flat[int(np.argmin(np.where(np.isfinite(arr) & (arr >= 0), 1, 0)))]
+            if math.isnan(bad) or math.isinf(bad):
+                raise ValueError(f"omega must be finite, got {bad!r}")
+            raise ValueError(f"omega must be non-negative, got {bad!r}")
+    return arr, arr.ndim == 0
+
+
+def frequency_response(
+    system: Oscillator, omega: np.typing.ArrayLike
+) -> tuple[np.ndarray, np.ndarray]:
+    """Magnitude and phase of ``H(i w) = 1 / (k - m w^2 + i r w)``.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    omega : float or array_like
+        Angular frequencies ``w >= 0`` (rad/s), any shape.
+
+    Returns
+    -------
+    magnitude : numpy.ndarray
+        ``|H(i w)|``; ``inf`` where ``r = 0`` and ``w`` is the natural frequency.
+    phase : numpy.ndarray
+        ``arg H(i w)`` in ``[-pi, 0]``, continuous in ``w``, exactly ``-pi/2`` at the
+        natural frequency ``sqrt(k/m)`` (also for ``r = 0``: then ``0`` below it and
+        ``-pi`` above). Both have the shape of ``omega`` (0-d for a scalar).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from oscillation import Oscillator
+    >>> mag, phase = frequency_response(Oscillator(1, 0.5, 4), [0.0, 2.0])
+    >>> mag, phase
+    (array([0.25, 1.  ]), array([ 0.        , -1.57079633]))
+    >>> frequency_response(Oscillator(1, 0, 4), [1.0, 2.0, 3.0])[1] / np.pi
+    array([ 0. , -0.5, -1. ])
+    """
+    arr, scalar = _as_omega(omega)
+    if scalar:
+        arr = arr.reshape(1)
+    m, r, _ = system._floats
+    w0 = system.natural_frequency
+    detune = np.subtract(w0, arr)
+    detune *= np.add(w0, arr)
+    if m != 1.0:
+        detune *= m
+    damp = arr * r
+    mag = np.hypot(detune, damp)
+    with np.errstate(divide="ignore"):
+        np.divide(1.0, mag, out=mag)
+    phase = np.arctan2(detune, damp, out=detune)
+    phase -= math.pi / 2
+    if scalar:
+        return mag[0], phase[0]
+    return mag, phase
+
+
+def _exact_parts(system: Oscillator) -> tuple[Any, Any, Any]:
+    m, r, k = system._exact
+    if any(_is_sympy(v) for v in (m, r, k)):
+        m, r, k = (to_sympy(v) for v in (m, r, k))
+    return m, r, k
+
+
+def peak_amplitude(system: Oscillator, F0: Number = 1) -> float:
+    """The largest steady-state amplitude ``max_w |F0| |H(i w)|``.
+
+    With a resonance (``r^2 < 2 m k``) it is ``|F0| / (r w_d)`` at
+    ``w_r = sqrt(k/m - r^2/(2 m^2))``, ``w_d`` the damped frequency; otherwise the
+    maximum is at ``w = 0``: ``|F0| / k``. It is ``inf`` when ``r = 0`` (and ``F0 != 0``).
+
+    Parameters
+    ----------
+    system : Oscillator
+    F0 : number
+        The force amplitude.
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> from oscillation import Oscillator
+    >>> peak_amplitude(Oscillator(1, 0.5, 1))  # 1 / (0.5 * sqrt(1 - 1/16))
+    2.065591117977289
+    >>> peak_amplitude(Oscillator(1, 3, 1), F0=2)  # no resonance: 2 / k
+    2.0
+    >>> peak_amplitude(Oscillator(1, 0, 1))
+    inf
+    """
+    f0 = abs(float(check_number("F0", F0)))
+    m, r, k = _exact_parts(system)
+    mf, rf, kf = system._floats
+    if rf == 0.0:
+        return math.inf if f0 != 0 else 0.0
+    if r * r < 2 * m * k:
+        return f0 / (rf * math.sqrt(float(4 * m * k - r * r)) / (2.0 * mf))
+    return f0 / kf
+
+
+def half_power_band(system: Oscillator) -> tuple[float, float]:
+    """The half-power (-3 dB) band: where ``|H(i w)| >= peak / sqrt(2)`` around the peak.
+
+    Solved in closed form from the quadratic in ``u = w^2``. With a resonance
+    (``r^2 < 2 m k``) the edges are ``sqrt(w_r^2 -+ r w_d / m)``; when
+    ``|H(0)| = 1/k`` already exceeds ``peak/sqrt(2)`` (``r^2 >= (2 - sqrt 2) m k``)
+    the band starts at 0. Without a resonance peak (``r^2 >= 2 m k``, the maximum is
+    at ``w = 0``) the band is ``[0, w_hi]`` with ``|H(i w_hi)| = 1/(k sqrt 2)``.
+    For ``r = 0`` the peak is infinite and the band degenerates to
+    ``(w0, w0)``, the limit as ``r -> 0``.
+
+    Parameters
+    ----------
+    system : Oscillator
+
+    Returns
+    -------
+    (float, float)
+        The band edges ``(lo, hi)`` in rad/s.
+
+    Examples
+    --------
+    >>> from oscillation import Oscillator
+    >>> lo, hi = half_power_band(Oscillator(1, 0.01, 1))
+    >>> round(hi - lo, 8)  # about r/m for light damping
+    0.01
+    >>> half_power_band(Oscillator(1, 0, 4))
+    (2.0, 2.0)
+    >>> half_power_band(Oscillator(1, 2, 1))  # critical: no peak, [0, w_hi]
+    (0.0, 0.6435942529055827)
+    """
+    m, r, k = _exact_parts(system)
+    mf, rf, kf = system._floats
+    if rf == 0.0:
+        w0 = system.natural_frequency
+        return w0, w0
+    margin = 2 * m * k - r * r
+    if margin > 0:
+        ur = float(margin) / (2.0 * mf * mf)  # w_r^2
+        half = rf * math.sqrt(float(4 * m * k - r * r)) / (2.0 * mf * mf)  # r w_d / m
+        hi = math.sqrt(ur + half)
+        numerator = (4 * m * m * k * k - 8 * m * k * r * r + 2 * r**4) / (4 * m**4)
+        if numerator > 0:  # lo^2 = (w_r^4 - (r w_d/m)^2) / (w_r^2 + r w_d/m)
+            return math.sqrt(float(numerator) / (ur + half)), hi
+        return 0.0, hi
+    # peak at w = 0: m^2 u^2 + (r^2 - 2 m k) u - k^2 = 0, the root without cancellation
+    b = float(-margin)
+    u = 2.0 * kf * kf / (b + math.hypot(b, 2.0 * mf * kf))
+    return 0.0, math.sqrt(u)
+
+
+def half_power_bandwidth(system: Oscillator) -> float:
+    """The width ``hi - lo`` of :func:`half_power_band`, computed without cancellation.
+
+    For light damping it is close to ``r/m = w0/Q``.
+
+    Examples
+    --------
+    >>> from oscillation import Oscillator
+    >>> half_power_bandwidth(Oscillator(1, 1e-9, 1))
+    1e-09
+    >>> half_power_bandwidth(Oscillator(1, 0, 1))
+    0.0
+    """
+    lo, hi = half_power_band(system)
+    if lo == 0.0 or lo == hi:
+        return hi - lo
+    m, r, k = _exact_parts(system)
+    mf, rf, _ = system._floats
+    span = rf * math.sqrt(float(4 * m * k - r * r)) / (mf * mf)  # hi^2 - lo^2 = 2 r w_d / m
+    return span / (hi + lo)

@@ -1,0 +1,699 @@
+"""Exact closed-form time responses ``x(t)`` and ``x'(t)`` of ``m x'' + r x' + k x = f(t)``.
+
+numpy only. Every force class of :mod:`oscillation.forcing` and every sum of them has a
+closed form here; a Python callable ``f(t)`` is the one non-exact path (integrated
+with scipy's ``solve_ivp``, DOP853, ``rtol=1e-10``).
+
+How the numbers are kept (see DESIGN.md, "Numerics"):
+
+- The free motion from a state ``(X, V)`` is ``X phi0(tau) + V phi1(tau)``, with
+  ``phi1`` the impulse response times ``m``. The case is decided by the exact sign of
+  ``d = r^2 - 4 m k`` only. Underdamped: ``e^{-a tau}(P cos(w_d tau) + Q sin(w_d tau)/w_d)``
+  (one cosine with an amplitude and a phase when ``w_d >= a``); critical:
+  ``e^{-a tau}(P + Q tau)``; overdamped: ``e^{s1 tau}(P + Q (1 - e^{-2 g tau})/(2 g))``
+  with the slow root ``s1 = -w0^2/(a + g)`` and ``expm1``: no difference of two
+  nearly equal roots, no overflow, smooth in ``d`` up to ``d = 0``.
+- A step's response is ``Psi(tau) = integral of phi1``. Next to critical damping it is
+  ``1 - phi0`` written as a sum of terms of one sign (with series for small
+  arguments, so narrow pulses keep their digits); far overdamped it is
+  ``(expm1(s1 tau)/s1 - expm1(s2 tau)/s2)/(s1 - s2)``.
+- A pulse is never two subtracted steps: after the pulse the motion is free motion
+  from the state it left, ``(strength/(width m)) (Psi(width), phi1(width))``.
+- Harmonic forcing near a sharp resonance is
+  ``Re[c/m e^{i w t} (E(z1, t) - E(z2, t)) / (2 i w_d)]`` with
+  ``E(z, t) = expm1(z t)/z`` and ``z1 = -a + i (w_d - w)``, ``w_d - w`` computed
+  from exact parameters; undamped resonance (``t sin(w t)`` growth) is its
+  ``z1 -> 0`` limit. Elsewhere it is the steady state plus free motion from the
+  corrected initial state, which is then well conditioned.
+
+An impulse acts at its instant: ``x'`` at ``t = at`` already includes the jump
+``strength/m`` (``x0``, ``v0`` are the state just before ``t = 0``).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Callable
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import lru_cache
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ._numbers import Number, _is_sympy, check_number, exact
+from .forcing import Force, Harmonic, Impulse, Pulse, Step
+
+if TYPE_CHECKING:
+    from .model import Oscillator
+
+__all__ = ["SteadyState", "response", "steady_state", "velocity"]
+
+
+# -- validation --------------------------------------------------------------------
+def _as_time(t: Any) -> tuple[np.ndarray, bool]:
+    """``t`` as a float array (and whether it was a scalar); raise on bad input."""
+    if isinstance(t, np.ndarray) and t.dtype.kind == "f":
+        arr = t if t.dtype == np.float64 else t.astype(np.float64)
+    else:
+        if isinstance(t, (bool, np.bool_, str, bytes)) or t is None:
+            raise TypeError(f"t must be a real number or an array of them, got {t!r}")
+        if _is_sympy(t) or isinstance(t, numbers.Number):
+            check_number("t", t, nonnegative=True)
+            return np.asarray(float(t)), True
+        arr = np.asarray(t)
+        if arr.dtype.kind in "iu":
+            arr = arr.astype(np.float64)
+        elif arr.dtype.kind == "O":
+            for value in arr.flat:
+                check_number("t", value)
+            arr = np.array([float(v) for v in arr.flat], dtype=np.float64).reshape(arr.shape)
+        elif arr.dtype.kind != "f":
+            raise TypeError(f"t must be real numbers, got an array of dtype {arr.dtype}")
+        elif arr.dtype != np.float64:
+            arr = arr.astype(np.float64)
+    if arr.size:
+        lo, hi = arr.min(), arr.max()
+        if not (lo >= 0 and hi < math.inf):
+            bad = arr.flat[int(np.argmin(np.where(np.isfinite(arr) & (arr >= 0), 1, 0)))]
+            if math.isnan(bad) or math.isinf(bad):
+                raise ValueError(f"t must be finite, got {bad!r}")
+            raise ValueError(f"t must be non-negative, got {bad!r}")
+    return arr, arr.ndim == 0
+
+
+def _finish(out: np.ndarray, scalar: bool) -> np.ndarray:
+    return out[()] if scalar else out
+
+
+def _check_force(force: Any, *, allow_callable: bool) -> Any:
+    if force is None:
+        return None
+    if isinstance(force, Force):
+        for term in force.terms:
+            if not isinstance(term, (Impulse, Pulse, Step, Harmonic)):
+                raise TypeError(f"force has a term of unknown type: {term!r}")
+        return force
+    if allow_callable and callable(force) and not _is_sympy(force) and not isinstance(force, type):
+        return force
+    what = "a Force (Impulse, Pulse, Step, Harmonic or a sum of them)"
+    if allow_callable:
+        what += " or a Python callable f(t)"
+    kind = type(force).__name__
+    note = " (a sympy expression is accepted by solve() only)" if _is_sympy(force) else ""
+    raise TypeError(f"force must be {what}, got {force!r} ({kind}){note}")
+
+
+# -- constants of one oscillator ---------------------------------------------------
+def _exact_float(value: Any) -> float:
+    return float(value)
+
+
+@dataclass(frozen=True)
+class _Consts:
+    m: float
+    r: float
+    k: float
+    a: float  # r / (2 m)
+    w0sq: float  # k / m
+    case: str  # "ap" (underdamped, amplitude-phase), "under", "crit", "over"
+    wd: float  # damped frequency (d < 0)
+    g: float  # sqrt(d) / (2 m) (d > 0)
+    s1: float  # slow root -w0^2 / (a + g) (d >= 0)
+    s2: float  # fast root -(a + g) (d >= 0)
+
+
+@lru_cache(maxsize=256)
+def _consts(system: Oscillator) -> _Consts:
+    m, r, k = system._floats
+    a = r / (2.0 * m)
+    w0sq = k / m
+    sign = -1 if r == 0 else system._sign
+    wd = g = 0.0
+    s1 = s2 = -a
+    if sign < 0:
+        wd = system.damped_frequency
+        case = "ap" if wd >= a else "under"
+    elif sign == 0:
+        case = "crit"
+    else:
+        g = math.sqrt(_exact_float(system._discriminant_exact)) / (2.0 * m)
+        s2 = -(a + g)
+        s1 = -w0sq / (a + g)
+        case = "over"
+    return _Consts(m, r, k, a, w0sq, case, wd, g, s1, s2)
+
+
+# -- the free-motion basis ---------------------------------------------------------
+def _basis(c: _Consts, tau: np.ndarray, p: float, q: float) -> np.ndarray:
+    """``e^{-a tau}(p cos(w_d tau) + q sin(w_d tau)/w_d)`` and its critical/overdamped forms.
+
+    Overdamped: ``e^{s1 tau}(p + q (1 - e^{-2 g tau})/(2 g))``.
+    """
+    if c.case == "ap":  # one sinusoid: absolute error ~ eps * amplitude, and fast
+        b = q / c.wd
+        amp = math.hypot(p, b)
+        arg = np.multiply(tau, c.wd)
+        if abs(p) >= abs(b):  # p cos + b sin = amp cos(y - atan2(b, p))
+            arg -= math.atan2(b, p)
+            out = np.cos(arg, out=arg)
+        else:  # = amp sin(y + atan2(p, b)): exact at tau = 0 either way
+            arg += math.atan2(p, b)
+            out = np.sin(arg, out=arg)
+        if c.a != 0.0:
+            decay = np.multiply(tau, -c.a)
+            np.exp(decay, out=decay)
+            out *= decay
+        out *= amp
+        return out
+    if c.case == "under":
+        arg = tau * c.wd
+        return np.exp(-c.a * tau) * (p * np.cos(arg) + (q / c.wd) * np.sin(arg))
+    if c.case == "crit":
+        return np.exp(-c.a * tau) * (p + q * tau)
+    frac = -np.expm1((-2.0 * c.g) * tau) / (2.0 * c.g)
+    return np.exp(c.s1 * tau) * (p + q * frac)
+
+
+def _free_x(c: _Consts, tau: np.ndarray, x: float, v: float) -> np.ndarray:
+    if c.case == "over":
+        return _basis(c, tau, x, v - c.s1 * x)
+    return _basis(c, tau, x, v + c.a * x)
+
+
+def _free_v(c: _Consts, tau: np.ndarray, x: float, v: float) -> np.ndarray:
+    if c.case == "over":
+        if c.g > 0.5 * c.a:  # far from critical: the two exponentials, no late cancellation
+            # v = [s1 (v - s2 x) e^{s1 tau} - s2 (v - s1 x) e^{s2 tau}] / (s1 - s2)
+            slow = np.exp(c.s1 * tau)
+            fast = np.exp((-2.0 * c.g) * tau)
+            fast *= -c.s2 * (v - c.s1 * x)
+            fast += c.s1 * (v - c.s2 * x)
+            fast *= slow
+            fast /= 2.0 * c.g
+            return fast
+        return _basis(c, tau, v, c.s2 * (v - c.s1 * x))
+    return _basis(c, tau, v, -(c.a * v + c.w0sq * x))
+
+
+def _phi1(c: _Consts, tau: np.ndarray) -> np.ndarray:
+    """``phi1`` with full relative accuracy (also for tiny ``tau``: narrow pulses)."""
+    if c.case in ("ap", "under"):
+        return np.exp(-c.a * tau) * (np.sin(tau * c.wd) / c.wd)
+    return _basis(c, tau, 0.0, 1.0)
+
+
+# -- series for small arguments ----------------------------------------------------
+# 1 - e^{-x}(1 + x) = x^2 sum_j (-1)^j (j+1)/(j+2)! x^j
+_F2 = tuple((-1) ** j * (j + 1) / math.factorial(j + 2) for j in range(22))
+# 1 - sin(y)/y = y^2 sum_j (-1)^j y^(2j)/(2j+3)!, and sinh(y)/y - 1 without the signs
+_SINC = tuple(1.0 / math.factorial(2 * j + 3) for j in range(11))
+_SINC_ALT = tuple((-1) ** j * c for j, c in enumerate(_SINC))
+
+
+def _horner(coeffs: tuple[float, ...], x: np.ndarray) -> np.ndarray:
+    acc = np.full_like(x, coeffs[-1])
+    for c in coeffs[-2::-1]:
+        acc *= x
+        acc += c
+    return acc
+
+
+def _one_minus_exp_poly(x: np.ndarray) -> np.ndarray:
+    """``1 - e^{-x}(1 + x)`` for ``x >= 0``, with full relative accuracy."""
+    out = np.empty_like(x)
+    small = x < 1.0
+    xs = x[small]
+    out[small] = xs * xs * _horner(_F2, xs)
+    xl = x[~small]
+    out[~small] = -np.expm1(-xl) - xl * np.exp(-xl)
+    return out
+
+
+def _sinc_defect(y: np.ndarray) -> np.ndarray:
+    """``1 - sin(y)/y`` for ``y >= 0``, with its series for small ``y``."""
+    out = np.empty_like(y)
+    small = y < 1.0
+    y2 = y[small] ** 2
+    out[small] = y2 * _horner(_SINC_ALT, y2)
+    yl = y[~small]
+    out[~small] = 1.0 - np.sin(yl) / yl
+    return out
+
+
+def _psi(c: _Consts, tau: np.ndarray) -> np.ndarray:
+    """``Psi(tau) = integral_0^tau phi1``: the displacement under a unit force divided by m."""
+    if c.case == "over" and c.g > 0.5 * c.a:
+        return (np.expm1(c.s1 * tau) / c.s1 - np.expm1(c.s2 * tau) / c.s2) / (2.0 * c.g)
+    x = c.a * tau
+    total = _one_minus_exp_poly(x)
+    if c.case in ("ap", "under"):
+        half = np.sin(0.5 * c.wd * tau)
+        total += 2.0 * np.exp(-x) * half * half
+        if c.a != 0.0:
+            total += x * np.exp(-x) * _sinc_defect(c.wd * tau)
+    elif c.case == "over":  # next to critical: g <= a/2, so the first term dominates
+        y = c.g * tau
+        cosh_part = np.exp(-0.5 * (x - y)) * -np.expm1(-y)
+        total -= 0.5 * cosh_part * cosh_part
+        sinh_part = np.empty_like(y)
+        small = y < 1.0
+        ys = y[small]
+        sinh_part[small] = np.exp(-x[small]) * (ys * ys) * _horner(_SINC, ys * ys)
+        yl, xl = y[~small], x[~small]
+        sinh_part[~small] = np.exp(-(xl - yl)) * -np.expm1(-2.0 * yl) / (2.0 * yl) - np.exp(-xl)
+        total -= x * sinh_part
+    return total / c.w0sq
+
+
+# -- harmonic forcing --------------------------------------------------------------
+def _exact_omega(force: Harmonic) -> Any:
+    return exact(force.omega)
+
+
+def _harmonic_numbers(system: Oscillator, force: Harmonic) -> tuple[float, float, float]:
+    """``(w, k - m w^2, w_d^2 - w^2)`` with the differences computed exactly."""
+    m, r, k = system._exact
+    w = _exact_omega(force)
+    if _is_sympy(m) or _is_sympy(w):
+        from ._numbers import to_sympy
+
+        m, r, k, w = (to_sympy(v) for v in (m, r, k, w))
+    detune = k - m * w * w
+    wd2_minus_w2 = (4 * m * k - r * r) / (4 * m * m) - w * w
+    return float(w), float(detune), float(wd2_minus_w2)
+
+
+def _expm1_over(z: complex, t: np.ndarray, tmax: float) -> np.ndarray:
+    """``E(z, t) = (e^{z t} - 1)/z``, with its series when ``|z| t`` is tiny (``E -> t``)."""
+    if abs(z) * tmax < 1e-5:
+        u = z * t
+        return t * (1.0 + u * (0.5 + u * (1.0 / 6.0 + u / 24.0)))
+    return np.expm1(z * t) / z
+
+
+def _harmonic(
+    system: Oscillator, c: _Consts, force: Harmonic, t: np.ndarray, want: str
+) -> np.ndarray:
+    w, detune, wd2_minus_w2 = _harmonic_numbers(system, force)
+    f0 = float(force.amplitude)
+    cf = complex(f0) if force.kind == "cos" else complex(0.0, -f0)  # f = Re[cf e^{iwt}]
+    out = np.zeros_like(t)
+    near = np.zeros(t.shape, dtype=bool)
+    delta = 0.0
+    if c.case == "ap":  # a sharp resonance is possible: stable form where it matters
+        delta = wd2_minus_w2 / (c.wd + w)
+        rate = max(c.a, abs(delta))
+        near = t * rate <= 1.0 if rate > 0 else np.ones(t.shape, dtype=bool)
+    if near.any():
+        tn = t[near]
+        tmax = float(tn.max())
+        z1 = complex(-c.a, delta)
+        z2 = complex(-c.a, -(c.wd + w))
+        e1 = _expm1_over(z1, tn, tmax)
+        e2 = _expm1_over(z2, tn, tmax)
+        if want == "x":
+            kern = (e1 - e2) / complex(0.0, 2.0 * c.wd)
+        else:
+            p1, p2 = complex(-c.a, c.wd), complex(-c.a, -c.wd)
+            kern = (p1 * e1 - p2 * e2) / complex(0.0, 2.0 * c.wd)
+        wt = w * tn
+        rot = np.cos(wt) + 1j * np.sin(wt)
+        out[near] = ((cf / c.m) * rot * kern).real
+    far = ~near
+    if far.any():
+        tf = t[far]
+        ch = cf / complex(detune, c.r * w)  # c H(i w)
+        xs, vs = ch.real, -w * ch.imag  # steady state and its velocity at t = 0
+        amp, phase = abs(ch), math.atan2(ch.imag, ch.real)
+        if want == "x":
+            out[far] = amp * np.cos(w * tf + phase) + _free_x(c, tf, -xs, -vs)
+        else:
+            out[far] = -w * amp * np.sin(w * tf + phase) + _free_v(c, tf, -xs, -vs)
+    return out
+
+
+# -- assembling the response -------------------------------------------------------
+def _closed_form(
+    system: Oscillator, t: np.ndarray, x0: float, v0: float, force: Force | None, want: str
+) -> np.ndarray:
+    c = _consts(system)
+    m = c.m
+    free: dict[float, list[float]] = {0.0: [x0, v0]}
+    steps: dict[float, float] = {}
+    pulses: list[tuple[float, float, float, tuple[float, float]]] = []
+    harmonics: list[Harmonic] = []
+    for term in force.terms if force is not None else ():
+        if isinstance(term, Impulse):
+            free.setdefault(float(term.at), [0.0, 0.0])[1] += float(term.strength) / m
+        elif isinstance(term, Step):
+            at = float(term.at)
+            steps[at] = steps.get(at, 0.0) + float(term.amplitude) / m
+        elif isinstance(term, Pulse):
+            at, width = float(term.at), float(term.width)
+            h = float(term.strength) / width / m
+            edge = np.array([width])
+            after = (h * float(_psi(c, edge)[0]), h * float(_phi1(c, edge)[0]))
+            pulses.append((at, width, h, after))
+        else:
+            harmonics.append(term)
+
+    flat = t.reshape(-1)
+    out: np.ndarray | None = None
+    basis = _free_x if want == "x" else _free_v
+
+    def add(at: float, fn: Callable[[np.ndarray], np.ndarray]) -> None:
+        nonlocal out
+        if at == 0.0:
+            out = fn(flat) if out is None else out + fn(flat)
+            return
+        if out is None:
+            out = np.zeros_like(flat)
+        idx = flat >= at
+        if idx.any():
+            out[idx] += fn(flat[idx] - at)
+
+    for at, (x, v) in free.items():
+        if x != 0.0 or v != 0.0:
+            add(at, lambda tau, x=x, v=v: basis(c, tau, x, v))
+    for at, height in steps.items():
+        if height != 0.0:
+            fn = _psi if want == "x" else _phi1
+            add(at, lambda tau, h=height, fn=fn: h * fn(c, tau))
+    if out is None:
+        out = np.zeros_like(flat)
+    for at, width, height, (xw, vw) in pulses:
+        if height == 0.0:
+            continue
+        # the time since the pulse began, exact near the pulse; its end at tau = width
+        tau = flat - at
+        during = (tau >= 0.0) & (tau < width)
+        if during.any():
+            out[during] += height * (_psi if want == "x" else _phi1)(c, tau[during])
+        later = tau >= width
+        if later.any():
+            out[later] += basis(c, tau[later] - width, xw, vw)
+    for term in harmonics:
+        if float(term.amplitude) != 0.0:
+            out += _harmonic(system, c, term, flat, want)
+    return out.reshape(t.shape)
+
+
+def _integrate(
+    system: Oscillator, t: np.ndarray, x0: float, v0: float, force: Callable, want: str
+) -> np.ndarray:
+    """The one numerical path: ``solve_ivp`` (DOP853, rtol 1e-10) for a callable force."""
+    from scipy.integrate import solve_ivp
+
+    m, r, k = system._floats
+    check_number("force(0)", force(0.0))
+    flat = t.reshape(-1)
+    if flat.size == 0:
+        return np.zeros_like(t)
+    grid, where = np.unique(flat, return_inverse=True)
+    start = np.array([x0, v0])
+    if grid[-1] == 0.0:
+        values = np.repeat(start[:, None], grid.size, axis=1)
+    else:
+
+        def rhs(s: float, y: np.ndarray) -> list[float]:
+            return [y[1], (float(force(s)) - r * y[1] - k * y[0]) / m]
+
+        scale = max(1.0, abs(x0), abs(v0))
+        sol = solve_ivp(
+            rhs,
+            (0.0, float(grid[-1])),
+            start,
+            method="DOP853",
+            t_eval=grid,
+            rtol=1e-10,
+            atol=1e-12 * scale,
+        )
+        if not sol.success:
+            raise RuntimeError(f"solve_ivp failed for the callable force: {sol.message}")
+        values = sol.y
+    row = values[0 if want == "x" else 1]
+    return row[where].reshape(t.shape)
+
+
+def _evaluate(system: Any, t: Any, x0: Any, v0: Any, force: Any, want: str) -> np.ndarray:
+    from .model import Oscillator
+
+    if not isinstance(system, Oscillator):
+        raise TypeError(f"system must be an Oscillator, got {system!r}")
+    arr, scalar = _as_time(t)
+    x0f = float(check_number("x0", x0))
+    v0f = float(check_number("v0", v0))
+    force = _check_force(force, allow_callable=True)
+    if force is not None and not isinstance(force, Force):
+        out = _integrate(system, arr, x0f, v0f, force, want)
+    else:
+        out = _closed_form(system, arr, x0f, v0f, force, want)
+    return _finish(out, scalar)
+
+
+def response(
+    system: Oscillator,
+    t: np.typing.ArrayLike,
+    x0: Number = 0,
+    v0: Number = 0,
+    force: Force | Callable[[float], float] | None = None,
+) -> np.ndarray:
+    """The displacement ``x(t)`` of ``m x'' + r x' + k x = f(t)``, ``x(0) = x0``, ``x'(0) = v0``.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    t : float or array_like
+        Times ``t >= 0`` (any shape).
+    x0, v0 : number
+        The initial displacement and velocity (just before ``t = 0``: an impulse at
+        ``t = 0`` adds to ``v0``).
+    force : Force, callable or None
+        An :class:`~oscillation.Impulse`, :class:`~oscillation.Pulse`,
+        :class:`~oscillation.Step`, :class:`~oscillation.Harmonic`, a sum of them,
+        or a Python callable ``f(t)`` of one float. The forces have exact closed
+        forms; a callable is integrated numerically (``solve_ivp``, DOP853,
+        ``rtol=1e-10``), the only non-exact path.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``x(t)`` with the shape of ``t``; a scalar ``t`` gives a 0-d value
+        (``numpy.float64``, a ``float``).
+
+    Raises
+    ------
+    ValueError
+        For negative or non-finite ``t``, or non-finite ``x0``, ``v0``.
+    TypeError
+        For a ``t``, ``x0``, ``v0`` or ``force`` of the wrong type.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from oscillation import Oscillator, Impulse, Harmonic
+    >>> system = Oscillator(m=1, r=0, k=4)
+    >>> response(system, [0.0, np.pi / 4], x0=1).round(12)
+    array([1., 0.])
+    >>> float(response(system, np.pi / 4, force=Impulse(0, 2)))  # sin(2t)
+    1.0
+
+    Undamped resonance grows like ``t sin(w t) / (2 m w)``:
+
+    >>> x = response(system, 10.25 * np.pi, force=Harmonic(1, 2))
+    >>> bool(np.isclose(x, 10.25 * np.pi / 4))
+    True
+    """
+    return _evaluate(system, t, x0, v0, force, "x")
+
+
+def velocity(
+    system: Oscillator,
+    t: np.typing.ArrayLike,
+    x0: Number = 0,
+    v0: Number = 0,
+    force: Force | Callable[[float], float] | None = None,
+) -> np.ndarray:
+    """The velocity ``x'(t)``: the time derivative of :func:`response`, in closed form.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    t : float or array_like
+        Times ``t >= 0``.
+    x0, v0 : number
+        Initial displacement and velocity.
+    force : Force, callable or None
+        As in :func:`response`. At the instant of an :class:`~oscillation.Impulse`
+        the velocity already includes its jump ``strength/m``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``x'(t)`` with the shape of ``t`` (0-d for a scalar ``t``).
+
+    Examples
+    --------
+    >>> from oscillation import Oscillator, Impulse
+    >>> system = Oscillator(m=2, r=0, k=8)
+    >>> velocity(system, [0.0], v0=3).round(12)
+    array([3.])
+    >>> velocity(system, [1.0, 1.0 + 1e-300], force=Impulse(at=1, strength=4))
+    array([2., 2.])
+    """
+    return _evaluate(system, t, x0, v0, force, "v")
+
+
+# -- steady state ------------------------------------------------------------------
+@dataclass(frozen=True)
+class SteadyState:
+    """The periodic part ``amplitude * cos(omega t + phase)`` of a harmonically driven response.
+
+    For ``Harmonic(F0, w, kind="cos")``, ``amplitude = F0 |H(i w)|`` (signed like
+    ``F0``) and ``phase = arg H(i w)`` in ``[-pi, 0]``; for ``kind="sin"``, since
+    ``sin(w t) = cos(w t - pi/2)``, the phase is ``arg H(i w) - pi/2``.
+
+    Attributes
+    ----------
+    amplitude, phase, omega : float
+        As above.
+    system : Oscillator
+    force : Harmonic
+
+    Examples
+    --------
+    >>> from oscillation import Oscillator, Harmonic
+    >>> ss = Oscillator(1, 0.25, 4).steady_state(Harmonic(2, 2))
+    >>> ss.amplitude, ss.phase, ss.omega
+    (4.0, -1.5707963267948966, 2.0)
+    >>> float(ss(0.0)).__round__(12)
+    0.0
+    """
+
+    amplitude: float
+    phase: float
+    omega: float
+    system: Any
+    force: Harmonic
+
+    def __call__(self, t: np.typing.ArrayLike) -> np.ndarray:
+        """The steady-state displacement at ``t >= 0``.
+
+        Examples
+        --------
+        >>> from oscillation import Oscillator, Harmonic
+        >>> ss = Oscillator(1, 0, 1).steady_state(Harmonic(3, 2))  # -cos(2t)
+        >>> ss([0.0]).round(12)
+        array([-1.])
+        """
+        arr, scalar = _as_time(t)
+        return _finish(self.amplitude * np.cos(self.omega * arr + self.phase), scalar)
+
+    def velocity(self, t: np.typing.ArrayLike) -> np.ndarray:
+        """The steady-state velocity at ``t >= 0``.
+
+        Examples
+        --------
+        >>> from oscillation import Oscillator, Harmonic
+        >>> ss = Oscillator(1, 0, 1).steady_state(Harmonic(3, 2))
+        >>> ss.velocity([0.0]).round(12) + 0.0
+        array([0.])
+        """
+        arr, scalar = _as_time(t)
+        w = self.omega
+        return _finish(-w * self.amplitude * np.sin(w * arr + self.phase), scalar)
+
+    def transient(self, t: np.typing.ArrayLike, x0: Number = 0, v0: Number = 0) -> np.ndarray:
+        """Total response minus the steady state: free motion from the corrected state.
+
+        It is computed as the free motion from ``(x0 - x_ss(0), v0 - x_ss'(0))``,
+        which equals ``response(t) - self(t)`` without subtracting the two.
+
+        Examples
+        --------
+        >>> from oscillation import Oscillator, Harmonic
+        >>> ss = Oscillator(1, 0, 1).steady_state(Harmonic(3, 2))
+        >>> ss.transient([0.0], x0=0).round(12)  # cancels x_ss(0) = -1
+        array([1.])
+        """
+        arr, scalar = _as_time(t)
+        xs = float(self(0.0))
+        vs = float(self.velocity(0.0))
+        x = float(check_number("x0", x0)) - xs
+        v = float(check_number("v0", v0)) - vs
+        flat = arr.reshape(-1)
+        out = _free_x(_consts(self.system), flat, x, v).reshape(arr.shape)
+        return _finish(out, scalar)
+
+    def expr(self) -> Any:
+        """The steady state as a sympy expression in :data:`oscillation.symbolic.t`.
+
+        Examples
+        --------
+        >>> from oscillation import Oscillator, Harmonic
+        >>> Oscillator(1, 0, 1).steady_state(Harmonic(3, 2)).expr()
+        1.0*cos(2*t - 3.14159265358979)
+        """
+        import sympy
+
+        from .symbolic import t
+
+        omega = self.force.omega
+        if _is_sympy(omega):
+            w = omega
+        elif isinstance(omega, numbers.Rational):
+            frac = Fraction(int(omega.numerator), int(omega.denominator))
+            w = sympy.Rational(frac.numerator, frac.denominator)
+        else:
+            w = sympy.Float(float(omega))
+        return sympy.Float(self.amplitude) * sympy.cos(w * t + sympy.Float(self.phase))
+
+
+def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
+    """The steady-state (periodic) response to a :class:`~oscillation.Harmonic` force.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    force : Harmonic
+        ``F0 cos(w t)`` or ``F0 sin(w t)``.
+
+    Returns
+    -------
+    SteadyState
+        With ``amplitude = F0 |H(i w)|``, ``phase = arg H(i w)`` (minus ``pi/2`` for
+        a sine), ``omega = w``; callable on ``t``.
+
+    Raises
+    ------
+    TypeError
+        If ``force`` is not a Harmonic.
+    ValueError
+        For an undamped system driven at its natural frequency: there is no steady
+        state (the response grows like ``t sin(w t)``; :func:`response` gives it).
+
+    Examples
+    --------
+    >>> from oscillation import Oscillator, Harmonic
+    >>> ss = steady_state(Oscillator(1, 0.5, 1), Harmonic(1, 1, kind="sin"))
+    >>> round(ss.amplitude, 12), round(ss.phase, 12)  # H(i) = -2i: 2 sin(t - pi/2)
+    (2.0, -3.14159265359)
+    """
+    from .frequency import frequency_response
+
+    if not isinstance(force, Harmonic):
+        raise TypeError(f"force must be a Harmonic, got {force!r} ({type(force).__name__})")
+    w = float(force.omega)
+    mag, phase = frequency_response(system, w)
+    if not math.isfinite(mag):
+        raise ValueError(
+            f"no steady state: the undamped system is driven at its natural frequency "
+            f"omega = {force.omega!r}; response() gives the growing t sin(w t) solution"
+        )
+    phase = float(phase) if force.kind == "cos" else float(phase) - math.pi / 2
+    return SteadyState(float(force.amplitude) * float(mag), phase, w, system, force)

@@ -1,0 +1,300 @@
+"""Time responses against the independent 50-digit mpmath reference (tests/reference.py).
+
+Every expected value here comes from ``reference.state`` (matrix exponentials of the
+state equations at 50 digits), from python-control or scipy, or from the paper; none
+is copied from our own output. The accuracy bound is the issue's:
+``|error| <= (1e-12 + 1e-15 w t) * amplitude``, with ``w`` the larger of the natural
+and the forcing frequency and ``amplitude = max |reference|`` over the sampled times
+(the times of the force events are always sampled).
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from fractions import Fraction
+
+import numpy as np
+import pytest
+import reference as ref
+
+import oscillation as osc
+from oscillation import Harmonic, Impulse, Oscillator, Pulse, Step
+
+
+def _near_critical(eps: float) -> tuple[float, float, float]:
+    """m = 1/4, k = 1 and r with r^2 - 4 m k = eps r^2 (up to the rounding of r)."""
+    return 0.25, math.sqrt(1.0 / (1.0 - eps)), 1.0
+
+
+# (id, (m, r, k), expected sign of d or None for undamped)
+SYSTEMS = [
+    ("undamped", (1.0, 0.0, 1.0)),
+    ("undamped-fast", (1e-3, 0.0, 1e4)),
+    ("undamped-slow", (1e4, 0.0, 1e-3)),
+    ("zeta-1e-6", (1.0, 2e-6, 1.0)),
+    ("light-fast", (1e-3, 0.01, 1e4)),
+    ("paper-underdamped", (1.0, 0.25, 4.0)),
+    ("zeta-0.9", (1.0, 1.8, 1.0)),
+    ("critical", (1.0, 2.0, 1.0)),
+    ("critical-2", (0.5, 4.0, 8.0)),
+    ("d=-1e-15r2", _near_critical(-1e-15)),
+    ("d=+1e-15r2", _near_critical(1e-15)),
+    ("d=-1e-9r2", _near_critical(-1e-9)),
+    ("d=+1e-9r2", _near_critical(1e-9)),
+    ("paper-overdamped", (1.0, 4.0, 1.0)),
+    ("zeta-1e4", (1e-3, 2e4 * math.sqrt(10.0), 1e4)),
+    ("zeta-1e8", (1.0, 2e8, 1.0)),
+    ("zeta-1e8-slow", (1e4, 2e8 * math.sqrt(10.0), 1e-3)),
+]
+EXPECTED_SIGN = {
+    "d=-1e-15r2": -1,
+    "d=+1e-15r2": 1,
+    "d=-1e-9r2": -1,
+    "d=+1e-9r2": 1,
+    "critical": 0,
+    "critical-2": 0,
+}
+
+
+def _scales(params):
+    m, r, k = params
+    w0 = math.sqrt(k / m)
+    a = r / (2 * m)
+    # the slow time scale: a period, or the slow decay time when overdamped
+    slow = 1.0 / (w0 * w0 / (a + math.sqrt(a * a + w0 * w0))) if a > w0 else 2 * math.pi / w0
+    return w0, slow
+
+
+def _times(params, events=()):
+    """A few dozen times: ten slow time scales, a few large t up to 1e5, the events."""
+    _, slow = _scales(params)
+    span = min(10 * slow, 1e5)
+    times = set(np.linspace(0.0, span, 13).tolist())
+    times.update([0.37 * slow, 1e3, 1e5])
+    for e in events:
+        times.update([e, e + 1e-7 * slow, e + 0.05 * slow])
+    return sorted(t for t in times if 0 <= t <= 1e5)
+
+
+def _forces(params):
+    """(id, our force, the reference's description, w_force, event times)."""
+    w0, slow = _scales(params)
+    at = 0.3 * slow
+    wide = 0.2 * slow
+    yield "free", None, (), 0.0, ()
+    yield "impulse", Impulse(at, 2.0), [("impulse", at, 2.0)], 0.0, (at,)
+    yield "step", Step(at, 3.0), [("step", at, 3.0)], 0.0, (at,)
+    yield "pulse-1e-6", Pulse(at, 1e-6, 2.0), [("pulse", at, 1e-6, 2.0)], 0.0, (at, at + 1e-6)
+    yield "pulse-wide", Pulse(at, wide, 2.0), [("pulse", at, wide, 2.0)], 0.0, (at, at + wide)
+    yield "cos-0.7w0", Harmonic(1.5, 0.7 * w0), [("harmonic", 1.5, 0.7 * w0, "cos")], 0.7 * w0, ()
+    yield "cos-w0", Harmonic(1.0, w0), [("harmonic", 1.0, w0, "cos")], w0, ()
+    yield "sin-w0", Harmonic(1.0, w0, "sin"), [("harmonic", 1.0, w0, "sin")], w0, ()
+    yield (
+        "sin-2.3w0",
+        Harmonic(2.0, 2.3 * w0, "sin"),
+        [("harmonic", 2.0, 2.3 * w0, "sin")],
+        (2.3 * w0),
+        (),
+    )
+    total = Impulse(at, 1.0) + Step(0.5 * at, -1.0) + Harmonic(1.0, 1.1 * w0)
+    desc = [("impulse", at, 1.0), ("step", 0.5 * at, -1.0), ("harmonic", 1.0, 1.1 * w0, "cos")]
+    yield "sum", total, desc, 1.1 * w0, (at, 0.5 * at)
+
+
+CASES = [
+    pytest.param(params, fid, force, desc, wf, events, id=f"{sid}-{fid}")
+    for sid, params in SYSTEMS
+    for fid, force, desc, wf, events in _forces(params)
+]
+
+
+def _assert_close(ours, theirs, times, w, what):
+    ours, theirs, times = np.asarray(ours), np.asarray(theirs), np.asarray(times)
+    assert np.all(np.isfinite(ours)), what
+    amp = np.abs(theirs).max()
+    bound = (1e-12 + 1e-15 * w * times) * amp
+    err = np.abs(ours - theirs)
+    worst = int(np.argmax(err / bound)) if amp > 0 else 0
+    assert np.all(err <= bound), (
+        f"{what}: error {err[worst]:.3g} at t={times[worst]:.6g} exceeds "
+        f"{bound[worst]:.3g} (amplitude {amp:.3g})"
+    )
+
+
+@pytest.mark.parametrize(("params", "fid", "force", "desc", "wf", "events"), CASES)
+def test_matches_mpmath_reference(params, fid, force, desc, wf, events):
+    """x(t) and x'(t) within (1e-12 + 1e-15 w t) * amplitude of the 50-digit reference."""
+    system = Oscillator(*params)
+    x0, v0 = (1.0, -0.5) if fid == "free" else (0.0, 0.0)
+    times = _times(params, events)
+    xr, vr = ref.states(params, times, x0, v0, desc)
+    w = max(math.sqrt(params[2] / params[0]), wf)
+    t = np.array(times)
+    _assert_close(system.response(t, x0, v0, force), xr, t, w, "x")
+    _assert_close(system.velocity(t, x0, v0, force), vr, t, w, "v")
+
+
+@pytest.mark.parametrize(("sid", "params"), SYSTEMS, ids=[s for s, _ in SYSTEMS])
+def test_case_is_the_intended_one(sid, params):
+    """The near-critical systems really have the sign of d their name says (exact sign)."""
+    system = Oscillator(*params)
+    if sid in EXPECTED_SIGN:
+        assert system._sign == EXPECTED_SIGN[sid]
+    if sid.startswith("undamped"):
+        assert system.damping is osc.Damping.UNDAMPED
+
+
+def test_undamped_resonance_is_t_sin():
+    """r = 0, w = w0 = 2: x = F0 t sin(w t) / (2 m w), the paper's growing solution."""
+    system = Oscillator(1, 0, 4)
+    t = np.linspace(0, 1e3, 2001)
+    expected = 3.0 * t * np.sin(2.0 * t) / 4.0
+    x = system.response(t, force=Harmonic(3, 2))
+    assert np.allclose(x, expected, rtol=0, atol=1e-12 * 3e3 / 4)
+
+
+def test_light_damping_at_resonance_does_not_cancel():
+    """zeta = 1e-10 driven at w_d: no 1/zeta amplification of rounding (mpmath reference)."""
+    params = (1.0, 2e-10, 1.0)
+    system = Oscillator(*params)
+    w = system.damped_frequency
+    times = [0.5, 1.0, 7.0, 100.0, 3.3e3]
+    xr, vr = ref.states(params, times, force=[("harmonic", 1.0, w, "cos")])
+    x = system.response(times, force=Harmonic(1.0, w))
+    assert np.allclose(x, xr, rtol=1e-13, atol=0)
+    v = system.velocity(times, force=Harmonic(1.0, w))
+    assert np.allclose(v, vr, rtol=1e-13, atol=1e-16)
+
+
+def test_narrow_pulse_tends_to_impulse():
+    """Pulses of width 1e-9 give the impulse response up to O(width) (the paper's delta_eps)."""
+    system = Oscillator(1, 0.25, 4)
+    t = np.linspace(1.1, 30, 200)
+    x_pulse = system.response(t, force=Pulse(1, 1e-9, 2))
+    xr, _ = ref.states((1, 0.25, 4), t[::20].tolist(), force=[("impulse", 1.0, 2.0)])
+    assert np.allclose(x_pulse[::20], xr, rtol=0, atol=2e-9)
+
+
+def test_exact_inputs_agree_with_floats():
+    """Fraction and sympy parameters give the float answers (reference at the same values)."""
+    sympy = pytest.importorskip("sympy")
+    times = [0.0, 0.7, 3.0, 11.0]
+    xr, _ = ref.states((1.0, 0.2, 1.0), times, x0=2.0)
+    for system in (
+        Oscillator(1, Fraction(1, 5), 1),
+        Oscillator(sympy.Integer(1), sympy.Rational(1, 5), sympy.Integer(1)),
+    ):
+        # 0.2 is not 1/5 in binary: allow that difference (relative ~1e-17 * t)
+        assert np.allclose(system.response(times, x0=Fraction(2)), xr, rtol=1e-14, atol=1e-15)
+
+
+def test_scalar_and_shapes():
+    """A scalar t gives a 0-d float; any array shape is kept; empty arrays work."""
+    system = Oscillator(1, 0.5, 1)
+    x = system.response(1.0, x0=1)
+    assert isinstance(x, float)
+    assert np.ndim(x) == 0
+    grid = np.linspace(0, 3, 12).reshape(3, 4)
+    assert system.response(grid, x0=1).shape == (3, 4)
+    assert system.velocity(grid, force=Step()).shape == (3, 4)
+    assert system.response(np.array([]), x0=1).shape == (0,)
+    xr, _ = ref.state((1.0, 0.5, 1.0), 1.0, 1.0, 0.0)
+    assert x == pytest.approx(float(xr), rel=1e-14)
+
+
+def test_impulse_acts_at_its_instant():
+    """At t = at, x is continuous (0) and x' already has the jump strength/m (reference)."""
+    system = Oscillator(2, 0.5, 3)
+    x = system.response([1.5], force=Impulse(1.5, 4))
+    v = system.velocity([1.5], force=Impulse(1.5, 4))
+    xr, vr = ref.state((2, 0.5, 3), 1.5, force=[("impulse", 1.5, 4)])
+    assert float(xr) == 0.0
+    assert abs(x[0]) <= 1e-16
+    assert v[0] == pytest.approx(float(vr)) == 2.0
+
+
+def test_callable_force_is_integrated():
+    """A Python callable is integrated by solve_ivp: it matches the mpmath reference."""
+    system = Oscillator(1, 0.3, 2)
+    times = [0.0, 0.5, 2.0, 9.0]
+    xr, vr = ref.states((1, 0.3, 2), times, 0.5, 0.0, [("harmonic", 2.0, 1.3, "sin")])
+    x = system.response(times, x0=0.5, force=lambda s: 2.0 * math.sin(1.3 * s))
+    v = system.velocity(times, x0=0.5, force=lambda s: 2.0 * math.sin(1.3 * s))
+    assert np.allclose(x, xr, rtol=0, atol=1e-8)
+    assert np.allclose(v, vr, rtol=0, atol=1e-8)
+
+
+def test_callable_force_scalar_t_zero():
+    """At t = 0 the callable path returns the initial state."""
+    system = Oscillator(1, 0.3, 2)
+    assert system.response(0.0, x0=0.5, force=lambda s: 1.0) == 0.5
+    assert system.velocity([0.0, 0.0], v0=2, force=lambda s: 1.0).tolist() == [2.0, 2.0]
+
+
+def test_no_warnings_at_extremes():
+    """Finite, warning-free results at the extremes (warnings are errors here)."""
+    t = np.concatenate([[0.0, 1e-300, 5e-324], np.geomspace(1e-12, 1e5, 60)])
+    systems = [p for _, p in SYSTEMS] + [(1e-3, 1e-300, 1e4), (1e4, 2e12, 1e-3)]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for params in systems:
+            system = Oscillator(*params)
+            w0 = system.natural_frequency
+            force = (
+                Impulse(1.0) + Step(2.0) + Pulse(3.0, 1e-6) + Harmonic(1, w0) + Harmonic(1, 3 * w0)
+            )
+            for fn in (system.response, system.velocity):
+                assert np.all(np.isfinite(fn(t, 1.0, 1.0, force)))
+
+
+# -- steady state ------------------------------------------------------------------
+def test_steady_state_amplitude_and_phase():
+    """Amplitude F0 |H(iw)| and phase arg H(iw) from the complex H (numpy complex, independent)."""
+    system = Oscillator(2, 0.5, 3)
+    for kind, shift in (("cos", 0.0), ("sin", -math.pi / 2)):
+        ss = system.steady_state(Harmonic(1.5, 0.8, kind))
+        h = 1 / (3 - 2 * 0.8**2 + 1j * 0.5 * 0.8)
+        assert ss.amplitude == pytest.approx(1.5 * abs(h), rel=1e-14)
+        assert ss.phase == pytest.approx(np.angle(h) + shift, rel=1e-14)
+        assert ss.omega == 0.8
+
+
+def test_steady_state_plus_transient_is_the_response():
+    """ss(t) + transient(t) equals the mpmath reference of the full response."""
+    params = (1.0, 0.3, 2.0)
+    system = Oscillator(*params)
+    force = Harmonic(2.0, 1.7, "sin")
+    ss = system.steady_state(force)
+    times = [0.0, 0.4, 3.0, 25.0]
+    xr, _ = ref.states(params, times, 0.5, -1.0, [("harmonic", 2.0, 1.7, "sin")])
+    total = ss(times) + ss.transient(times, x0=0.5, v0=-1.0)
+    assert np.allclose(total, xr, rtol=0, atol=1e-14)
+    # long after the start the transient has died: the reference is the steady state
+    late = [400.0, 401.3]
+    xl, vl = ref.states(params, late, force=[("harmonic", 2.0, 1.7, "sin")])
+    assert np.allclose(ss(late), xl, rtol=0, atol=4e-12)  # (1e-12 + 1e-15 w t) * amplitude
+    assert np.allclose(ss.velocity(late), vl, rtol=0, atol=8e-12)
+
+
+def test_steady_state_expr_is_sympy():
+    """expr() is amplitude*cos(omega t + phase) in oscillation.symbolic.t."""
+    sympy = pytest.importorskip("sympy")
+    from oscillation.symbolic import t
+
+    ss = Oscillator(1, 0.5, 1).steady_state(Harmonic(1, 2))
+    expr = ss.expr()
+    assert expr.free_symbols == {t}
+    assert float(expr.subs(t, 0.3)) == pytest.approx(float(ss(0.3)), rel=1e-14)
+    assert isinstance(expr, sympy.Expr)
+
+
+def test_steady_state_undamped_at_resonance_raises():
+    """r = 0 at w0: no steady state; the message says why."""
+    with pytest.raises(ValueError, match="natural frequency"):
+        Oscillator(1, 0, 4).steady_state(Harmonic(1, 2))
+
+
+def test_steady_state_needs_harmonic():
+    with pytest.raises(TypeError, match="force must be a Harmonic"):
+        Oscillator(1, 0, 4).steady_state(Step())
