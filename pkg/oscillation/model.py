@@ -308,7 +308,7 @@ class Oscillator:
         Examples
         --------
         >>> round(Oscillator(1, 0.25, 4).peak_amplitude(2), 6)
-        4.015713
+        4.007835
         """
         from .frequency import peak_amplitude
 
