@@ -15,6 +15,10 @@ exclude_patterns:
   - _vendor
   - notebooks
   - README.md
+  - .pytest_cache
+  - .hypothesis
+  - .ruff_cache
+  - "**/.*"
   - "**.ipynb_checkpoints"
 
 execute:
@@ -89,3 +93,14 @@ sphinx:
     napoleon_use_param: false
     napoleon_use_rtype: false
     napoleon_use_ivar: true
+    # Nitpicky mode checks every cross-reference. Types named in the docstrings' prose
+    # ("list of Artist", "array_like") and names outside the package (numpy, matplotlib,
+    # argparse: no intersphinx, the build is offline) have no target here; references
+    # to the package's own names ("oscillation.…") stay checked.
+    nitpick_ignore_regex:
+      - ["py:class", "(?!oscillation\\.).*"]
+      - ["py:(exc|func|meth|class|attr)", "(argparse|numpy|np|matplotlib|sympy|control|scipy)\\..*"]
+      # short names inside docstrings that Sphinx cannot resolve from their module
+      # (nitpick_ignore would need tuples, which YAML cannot write)
+      - ["py:meth", "Oscillator\\.response|Force\\.__call__"]
+      - ["py:attr", "scale|fps"]
