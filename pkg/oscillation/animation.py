@@ -643,7 +643,7 @@ def mass_spring(
         rel = float(f_frames[i]) / f_scale if f_frames is not None and f_scale > 0 else 0.0
         drawing.update(x[i], force=rel, blow=blow)
         marker.set_data([t], [x[i]])
-        clock.set_text(f"t = {t:5.2f} s   x = {x[i]:+.3f} m")
+        clock.set_text(f"t = {t:.2f} s")
         if f_marker is not None:
             f_marker.set_data([t], [f_frames[i]])
 

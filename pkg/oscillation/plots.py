@@ -485,9 +485,10 @@ def energies(
     """Kinetic, potential and dissipated energy, and the work done by the force, on ``t``.
 
     ``kinetic = m v²/2``, ``potential = k x²/2``; ``dissipated = ∫ r v² dt`` and
-    ``work = ∫ f v dt + Σ`` (impulse contributions ``J v`` at the blow, with ``v`` the
-    mean of the velocities before and after) are integrated by the trapezoidal rule on
-    ``t`` (which must start at 0 and be increasing; use a fine grid).
+    ``work = ∫ f v dt`` are integrated by the trapezoidal rule on ``t`` (increasing,
+    from 0; use a fine grid), with the velocity jump of each impulse kept out of the
+    trapezoids; an impulse ``J δ(t - a)`` adds ``J`` times the mean of the velocities
+    just before and after it to the work.
 
     Parameters
     ----------
@@ -518,17 +519,35 @@ def energies(
     m, r, k = (float(v) for v in (system.m, system.r, system.k))
     x = system.response(t, x0=x0, v0=v0, force=force)
     v = system.velocity(t, x0=x0, v0=v0, force=force)
-    dt = np.diff(t)
-    dissipated = np.concatenate(([0.0], np.cumsum(0.5 * dt * r * (v[1:] ** 2 + v[:-1] ** 2))))
+    # Integrate on t plus, at each blow, the velocity just before it: a zero-width
+    # step there carries the jump, so no trapezoid straddles it.
+    blows = [f for f in (force.terms if force is not None else ()) if isinstance(f, Impulse)]
+    ta, va, keep = t, v, np.arange(t.size)
+    for blow in sorted(blows, key=lambda f: float(f.at)):
+        at = float(blow.at)
+        if not t[0] < at <= t[-1]:
+            continue
+        v_after = float(system.velocity([at], x0=x0, v0=v0, force=force)[0])
+        j = int(np.searchsorted(ta, at, side="left"))
+        insert_t, insert_v = [at, at], [v_after - float(blow.strength) / m, v_after]
+        if ta[j] == at:
+            insert_t, insert_v = insert_t[:1], insert_v[:1]
+        ta = np.insert(ta, j, insert_t)
+        va = np.insert(va, j, insert_v)
+        keep = np.where(keep >= j, keep + len(insert_t), keep)
+
+    def cumulative(values: np.ndarray) -> np.ndarray:
+        steps = 0.5 * np.diff(ta) * (values[1:] + values[:-1])
+        return np.concatenate(([0.0], np.cumsum(steps)))[keep]
+
+    dissipated = cumulative(r * va**2)
     work = np.zeros_like(t)
     if force is not None:
-        fv = force(t) * v
-        work = np.concatenate(([0.0], np.cumsum(0.5 * dt * (fv[1:] + fv[:-1]))))
-        for blow in (f for f in force.terms if isinstance(f, Impulse)):
+        work = cumulative(force(ta) * va)
+        for blow in blows:
             at, j = float(blow.at), float(blow.strength)
-            v_before = float(system.velocity([at], x0=x0, v0=v0, force=force)[0]) - j / m
-            v_mid = v_before + 0.5 * j / m
-            work = work + np.where(t >= at, j * v_mid, 0.0)
+            v_after = float(system.velocity([at], x0=x0, v0=v0, force=force)[0])
+            work = work + np.where(t >= at, j * (v_after - 0.5 * j / m), 0.0)
     return {
         "kinetic": 0.5 * m * v**2,
         "potential": 0.5 * k * x**2,

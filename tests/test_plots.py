@@ -1,0 +1,174 @@
+"""Static plots: the curves drawn are the paper's formulas, labelled and greyscale-safe."""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+import oscillation as osc
+from oscillation import plots
+
+
+def _curves(ax):
+    """The data lines of an Axes (leaving out reference lines such as x = 0)."""
+    return [line for line in ax.get_lines() if not line.get_label().startswith("_")]
+
+
+def overdamped(r, t, x0=2.0):
+    # x0 (s1 e^{s2 t} - s2 e^{s1 t}) / (s1 - s2) for m = k = 1, released at rest.
+    g = math.sqrt(r * r - 4)
+    s1, s2 = (-r + g) / 2, (-r - g) / 2
+    return x0 * (s1 * np.exp(s2 * t) - s2 * np.exp(s1 * t)) / (s1 - s2)
+
+
+def underdamped(r, t, x0=2.0):
+    a, w = r / 2, math.sqrt(1 - r * r / 4)
+    return x0 * np.exp(-a * t) * (np.cos(w * t) + a / w * np.sin(w * t))
+
+
+def test_displacement_curves_are_the_closed_forms():
+    ax = plots.plot_displacement([osc.Oscillator(1, r, 1) for r in (4, 7, 10)], x0=2)
+    lines = _curves(ax)
+    assert [line.get_label() for line in lines] == ["r = 4", "r = 7", "r = 10"]
+    for r, line in zip((4, 7, 10), lines, strict=True):
+        t, x = line.get_data()
+        assert t[0] == 0.0
+        assert t[-1] == 20.0
+        assert np.allclose(x, overdamped(r, t), atol=1e-12)
+    assert ax.get_xlabel() == "t (s)"
+    assert ax.get_legend() is not None
+
+
+def test_fractions_are_labelled_as_fractions():
+    systems = [osc.Oscillator(1, Fraction(1, 2), 1), osc.Oscillator(1, Fraction(1, 5), 1)]
+    ax = plots.plot_displacement(systems, x0=2, label_at=6.5)
+    assert [line.get_label() for line in _curves(ax)] == ["r = 1/2", "r = 1/5"]
+    for r, line in zip((0.5, 0.2), _curves(ax), strict=True):
+        t, x = line.get_data()
+        assert np.allclose(x, underdamped(r, t), atol=1e-12)
+    assert {text.get_text() for text in ax.texts} == {"r = 1/2", "r = 1/5"}
+
+
+def test_plot_uses_the_given_axes_and_opens_no_other_figure():
+    fig, ax = plt.subplots()
+    assert plots.plot_amplitude(ax=ax) is ax
+    assert plots.plot_phase(ax=ax) is ax
+    assert plt.get_fignums() == [fig.number]
+
+
+def test_comparison_names_the_damping_cases():
+    ax = plots.plot_comparison((7, 2, Fraction(1, 2), Fraction(1, 5)))
+    assert [line.get_label() for line in _curves(ax)] == [
+        "r = 7 (overdamped)",
+        "r = 2 (critically damped)",
+        "r = 1/2 (underdamped)",
+        "r = 1/5 (underdamped)",
+    ]
+    t, x = _curves(ax)[1].get_data()
+    assert np.allclose(x, 2 * (1 + t) * np.exp(-t), atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: plots.plot_amplitude(),
+        lambda: plots.plot_phase(),
+        lambda: plots.plot_comparison(),
+        lambda: plots.plot_displacement([osc.Oscillator(1, r, 1) for r in (4, 7, 10)], x0=2),
+    ],
+)
+def test_curves_differ_by_line_style_not_only_colour(make):
+    lines = _curves(make())
+    dashes = [(line.get_linestyle(), str(line._dash_pattern)) for line in lines]
+    assert len(set(dashes)) == len(lines)
+    assert len({line.get_color() for line in lines}) == len(lines)
+
+
+def test_amplitude_is_the_papers_formula():
+    rs = (0.1, 0.25, 0.5, 0.75, 1, 1.41)
+    ax = plots.plot_amplitude(rs, m=1, k=4, amplitude=2)
+    assert [line.get_label() for line in _curves(ax)] == [f"r = {r:g}" for r in rs]
+    for r, line in zip(rs, _curves(ax), strict=True):
+        w, a = line.get_data()
+        assert np.allclose(a, 2 / np.sqrt(w**4 - 8 * w**2 + 16 + r**2 * w**2), rtol=1e-12)
+
+
+def test_phase_is_the_papers_formula():
+    rs = (0.1, 0.25, 0.5, 0.75, 1, 1.41)
+    ax = plots.plot_phase(rs)
+    for r, line in zip(rs, _curves(ax), strict=True):
+        w, phi = line.get_data()
+        assert np.allclose(phi, np.arctan2(-r * w, 4 - w**2), atol=1e-12)
+        assert np.all((phi <= 0) & (phi >= -math.pi))
+
+
+def test_pulse_has_unit_area_and_the_papers_height():
+    ax = plots.plot_pulse(osc.Pulse(at=math.pi, width=3), t=(0, 10))
+    t, y = _curves(ax)[0].get_data()
+    area = sum((t[i + 1] - t[i]) * y[i] for i in range(len(t) - 1) if y[i] == y[i + 1])
+    assert area == pytest.approx(1.0)
+    assert max(y) == pytest.approx(1 / 3)
+    assert t[2] == pytest.approx(math.pi)
+    assert t[3] == pytest.approx(math.pi + 3)
+
+
+def test_forced_response_and_steady_state():
+    system, force = osc.Oscillator(1, 0.25, 4), osc.Harmonic(2, 2)
+    ax = plots.plot_forced_response(system, force, steady=True)
+    t, x = _curves(ax)[0].get_data()
+    # The paper's solution: 4 sin 2t - 4.007835463 e^{-t/8} sin(1.996089928 t).
+    paper = 4 * np.sin(2 * t) - 4.007835463 * np.exp(-0.125 * t) * np.sin(1.996089928 * t)
+    assert np.allclose(x, paper, atol=2e-8)
+    _, xs = _curves(ax)[1].get_data()
+    assert np.allclose(xs, 4 * np.sin(2 * t), atol=1e-12)
+
+    ax = plots.plot_steady_state(system, force, t=(30, 39))
+    (t, f), (_, xs) = (line.get_data() for line in _curves(ax)[:2])
+    assert np.allclose(f, 2 * np.cos(2 * t))
+    assert np.allclose(xs, 4 * np.cos(2 * t - math.pi / 2), atol=1e-12)
+    assert any("φ = -1.57" in text.get_text() for text in ax.texts)
+
+
+def test_energy_balance_with_and_without_force():
+    t = np.linspace(0, 20, 40001)
+    e = plots.energies(osc.Oscillator(1, 0.5, 1), t, x0=2)
+    assert np.allclose(e["kinetic"] + e["potential"] + e["dissipated"], 2.0, atol=1e-6)
+    assert np.all(e["work"] == 0)
+    force = osc.Harmonic(2, 2)
+    e = plots.energies(osc.Oscillator(1, 0.25, 4), t, force=force)
+    total = e["kinetic"] + e["potential"] + e["dissipated"]
+    assert np.allclose(total, e["work"], atol=1e-5)
+    # A blow 5 delta(t - pi) on a mass at rest gives it m v^2 / 2 = 12.5 J at once.
+    blow = osc.Impulse(math.pi, 5)
+    e = plots.energies(osc.Oscillator(1, 3, 1), t, force=blow)
+    after = t >= math.pi
+    assert np.allclose(e["work"][after], 12.5)
+    total = e["kinetic"] + e["potential"] + e["dissipated"]
+    assert np.allclose(total, e["work"], atol=1e-3)
+    ax = plots.plot_energy(osc.Oscillator(1, 0.2, 1), x0=2)
+    assert len(ax.collections) == 3
+
+
+def test_phase_portrait_is_a_circle_when_undamped():
+    ax = plots.plot_phase_portrait(
+        [osc.Oscillator(1, 0, 1), osc.Oscillator(1, 0.2, 1)], x0=2, t=(0, 20)
+    )
+    x, v = _curves(ax)[0].get_data()
+    assert np.allclose(x**2 + v**2, 4.0)
+    x, v = _curves(ax)[1].get_data()
+    assert (x[-1] ** 2 + v[-1] ** 2) < 4 * math.exp(-0.2 * 20) * 1.3  # spirals inwards
+
+
+def test_pulse_error_is_first_order_in_eps():
+    system = osc.Oscillator(1, 3, 1)
+    widths = np.logspace(-3, -1, 5)
+    err = plots.pulse_errors(system, math.pi, widths, 5, num=20001)
+    slope = np.polyfit(np.log(widths), np.log(err), 1)[0]
+    assert slope == pytest.approx(1.0, abs=0.1)
+    ax = plots.plot_pulse_error(system, math.pi, widths, 5)
+    assert ax.get_xscale() == "log"
+    assert ax.get_yscale() == "log"
