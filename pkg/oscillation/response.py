@@ -76,7 +76,7 @@ def _as_time(t: Any) -> tuple[np.ndarray, bool]:
     if arr.size:
         lo, hi = arr.min(), arr.max()
         if not (lo >= 0 and hi < math.inf):
-            bad = arr.flat[int(np.argmin(np.where(np.isfinite(arr) & (arr >= 0), 1, 0)))]
+            bad = float(arr.flat[int(np.argmin(np.where(np.isfinite(arr) & (arr >= 0), 1, 0)))])
             if math.isnan(bad) or math.isinf(bad):
                 raise ValueError(f"t must be finite, got {bad!r}")
             raise ValueError(f"t must be non-negative, got {bad!r}")

@@ -1,0 +1,201 @@
+"""The frequency response, peak and half-power band against 50-digit mpmath and python-control.
+
+Expected values come from mpmath (``1/(k - m w^2 + i r w)`` evaluated at 50 digits at
+the floats' exact binary values; peaks and band edges by ``findroot`` at 50 digits),
+from python-control, or from the definitions (phase limits). None is copied from
+our own output.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import mpmath
+import numpy as np
+import pytest
+from mpmath import mp, mpf
+
+from oscillation import Oscillator
+from oscillation.frequency import (
+    frequency_response,
+    half_power_band,
+    half_power_bandwidth,
+    peak_amplitude,
+)
+
+SYSTEMS = [
+    (1.0, 0.25, 4.0),
+    (1.0, 1e-4, 1.0),
+    (1e-3, 0.01, 1e4),
+    (1e4, 3.0, 1e-3),
+    (2.0, 3.0, 1.5),  # r^2 = 9 >= 2 m k = 6: underdamped but no resonance peak
+    (1.0, 1.2, 1.0),  # r^2 = 1.44 in [0.586, 2): lower edge at 0
+    (1.0, 2.0, 1.0),  # critical: no peak
+    (1.0, 1e3, 1.0),  # far overdamped
+]
+
+
+def _h_mp(params, w):
+    m, r, k = (mpf(p) for p in params)
+    w = mpf(w)
+    return 1 / (k - m * w * w + 1j * r * w)
+
+
+@pytest.mark.parametrize("params", SYSTEMS)
+def test_frequency_response_matches_mpmath(params):
+    """|H| and arg H at 50 digits; tolerance = float rounding of w0 (eps k |H|^2) + 1e-14."""
+    m, _, k = params
+    w0 = math.sqrt(k / m)
+    omega = np.concatenate([[0.0], np.geomspace(w0 * 1e-3, w0 * 1e3, 41), [w0, w0 * (1 + 1e-9)]])
+    mag, phase = frequency_response(Oscillator(*params), omega)
+    with mp.workdps(50):
+        ref = [_h_mp(params, w) for w in omega]
+        ref_mag = np.array([float(abs(h)) for h in ref])
+        ref_phase = np.array([float(mpmath.arg(h)) for h in ref])
+    slack = 4e-16 * k * ref_mag  # |d|H|/|H|| from the rounding of k - m w^2 near w0
+    assert np.all(np.abs(mag - ref_mag) <= ref_mag * (1e-14 + slack))
+    assert np.all(np.abs(phase - ref_phase) <= 1e-14 + slack)
+
+
+def test_phase_is_exactly_minus_half_pi_at_w0():
+    """arg H(i w0) = -pi/2 for damped and undamped systems (the definition)."""
+    for params in [(1.0, 0.0, 2.0), (3.0, 0.0, 7.0), (1.0, 0.5, 2.0), (1e-3, 5.0, 1e4)]:
+        system = Oscillator(*params)
+        _, phase = frequency_response(system, system.natural_frequency)
+        assert phase == -math.pi / 2
+
+
+def test_undamped_phase_and_infinite_peak_without_warning():
+    """r = 0: phase 0 below w0 and -pi above, |H(i w0)| = inf, no RuntimeWarning."""
+    system = Oscillator(1.0, 0.0, 2.0)
+    w0 = system.natural_frequency
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        mag, phase = frequency_response(system, [0.5 * w0, w0, 2.0 * w0])
+    assert phase.tolist() == [0.0, -math.pi / 2, -math.pi]
+    assert mag[1] == math.inf
+    assert mag[0] == pytest.approx(1 / (2.0 - 0.25 * 2.0), rel=1e-15)
+
+
+@pytest.mark.parametrize("params", SYSTEMS)
+def test_phase_continuous_and_in_range(params):
+    """Phase in [-pi, 0], non-increasing in w (H has no zeros: a continuous arg)."""
+    w = np.linspace(0, 20 * math.sqrt(params[2] / params[0]), 20001)
+    _, phase = frequency_response(Oscillator(*params), w)
+    assert phase.min() >= -math.pi
+    assert phase.max() <= 0
+    assert np.all(np.diff(phase) <= 0)
+
+
+def test_scalar_and_shape():
+    system = Oscillator(1, 0.5, 1)
+    mag, phase = frequency_response(system, 1.0)
+    assert np.ndim(mag) == 0
+    assert isinstance(float(phase), float)
+    assert frequency_response(system, np.ones((2, 3)))[0].shape == (2, 3)
+    assert mag == pytest.approx(2.0, rel=1e-15)  # |H(i)| = 1/(r w) at w0 = 1
+
+
+def test_agrees_with_python_control():
+    """python-control's frequency_response on the same grid (independent tool)."""
+    control = pytest.importorskip("control")
+    params = (2.0, 0.7, 5.0)
+    w = np.geomspace(0.01, 100, 300)
+    resp = control.frequency_response(control.tf([1.0], list(params)), w)
+    mag, phase = frequency_response(Oscillator(*params), w)
+    assert np.allclose(mag, np.squeeze(resp.magnitude), rtol=1e-12)
+    assert np.allclose(phase, np.unwrap(np.squeeze(resp.phase)), rtol=0, atol=1e-12)
+
+
+def _peak_mp(params):
+    """(w_peak, |H| at it) by findroot of d|H|^2/dw at 50 digits, or w = 0."""
+    m, r, k = (mpf(p) for p in params)
+    with mp.workdps(50):
+
+        def inv2(w):
+            return (k - m * w * w) ** 2 + (r * w) ** 2
+
+        if r * r < 2 * m * k:
+            guess = mpmath.sqrt(k / m)
+            wp = mpmath.findroot(lambda w: mpmath.diff(inv2, w), guess * 0.999)
+        else:
+            wp = mpf(0)
+        return wp, 1 / mpmath.sqrt(inv2(wp)), inv2
+
+
+@pytest.mark.parametrize("params", [p for p in SYSTEMS if p[1] > 0.05])
+def test_peak_amplitude_matches_mpmath(params):
+    """max_w F0 |H| from findroot at 50 digits (light damping is in the band test below)."""
+    _, peak, _ = _peak_mp(params)
+    assert peak_amplitude(Oscillator(*params), F0=-2.5) == pytest.approx(2.5 * float(peak), 1e-14)
+
+
+def test_peak_amplitude_light_damping_and_undamped():
+    """Q = 1e4: the peak is 1/(r w_d) (closed form checked at 50 digits); r = 0 gives inf."""
+    params = (1.0, 1e-4, 1.0)
+    with mp.workdps(50):
+        m, r, k = (mpf(p) for p in params)
+        peak = 1 / (r * mpmath.sqrt(k / m - r * r / (4 * m * m)))
+        wr = mpmath.sqrt(k / m - r * r / (2 * m * m))
+        assert abs(abs(_h_mp(params, wr)) - peak) < mpf(10) ** -40
+    assert peak_amplitude(Oscillator(*params)) == pytest.approx(float(peak), rel=1e-14)
+    assert peak_amplitude(Oscillator(1, 0, 1)) == math.inf
+
+
+def _band_mp(params):
+    """Half-power edges at 50 digits: the positive real roots of the quartic in w,
+    ``|H|^-2 - 2 |H_peak|^-2``, by mpmath's general polynomial root finder (``polyroots``),
+    then polished by ``findroot`` on the original function."""
+    wp, _, inv2 = _peak_mp(params)
+    with mp.workdps(50):
+        m, r, k = (mpf(p) for p in params)
+        target = 2 * inv2(wp)
+        coeffs = [m * m, 0, r * r - 2 * m * k, 0, k * k - target]
+        roots = mpmath.polyroots(coeffs, maxsteps=200, extraprec=200)
+        edges = sorted(
+            mpmath.findroot(lambda w: inv2(w) - target, mpmath.re(z))
+            for z in roots
+            if abs(mpmath.im(z)) < mpf(10) ** -30 and mpmath.re(z) > 0
+        )
+        if len(edges) == 1:
+            return mpf(0), edges[0]
+        return edges[0], edges[1]
+
+
+@pytest.mark.parametrize("params", SYSTEMS)
+def test_half_power_band_matches_mpmath(params):
+    """The -3 dB band edges from an independent 50-digit root finder."""
+    lo_ref, hi_ref = _band_mp(params)
+    lo, hi = half_power_band(Oscillator(*params))
+    assert lo == pytest.approx(float(lo_ref), rel=1e-14, abs=0)
+    assert hi == pytest.approx(float(hi_ref), rel=1e-14)
+    width = half_power_bandwidth(Oscillator(*params))
+    assert width == pytest.approx(float(hi_ref - lo_ref), rel=1e-13)
+
+
+def test_band_lower_edge_at_zero_when_dc_is_above_half_power():
+    """(2 - sqrt 2) m k <= r^2 < 2 m k: |H(0)| = 1/k > peak/sqrt(2), so lo = 0 (definition)."""
+    system = Oscillator(1.0, 1.2, 1.0)
+    lo, hi = half_power_band(system)
+    assert lo == 0.0
+    peak = peak_amplitude(system)
+    assert peak / math.sqrt(2) < 1.0  # |H(0)| = 1/k = 1
+    mag, _ = frequency_response(system, hi)
+    assert mag == pytest.approx(peak / math.sqrt(2), rel=1e-14)
+
+
+def test_undamped_band_is_degenerate():
+    """r = 0: the band shrinks to (w0, w0), its r -> 0 limit (documented)."""
+    system = Oscillator(2.0, 0.0, 8.0)
+    assert half_power_band(system) == (2.0, 2.0)
+    assert half_power_bandwidth(system) == 0.0
+
+
+def test_bandwidth_light_damping_is_r_over_m():
+    """Q = 1e6: hi - lo = r/m to 1e-12 relative (the expansion of the exact band in r)."""
+    params = (2.0, 4e-6, 8.0)
+    lo_ref, hi_ref = _band_mp(params)
+    width = half_power_bandwidth(Oscillator(*params))
+    assert width == pytest.approx(float(hi_ref - lo_ref), rel=1e-12)
+    assert width == pytest.approx(2e-6, rel=1e-11)
