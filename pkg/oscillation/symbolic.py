@@ -1047,8 +1047,10 @@ def delta_eps_response(
 def delta_eps_limit(system: Oscillator, at: Any = a, strength: Any = 1) -> Any:
     """``lim_{eps -> 0}`` of :func:`delta_eps_response` for ``t > a``: the Dirac response.
 
-    Computed as a limit of the exact pulse response (after the pulse, where both
-    Heavisides are 1), not from the Dirac formula.
+    After the pulse the response is ``strength * (G(t - a) - G(t - a - eps)) / eps``
+    with ``G`` the unit step response; numerator and denominator vanish at
+    ``eps = 0``, so by l'Hopital's rule the limit is the numerator's ``eps``-derivative
+    there (computed from the pulse response, not from the Dirac formula).
 
     Examples
     --------
@@ -1056,6 +1058,21 @@ def delta_eps_limit(system: Oscillator, at: Any = a, strength: Any = 1) -> Any:
     >>> delta_eps_limit(Oscillator(1, 0, 1), 0)
     sin(t)
     """
-    response = delta_eps_response(system, at, eps, strength)
-    after = response.subs({Heaviside(t - at): 1, Heaviside(t - at - eps): 1})
-    return sympy.simplify(sympy.limit(after, eps, 0))
+    plant = _plant(_check_system(system))
+    at = at if isinstance(at, sympy.Basic) else _rational(at)
+    strength = strength if isinstance(strength, sympy.Basic) else _rational(strength)
+    tau = Symbol("tau", real=True)
+    step = plant.step(tau)
+    numerator = step.subs(tau, t - at) - step.subs(tau, t - at - eps)
+    if sympy.simplify(numerator.subs(eps, 0)) != 0:  # pragma: no cover - a step is continuous
+        raise ArithmeticError("the pulse response has no finite limit")
+    return _collect_terms(strength * numerator.diff(eps).subs(eps, 0))
+
+
+def _collect_terms(expr: Any) -> Any:
+    """Sum the terms of ``expr`` that share a function of ``t``, with tidy coefficients."""
+    groups: dict[Any, Any] = {}
+    for term in Add.make_args(sympy.expand(expr, power_exp=False)):
+        coeff, rest = term.as_independent(t, as_Add=False)
+        groups[rest] = groups.get(rest, Integer(0)) + coeff
+    return Add(*(_tidy(c) * rest for rest, c in groups.items()))

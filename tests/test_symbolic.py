@@ -1,0 +1,540 @@
+"""``oscillation.symbolic``: every solution checked against its equation and initial state.
+
+Expected values come from independent methods, never from our own output: substitution
+into the equation (evaluated to 50 digits on each interval between jumps), sympy's
+``checkodesol``, ``dsolve`` and ``laplace_transform``, mpmath, scipy's ``solve_ivp`` and
+``minimize_scalar``, and the physics of an impulse (it adds ``strength/m`` to ``x'``).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from fractions import Fraction
+
+import mpmath
+import numpy as np
+import pytest
+import sympy
+from scipy.integrate import solve_ivp
+from scipy.optimize import minimize_scalar
+from sympy import (
+    DiracDelta,
+    Eq,
+    Float,
+    Heaviside,
+    Rational,
+    checkodesol,
+    cos,
+    exp,
+    pi,
+    sin,
+    sqrt,
+)
+
+import oscillation as osc
+from oscillation import Damping, Force, Harmonic, Impulse, Oscillator, Pulse, Step
+from oscillation import symbolic as sym
+from oscillation.symbolic import k, m, r, s, t, v_0, x, x_0
+
+SYSTEMS = {
+    "undamped": Oscillator(2, 0, 3),
+    "overdamped": Oscillator(2, 7, 3),
+    "critical": Oscillator(2, 4, 2),
+    "underdamped": Oscillator(1, Rational(1, 5), 1),
+    "underdamped-m3": Oscillator(3, 1, 2),
+}
+
+FORCES = {
+    "free": None,
+    "impulse-0": Impulse(0, 2),
+    "impulse-pi": Impulse(pi, 5),
+    "step-0": Step(0, 1),
+    "step-1": Step(1, 3),
+    "pulse-0": Pulse(0, 2, 1),
+    "pulse-1": Pulse(1, Rational(1, 2), 3),
+    "cos": Harmonic(2, 2),
+    "sin": Harmonic(3, Rational(1, 2), kind="sin"),
+    "sum": Impulse(1) + Harmonic(1, 3) + Step(2, -1),
+}
+
+
+# -- an independent check: substitution on each interval, jumps, initial values ----------
+def _breaks(force) -> list:
+    times = set()
+    for term in () if force is None else force.terms:
+        if isinstance(term, (Impulse, Step)):
+            times.add(sympy.sympify(term.at))
+        elif isinstance(term, Pulse):
+            times |= {sympy.sympify(term.at), sympy.sympify(term.at) + term.width}
+    return sorted(times, key=float)
+
+
+def _on(expr, lo):
+    """``expr`` on the interval starting at ``lo``: u(t - c) is 1 for c <= lo, else 0."""
+
+    def heaviside(arg, *_):
+        c = sympy.solve(arg, t)[0]
+        return sympy.Integer(1 if float(c) <= float(lo) + 1e-12 else 0)
+
+    return expr.replace(Heaviside, heaviside).replace(DiracDelta, lambda *_: sympy.Integer(0))
+
+
+def _impulse_at(force, c):
+    return (
+        sum(
+            (
+                sympy.sympify(term.strength)
+                for term in force.terms
+                if isinstance(term, Impulse) and sympy.sympify(term.at) == c
+            ),
+            sympy.Integer(0),
+        )
+        if force is not None
+        else 0
+    )
+
+
+def _num(expr, point) -> mpmath.mpf:
+    return mpmath.mpf(sympy.N(expr.subs(t, point), 50))
+
+
+def assert_solves(system, x0, v0, force, sol):
+    """Residual 0 on every interval, x continuous, x' jumps by (impulse)/m, initial values."""
+    mm, rr, kk = (sympy.nsimplify(v) for v in (system.m, system.r, system.k))
+    xs = sol.rhs
+    f = sym.force_expression(force, exact=True)
+    edges = [sympy.Integer(0), *(c for c in _breaks(force) if c != 0)]
+    uppers = [*edges[1:], edges[-1] + 5]
+    tol = mpmath.mpf(10) ** -30
+    for lo, hi in zip(edges, uppers, strict=True):
+        piece = _on(xs, lo)
+        residual = mm * piece.diff(t, 2) + rr * piece.diff(t) + kk * piece - _on(f, lo)
+        for frac in (Rational(1, 7), Rational(1, 2), Rational(6, 7)):
+            assert abs(_num(residual, lo + (hi - lo) * frac)) < tol, (lo, residual)
+    # initial values just after t = 0 (an impulse at 0 acts in full)
+    first = _on(xs, 0)
+    assert abs(_num(first, 0) - _num(sympy.sympify(x0), 0)) < tol
+    v_after = sympy.sympify(v0) + _impulse_at(force, 0) / mm
+    assert abs(_num(first.diff(t), 0) - _num(v_after, 0)) < tol
+    # interior breaks: x continuous, x' jumps by strength/m
+    for before, c in itertools.pairwise(edges):
+        left, right = _on(xs, before), _on(xs, c)
+        assert abs(_num(right - left, c)) < tol
+        jump = _num(right.diff(t) - left.diff(t), c)
+        assert abs(jump - _num(_impulse_at(force, c) / mm, 0)) < tol
+
+
+@pytest.mark.parametrize("system", SYSTEMS.values(), ids=SYSTEMS.keys())
+@pytest.mark.parametrize("force", FORCES.values(), ids=FORCES.keys())
+def test_solution_satisfies_equation_and_initial_values(system, force):
+    x0, v0 = Rational(1), Rational(-1, 2)
+    sol = sym.solve(system, x0=x0, v0=v0, force=force)
+    assert sol.lhs == x(t)
+    assert not sol.rhs.has(Float)  # exact in, exact out
+    assert_solves(system, x0, v0, force, sol)
+
+
+@pytest.mark.parametrize("system", SYSTEMS.values(), ids=SYSTEMS.keys())
+def test_free_and_harmonic_pass_checkodesol(system):
+    for force in (None, Harmonic(2, 2), Harmonic(1, Rational(1, 3), kind="sin")):
+        sol = system.solve(x0=2, v0=1, force=force)
+        assert checkodesol(system.equation(force), sol) == (True, 0)
+
+
+@pytest.mark.parametrize(
+    ("system", "force"),
+    [
+        (Oscillator(1, 0, 4), Harmonic(2, 2)),
+        (Oscillator(1, 0, 4), Harmonic(2, 2, kind="sin")),
+        (Oscillator(2, 0, 8), Harmonic(Rational(3, 2), 2, kind="sin")),
+        (Oscillator(1, 0, 1), Harmonic(1, 1) + Harmonic(1, 2, kind="sin")),
+    ],
+)
+def test_undamped_resonance(system, force):
+    # the growing t sin(w t) solution; checked by checkodesol and the initial values
+    sol = system.solve(x0=1, v0=0, force=force)
+    assert checkodesol(system.equation(force), sol) == (True, 0)
+    assert sol.rhs.subs(t, 0) == 1
+    assert sol.rhs.diff(t).subs(t, 0) == 0
+    assert sol.rhs.has(t * sin(2 * t)) or sol.rhs.has(t * cos(2 * t)) or sol.rhs.has(t * sin(t))
+
+
+def test_matches_dsolve_on_a_forced_case():
+    # independent: sympy's dsolve on the same problem
+    system = Oscillator(3, 1, 2)
+    force = Harmonic(3, Rational(1, 2), kind="sin")
+    ours = system.solve(x0=1, v0=2, force=force)
+    ref = sympy.dsolve(system.equation(force), x(t), ics={x(0): 1, x(t).diff(t).subs(t, 0): 2})
+    assert sympy.simplify(ours.rhs - ref.rhs) == 0
+
+
+def test_impulse_at_zero_acts_in_full():
+    # a blow S delta(t) at rest gives x'(0+) = S/m: the free motion from v0 = S/m (dsolve);
+    # sympy's own dsolve with DiracDelta(t) would give half of it
+    system = Oscillator(2, 3, 1)
+    ours = system.solve(force=Impulse(0, 4)).rhs
+    free = sympy.dsolve(system.equation(), x(t), ics={x(0): 0, x(t).diff(t).subs(t, 0): 2}).rhs
+    assert sympy.simplify(ours - free) == 0
+    same_by_expression = system.solve(force=4 * DiracDelta(t)).rhs
+    assert sympy.simplify(same_by_expression - free) == 0
+
+
+def test_t_is_real_not_positive():
+    assert osc.t is t
+    assert t.is_real
+    assert t.is_positive is None
+    assert DiracDelta(t) != 0
+    assert osc.s is s
+    assert osc.omega.is_positive
+
+
+# -- forces given as sympy expressions ------------------------------------------------------
+@pytest.mark.parametrize(
+    ("expr", "breaks"),
+    [
+        (exp(-t), []),
+        (t, []),
+        (sin(3 * t) + 2, []),
+        (t * Heaviside(t - 1), [1]),
+        (Heaviside(t - 2) - Heaviside(t - 3), [2, 3]),
+    ],
+)
+def test_expression_forces(expr, breaks):
+    system = Oscillator(1, 1, 2)
+    sol = sym.solve(system, x0=1, v0=0, force=expr)
+    edges = [0, *breaks]
+    uppers = [*breaks, (breaks[-1] if breaks else 0) + 4]
+    for lo, hi in zip(edges, uppers, strict=True):
+        piece = _on(sol.rhs, lo)
+        residual = piece.diff(t, 2) + piece.diff(t) + 2 * piece - _on(expr, lo)
+        for point in (lo + Rational(1, 3) * (hi - lo), lo + Rational(2, 3) * (hi - lo)):
+            assert abs(_num(residual, point)) < 1e-30
+    first = _on(sol.rhs, 0)
+    assert abs(_num(first, 0) - 1) < 1e-30
+    assert abs(_num(first.diff(t), 0)) < 1e-30
+
+
+def test_expression_and_class_forces_agree():
+    # two routes: sympy's transforms for the expression, our closed forms for the classes
+    system = Oscillator(1, 3, 1)
+    for expr, force in [
+        (5 * DiracDelta(t - pi), Impulse(pi, 5)),
+        (3 * Heaviside(t - 1), Step(1, 3)),
+        (2 * cos(2 * t), Harmonic(2, 2)),
+    ]:
+        a = system.solve(x0=1, force=expr).rhs
+        b = system.solve(x0=1, force=force).rhs
+        for point in (Rational(1, 2), 2, 4, 7):
+            assert abs(_num(a - b, point)) < 1e-30
+
+
+def test_expression_force_at_undamped_resonance():
+    system = Oscillator(1, 0, 4)
+    sol = system.solve(force=2 * cos(2 * t))
+    assert checkodesol(system.equation(2 * cos(2 * t)), sol) == (True, 0)
+    assert sol.rhs.subs(t, 0) == 0
+
+
+# -- floats give floats -----------------------------------------------------------------------
+def test_floats_give_floats_and_match_the_exact_solution():
+    system = Oscillator(1, 0.25, 4)
+    sol = system.solve(x0=1.5, v0=0, force=Harmonic(2, 2))
+    rationals = [a for a in sol.rhs.atoms(sympy.Rational) if not a.is_Integer]
+    assert rationals == []
+    assert sol.rhs.has(Float)
+    exact = Oscillator(1, Fraction(1, 4), 4).solve(x0=Fraction(3, 2), force=Harmonic(2, 2))
+    assert not exact.rhs.has(Float)
+    for point in (0.3, 5.0, 31.0):
+        assert float(sol.rhs.subs(t, point)) == pytest.approx(
+            float(exact.rhs.subs(t, point)), abs=1e-12
+        )
+
+
+def test_float_expression_force():
+    sol = Oscillator(1, 2, 1).solve(force=0.5 * exp(-3 * t))
+    assert sol.rhs.has(Float)
+    # independent: dsolve on the rational problem
+    ref = sympy.dsolve(
+        Eq(x(t).diff(t, 2) + 2 * x(t).diff(t) + x(t), exp(-3 * t) / 2),
+        x(t),
+        ics={x(0): 0, x(t).diff(t).subs(t, 0): 0},
+    ).rhs
+    for point in (0.5, 2.0, 6.0):
+        assert float(sol.rhs.subs(t, point)) == pytest.approx(float(ref.subs(t, point)), abs=1e-14)
+
+
+def test_symbolic_parameters_stay_exact():
+    sol = Oscillator(1, 0, pi).solve(x0=2)
+    assert sol.rhs == 2 * cos(sqrt(pi) * t)
+    sol = Oscillator(Rational(1, 2), sqrt(2), 1).solve(x0=1)  # critical: r^2 = 4 m k
+    assert checkodesol(Oscillator(Rational(1, 2), sqrt(2), 1).equation(), sol) == (True, 0)
+
+
+# -- bad input ----------------------------------------------------------------------------------
+class Unknown(Force):
+    pass
+
+
+@pytest.mark.parametrize(
+    ("force", "error", "match"),
+    [
+        ("sin(t)", TypeError, "string 'sin\\(t\\)'"),
+        (object(), TypeError, "object"),
+        (lambda u: u, TypeError, "function"),
+        (Unknown(), TypeError, "known force class"),
+        (Eq(t, 1), TypeError, "Equality"),
+        (sin(sympy.Symbol("w") * t), ValueError, "also in w"),
+        (x(t), ValueError, "explicit expression"),
+        (1 / t, ValueError, "no Laplace transform"),
+    ],
+)
+def test_bad_forces(force, error, match):
+    with pytest.raises(error, match=match):
+        sym.solve(Oscillator(1, 1, 1), force=force)
+
+
+def test_bad_other_input():
+    with pytest.raises(TypeError, match="x0 must be a real number, got '1'"):
+        sym.solve(Oscillator(1, 1, 1), x0="1")
+    with pytest.raises(TypeError, match="system must be an Oscillator"):
+        sym.solve((1, 1, 1))
+    with pytest.raises(TypeError, match="string"):
+        sym.equation(Oscillator(1, 1, 1), "2*cos(t)")
+    with pytest.raises(TypeError, match="Damping"):
+        sym.general_solution("overdamped")
+    with pytest.raises(TypeError, match="Harmonic"):
+        sym.amplitude_phase(Oscillator(1, 1, 1), Step())
+    with pytest.raises(ValueError, match="undamped resonance"):
+        sym.amplitude_phase(Oscillator(1, 0, 4), Harmonic(1, 2))
+
+
+# -- the Laplace route --------------------------------------------------------------------------
+def test_laplace_equation_matches_sympys_transform():
+    # independent: sympy's laplace_transform of the equation of motion
+    system = Oscillator(2, 3, 5)
+    lhs = system.equation().lhs
+    ref = sympy.laplace_transform(lhs, t, s, noconds=True)
+    ref = ref.subs(sympy.LaplaceTransform(x(t), t, s), sym.X(s))
+    ours = sym.laplace_equation(system, Harmonic(1, 2))
+    assert sympy.expand(ours.lhs - ref) == 0
+    assert sympy.simplify(ours.rhs - s / (s**2 + 4)) == 0
+
+
+def test_laplace_solution_matches_sympy_solve():
+    eq = sym.laplace_equation()
+    (ref,) = sympy.solve(eq, sym.X(s))
+    assert sympy.simplify(sym.laplace_solution().rhs - ref) == 0
+
+
+def test_transfer_function_is_transform_of_impulse_response():
+    system = Oscillator(1, 3, 2)
+    g = system.solve(force=Impulse(0, 1)).rhs
+    ref = sympy.laplace_transform(g, t, s, noconds=True)
+    assert sympy.simplify(ref - system.transfer_function()) == 0
+    assert sym.transfer_function(system) == 1 / (s**2 + 3 * s + 2)
+
+
+def test_inverse_laplace_round_trip():
+    original = (s + 3) * exp(-2 * s) / ((s + 1) * (s**2 + 4))
+    back = sympy.laplace_transform(sym.inverse_laplace(original), t, s, noconds=True)
+    assert sympy.simplify(back - original) == 0
+    with pytest.raises(TypeError):
+        sym.inverse_laplace("1/s")
+
+
+def test_force_transform_matches_sympy():
+    for force in (Impulse(2, 3), Step(1, 2), Pulse(1, 2, 3), Harmonic(2, 3, kind="sin")):
+        ref = sympy.laplace_transform(sym.force_expression(force), t, s, noconds=True)
+        assert sympy.simplify(sym.force_transform(force) - ref) == 0
+
+
+# -- general solutions ----------------------------------------------------------------------------
+@pytest.mark.parametrize("damping", list(Damping))
+def test_general_solutions_solve_their_case(damping):
+    sol = sym.general_solution(damping)
+    if damping is Damping.UNDAMPED:
+        eq = Eq(m * x(t).diff(t, 2) + k * x(t), 0)
+    elif damping is Damping.CRITICAL:
+        eq = Eq(m * x(t).diff(t, 2) + 2 * sqrt(m * k) * x(t).diff(t) + k * x(t), 0)
+    else:
+        eq = Eq(m * x(t).diff(t, 2) + r * x(t).diff(t) + k * x(t), 0)
+    assert checkodesol(eq, sol)[0]
+    assert sympy.simplify(sol.rhs.subs(t, 0) - x_0) == 0
+    assert sympy.simplify(sol.rhs.diff(t).subs(t, 0) - v_0) == 0
+
+
+@pytest.mark.parametrize(
+    ("damping", "values"),
+    [
+        (Damping.OVERDAMPED, {m: 2, r: 7, k: 3}),
+        (Damping.UNDERDAMPED, {m: 3, r: 1, k: 2}),
+        (Damping.CRITICAL, {m: 2, k: 2}),
+        (Damping.UNDAMPED, {m: 2, k: 3}),
+    ],
+)
+def test_general_solution_specialised_matches_dsolve(damping, values):
+    sol = sym.general_solution(damping, x0=2, v0=-1).rhs.subs(values)
+    mm, kk = values[m], values[k]
+    rr = values.get(r, 2 * sqrt(mm * kk) if damping is Damping.CRITICAL else 0)
+    ref = sympy.dsolve(
+        Eq(mm * x(t).diff(t, 2) + rr * x(t).diff(t) + kk * x(t), 0),
+        x(t),
+        ics={x(0): 2, x(t).diff(t).subs(t, 0): -1},
+    ).rhs
+    for point in (Rational(1, 3), 2, 5):
+        assert abs(_num(sol - ref, point)) < 1e-30
+
+
+def test_classify():
+    for system in SYSTEMS.values():
+        assert sym.classify(system.m, system.r, system.k) is system.damping
+    assert sym.classify(m, 2 * sqrt(m * k), k) is Damping.CRITICAL
+    assert sym.classify(1, 0.25, 4) is Damping.UNDERDAMPED
+    with pytest.raises(ValueError, match="cannot decide"):
+        sym.classify(1, r, 1)
+    conditions = sym.damping_conditions()
+    assert conditions[Damping.OVERDAMPED].subs(sym.d, 12) is sympy.true
+    assert conditions[Damping.UNDERDAMPED].subs(sym.d, -1) is sympy.true
+    assert conditions[Damping.CRITICAL].subs(sym.d, 0) is sympy.true
+
+
+# -- frequency response ----------------------------------------------------------------
+@pytest.mark.parametrize(("mv", "rv", "kv"), [(1, 0.25, 4), (2, 1.5, 3), (0.5, 3.0, 1)])
+def test_magnitude_and_phase_match_mpmath(mv, rv, kv):
+    system = Oscillator(mv, rv, kv)
+    mag, ph = sym.magnitude(system), sym.phase(system)
+    for wv in (0.1, 1.0, 1.7, 2.0, 5.0):
+        h = 1 / mpmath.mpc(kv - mv * wv**2, rv * wv)
+        assert float(mag.subs(osc.omega, wv)) == pytest.approx(float(abs(h)), rel=1e-13)
+        assert float(ph.subs(osc.omega, wv)) == pytest.approx(float(mpmath.arg(h)), abs=1e-13)
+
+
+def test_resonance_frequency_is_where_the_magnitude_peaks():
+    # independent: d|Q(iw)|^2/dw = 0 solved by sympy
+    w = sympy.Symbol("w", positive=True)
+    q2 = (k - m * w**2) ** 2 + r**2 * w**2
+    (root,) = sympy.solve(sympy.diff(q2, w), w)
+    assert sympy.simplify(root - sym.resonance_frequency()) == 0
+    assert sym.resonance_frequency(Oscillator(1, 3, 4)) is None
+
+
+@pytest.mark.parametrize(("mv", "rv", "kv"), [(1, 0.25, 4), (2, 1, 3), (1, 0.01, 4)])
+def test_peak_amplitude_matches_numeric_maximum(mv, rv, kv):
+    def minus(w):
+        return -2 / math.hypot(kv - mv * w * w, rv * w)
+
+    wr = math.sqrt(kv / mv)
+    best = minimize_scalar(
+        minus, bounds=(0.5 * wr, 1.5 * wr), method="bounded", options={"xatol": 1e-12}
+    )
+    peak = sym.peak_amplitude(Oscillator(mv, rv, kv), 2)
+    assert float(peak) == pytest.approx(-best.fun, rel=1e-9)
+    assert float(sym.resonance_frequency(Oscillator(mv, rv, kv))) == pytest.approx(
+        best.x, rel=1e-5
+    )
+
+
+def test_peak_amplitude_limits():
+    assert sym.peak_amplitude(Oscillator(1, 0, 4), 2) == sympy.oo
+    # r^2 >= 2 m k: the largest amplitude is at w = 0, F0/k (a grid of w confirms it)
+    peak = sym.peak_amplitude(Oscillator(1, 3, 4), 2)
+    grid = np.linspace(0, 10, 100001)
+    assert float(peak) == pytest.approx((2 / np.hypot(4 - grid**2, 3 * grid)).max(), rel=1e-12)
+
+
+def test_steady_state_is_a_particular_solution():
+    system = Oscillator(2, 1, 3)
+    for force in (Harmonic(2, Rational(3, 2)), Harmonic(1, 2, kind="sin")):
+        xs = sym.steady_state(system, force)
+        f = sym.force_expression(force)
+        residual = 2 * xs.diff(t, 2) + xs.diff(t) + 3 * xs - f
+        # the rest of the full solution is free motion: it solves the homogeneous equation
+        transient = system.solve(x0=1, force=force).rhs - xs
+        free = 2 * transient.diff(t, 2) + transient.diff(t) + 3 * transient
+        for point in (Rational(1, 3), 2, 7):
+            assert abs(_num(residual, point)) < 1e-30
+            assert abs(_num(free, point)) < 1e-30
+        assert abs(_num(transient, 200)) < 1e-10  # and it dies out
+
+
+# -- the rectangular pulse ----------------------------------------------------------------------
+def test_delta_eps_transform_matches_sympy():
+    for at, width in [(pi, 3), (0, Rational(1, 10)), (2, 1)]:
+        ref = sympy.laplace_transform(sym.delta_eps(at, width), t, s, noconds=True)
+        assert sympy.simplify(sym.delta_eps_transform(at, width) - ref) == 0
+
+
+def test_delta_eps_area():
+    assert sym.delta_eps_area() == 1
+    assert sym.delta_eps_area(2, Rational(1, 7)) == 1
+
+
+@pytest.mark.parametrize("width", [3, 1, Rational(1, 10)])
+def test_delta_eps_response_solves_the_equation(width):
+    system = Oscillator(1, 3, 1)
+    symbolic = sym.delta_eps_response(system, pi, sym.eps, 5)
+    response = symbolic.subs(sym.eps, width)
+    assert_solves(system, 0, 0, Pulse(pi, width, 5), Eq(x(t), response))
+
+
+@pytest.mark.parametrize("system", SYSTEMS.values(), ids=SYSTEMS.keys())
+def test_delta_eps_limit_is_the_dirac_response(system):
+    limit = sym.delta_eps_limit(system, 1, 2)
+    dirac = sym.solve(system, force=Impulse(1, 2)).rhs.subs(Heaviside(t - 1), 1)
+    for point in (Rational(3, 2), 3, 6):
+        assert abs(_num(limit - dirac, point)) < 1e-30
+
+
+# -- numeric evaluation ---------------------------------------------------------------------------
+def _ivp(system, force, x0, v0, t_end):
+    mv, rv, kv = (float(v) for v in (system.m, system.r, system.k))
+
+    def rhs(time, y):
+        return [y[1], (float(force(np.array([time]))[0]) - rv * y[1] - kv * y[0]) / mv]
+
+    return solve_ivp(
+        rhs, (0, t_end), [x0, v0], rtol=1e-11, atol=1e-12, dense_output=True, max_step=0.01
+    )
+
+
+@pytest.mark.parametrize(
+    ("system", "force"),
+    [
+        (Oscillator(1, 3, 1), Pulse(1, 0.5, 3)),
+        (Oscillator(1, 0.25, 4), Harmonic(2, 2)),
+        (Oscillator(1, 2, 1), Step(1, 2) + Harmonic(1, 3, kind="sin")),
+    ],
+)
+def test_lambdified_solution_matches_solve_ivp(system, force):
+    # independent: scipy's solve_ivp on the state equations
+    sol = sym.lambdify_solution(system.solve(x0=1, v0=0, force=force))
+    ivp = _ivp(system, force, 1.0, 0.0, 12)
+    times = np.linspace(0, 12, 61)
+    np.testing.assert_allclose(sol(times), ivp.sol(times)[0], atol=2e-7)
+
+
+def test_lambdify_refuses_general_solutions():
+    with pytest.raises(ValueError, match="function of t only"):
+        sym.lambdify_solution(sym.general_solution(Damping.OVERDAMPED))
+
+
+@pytest.mark.parametrize("system", SYSTEMS.values(), ids=SYSTEMS.keys())
+@pytest.mark.parametrize(
+    "force",
+    [
+        None,
+        Impulse(math.pi, 5),
+        Pulse(1, 0.5, 3),
+        Step(2, -1),
+        Harmonic(2, 2),
+        Harmonic(1, 0.5, kind="sin") + Impulse(0, 1),
+    ],
+    ids=["free", "impulse", "pulse", "step", "cos", "sin+impulse"],
+)
+def test_agrees_with_numeric_response(system, force):
+    # the numeric core (response.py) evaluates its own closed forms with numpy
+    times = np.linspace(0, 15, 151)
+    ours = sym.lambdify_solution(system.solve(x0=0.5, v0=-1, force=force))(times)
+    theirs = system.response(times, x0=0.5, v0=-1, force=force)
+    np.testing.assert_allclose(ours, theirs, rtol=1e-9, atol=1e-9)  # x is continuous
