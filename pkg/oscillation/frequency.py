@@ -2,7 +2,7 @@
 
 numpy only. Everything is computed in real arithmetic:
 ``|H| = 1 / hypot(m (w0 - w)(w0 + w), r w)`` and
-``arg H = atan2(m (w0 - w)(w0 + w), r w) - pi/2``, where ``w0 = sqrt(k/m)`` is the
+``arg H = atan(m (w0 - w)(w0 + w) / (r w)) - pi/2``, where ``w0 = sqrt(k/m)`` is the
 float natural frequency. This phase is continuous in ``[-pi, 0]``, exactly ``-pi/2``
 at ``w = w0`` also when ``r = 0`` (then ``0`` below ``w0`` and ``-pi`` above), and the
 magnitude is ``inf`` at ``r = 0``, ``w = w0`` (without a warning).
@@ -98,16 +98,28 @@ def frequency_response(
         arr = arr.reshape(1)
     m, r, _ = system._floats
     w0 = system.natural_frequency
+    # three buffers in all: D = m (w0 - w)(w0 + w), r w, and the phase
     detune = np.subtract(w0, arr)
-    detune *= np.add(w0, arr)
+    damp = np.add(w0, arr)
+    detune *= damp
     if m != 1.0:
         detune *= m
-    damp = arr * r
-    mag = np.hypot(detune, damp)
+    np.multiply(arr, r, out=damp)
     with np.errstate(divide="ignore"):
+        if r > 0:  # (r w, D) lies in the right half plane: arctan of the ratio is the angle
+            phase = np.divide(detune, damp)  # +inf at w = 0, where D = k
+            np.arctan(phase, out=phase)
+            phase -= math.pi / 2
+        else:  # 0 below w0, -pi above, -pi/2 at w0 exactly
+            phase = np.where(detune > 0, 0.0, np.where(detune < 0, -math.pi, -math.pi / 2))
+        top = float(arr.max()) if arr.size else 0.0
+        if m * (w0 + top) ** 2 < 1e150 and r * top < 1e150:  # squares cannot overflow: faster
+            mag = np.multiply(detune, detune, out=detune)
+            mag += np.multiply(damp, damp, out=damp)
+            np.sqrt(mag, out=mag)
+        else:
+            mag = np.hypot(detune, damp, out=detune)
         np.divide(1.0, mag, out=mag)
-    phase = np.arctan2(detune, damp, out=detune)
-    phase -= math.pi / 2
     if scalar:
         return mag[0], phase[0]
     return mag, phase
