@@ -545,7 +545,7 @@ def mass_spring(
     fig = _new_figure((6.4, 5.0 if continuous else 4.0), dpi)
     ratios = [1.25, 2.0, 1.2][:rows]
     grid = fig.add_gridspec(
-        rows, 1, height_ratios=ratios, left=0.11, right=0.97, top=0.9, bottom=0.1, hspace=0.4
+        rows, 1, height_ratios=ratios, left=0.11, right=0.97, top=0.88, bottom=0.1, hspace=0.4
     )
     ax_m = fig.add_subplot(grid[0])
     ax_x = fig.add_subplot(grid[1])
@@ -675,6 +675,7 @@ def pulse_convergence(
     t_max: float | None = None,
     fps: float = 10.0,
     dpi: float = 100,
+    title: str | None = None,
     caption: str | None = None,
 ) -> Animation:
     """The response to ``strength * delta_eps(t - at)`` as ``eps`` runs through ``widths``.
@@ -698,6 +699,8 @@ def pulse_convergence(
         End of the time axis (default ``5 * at``, or 15 when ``at == 0``).
     fps, dpi : float
         Playback rate and resolution (frame ``6.4 x 4.0`` inches).
+    title : str, optional
+        Figure title (default: the force and the system).
     caption : str, optional
         Alternative text.
 
@@ -733,7 +736,8 @@ def pulse_convergence(
     ax = fig.add_subplot(grid[0])
     ax_p = fig.add_subplot(grid[1], sharex=ax)
     fig.suptitle(
-        f"Response to {_fmt(strength)} δ_ε(t − {_fmt(at)}) as ε → 0 ({_system_text(system)})",
+        title
+        or f"Response to {_fmt(strength)} δ_ε(t − {_fmt(at)}) as ε → 0 ({_system_text(system)})",
         fontsize=10,
     )
     ax.plot(
@@ -825,6 +829,7 @@ def _sweep(
     omega_range: tuple[float, float],
     fps: float,
     dpi: float,
+    title: str | None,
     caption: str | None,
 ) -> Animation:
     from .drawing import PALETTE
@@ -853,16 +858,16 @@ def _sweep(
         top = max(float(np.max(c[np.isfinite(c)])) for c in curves)
         ax.set_ylim(0.0, 1.05 * top)
         ax.set_ylabel(f"A = {_fmt(amplitude)} |H(iω)| (m)")
-        title = f"Displacement resonance: A(ω) as r varies (m = {_fmt(m)}, k = {_fmt(k)})"
+        default = f"Displacement resonance: A(ω) as r varies (m = {_fmt(m)}, k = {_fmt(k)})"
     else:
         ax.set_ylim(-math.pi * 1.02, 0.05)
         ax.set_yticks([-math.pi, -3 * math.pi / 4, -math.pi / 2, -math.pi / 4, 0.0])
         ax.set_yticklabels(["−π", "−3π/4", "−π/2", "−π/4", "0"])
         ax.axhline(-math.pi / 2, color=PALETTE["grey"], linestyle=":", linewidth=1.0)
         ax.set_ylabel("φ = arg H(iω) (rad)")
-        title = f"Phase shift φ(ω) as r varies (m = {_fmt(m)}, k = {_fmt(k)})"
+        default = f"Phase shift φ(ω) as r varies (m = {_fmt(m)}, k = {_fmt(k)})"
     ax.axvline(w0, color=PALETTE["grey"], linestyle=":", linewidth=1.0)
-    ax.set_title(title, fontsize=10)
+    ax.set_title(title or default, fontsize=10)
     (line,) = ax.plot(w, curves[0], color=PALETTE["blue"], linewidth=2.2, zorder=10)
     (dot,) = ax.plot(
         [],
@@ -925,6 +930,7 @@ def resonance_sweep(
     *,
     fps: float = 8.0,
     dpi: float = 100,
+    title: str | None = None,
     caption: str | None = None,
 ) -> Animation:
     """The amplitude ``A(ω) = amplitude * |H(iω)|`` as the damping constant r varies.
@@ -945,6 +951,8 @@ def resonance_sweep(
         The ω axis.
     fps, dpi : float
         Playback rate and resolution.
+    title : str, optional
+        Axes title (default: what is swept, with m and k).
     caption : str, optional
         Alternative text.
 
@@ -960,7 +968,7 @@ def resonance_sweep(
     >>> round(float(anim.line.get_ydata().max()), 2)  # F0 / (r sqrt(k/m - r^2/4))
     10.01
     """
-    return _sweep("amplitude", r_values, m, k, amplitude, omega_range, fps, dpi, caption)
+    return _sweep("amplitude", r_values, m, k, amplitude, omega_range, fps, dpi, title, caption)
 
 
 def phase_sweep(
@@ -971,6 +979,7 @@ def phase_sweep(
     *,
     fps: float = 8.0,
     dpi: float = 100,
+    title: str | None = None,
     caption: str | None = None,
 ) -> Animation:
     """The phase shift ``arg H(iω)`` as the damping constant runs through ``r_values``.
@@ -989,6 +998,8 @@ def phase_sweep(
         The ω axis.
     fps, dpi : float
         Playback rate and resolution.
+    title : str, optional
+        Axes title (default: what is swept, with m and k).
     caption : str, optional
         Alternative text.
 
@@ -1005,4 +1016,4 @@ def phase_sweep(
     >>> round(float(anim.line.get_ydata()[i]), 6)
     -1.570796
     """
-    return _sweep("phase", r_values, m, k, 1.0, omega_range, fps, dpi, caption)
+    return _sweep("phase", r_values, m, k, 1.0, omega_range, fps, dpi, title, caption)

@@ -16,8 +16,6 @@ Examples
 --------
 >>> parse_number("1/5"), parse_number("0.25"), parse_number("3")
 (Fraction(1, 5), 0.25, 3)
->>> main(["animate", "--m", "0", "--r", "1", "--k", "1", "--out", "x.mp4"])  # doctest: +SKIP
-2
 """
 
 from __future__ import annotations

@@ -294,27 +294,27 @@ def _animated(n: int, frames: int | None, dpi: float) -> Animation:
         duration = 20.0 if n == 8 else 14.0
         anim = animation.mass_spring(
             Oscillator(1, r, 1), x0=2, duration=duration, frames=nf,
-            title=title + f" (m = 1, r = {r}, k = 1, x(0) = 2)", **common,
+            title=title + f"\nm = 1, r = {r}, k = 1, x(0) = 2", **common,
         )  # fmt: skip
     elif n == 11:
         widths = np.linspace(3.0, 0.1, 100 if frames is None else frames)
         anim = animation.pulse_convergence(
-            Oscillator(1, 3, 1), math.pi, widths, 5, t_max=5 * math.pi, **common
+            Oscillator(1, 3, 1), math.pi, widths, 5, t_max=5 * math.pi, title=title, **common
         )
     elif n == 12:
         anim = animation.mass_spring(
             Oscillator(1, 3, 1), force=Impulse(math.pi, 5), duration=14.0, frames=nf,
-            title=title + " 5 δ(t − π) (m = 1, r = 3, k = 1)", **common,
+            title=title + ": f(t) = 5 δ(t − π)\nm = 1, r = 3, k = 1", **common,
         )  # fmt: skip
     elif n in (16, 18):
         rs = SWEEP_R if frames is None else np.linspace(0.05, 1.4, frames)
         sweep = animation.resonance_sweep if n == 16 else animation.phase_sweep
-        anim = sweep(rs, **common)
+        anim = sweep(rs, title=title, **common)
     else:  # 19, 20
         r, duration = (0.25, 20.0) if n == 19 else (0.01, 11.5)
         anim = animation.mass_spring(
             Oscillator(1, r, 4), force=Harmonic(2, 2, kind="sin"), duration=duration,
-            frames=nf, title=title + f" (m = 1, r = {r}, k = 4, f = 2 sin 2t)", **common,
+            frames=nf, title=title + f"\nm = 1, r = {r}, k = 4, f(t) = 2 sin 2t", **common,
         )  # fmt: skip
     anim.number = n
     return anim
