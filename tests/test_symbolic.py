@@ -538,3 +538,19 @@ def test_agrees_with_numeric_response(system, force):
     ours = sym.lambdify_solution(system.solve(x0=0.5, v0=-1, force=force))(times)
     theirs = system.response(times, x0=0.5, v0=-1, force=force)
     np.testing.assert_allclose(ours, theirs, rtol=1e-9, atol=1e-9)  # x is continuous
+
+
+@pytest.mark.parametrize(
+    "system",
+    [Oscillator(0.1, 2.0, 10), Oscillator(1, 2.0000000000000004, 1), Oscillator(1, 2 - 2e-16, 1)],
+    ids=["decimal-critical", "just-overdamped", "just-underdamped"],
+)
+def test_floats_next_to_critical_damping(system):
+    # 0.1 * 10 is 1 in decimals but not in binary: the case follows the numbers solved with;
+    # expected values: scipy's solve_ivp (the closed form in floats cancels about 1e-9 here)
+    sol = system.solve(x0=1, v0=0.5)
+    assert isinstance(sol, Eq)
+    assert not sol.rhs.has(sympy.nan, sympy.zoo, sympy.oo)
+    ivp = _ivp(system, Harmonic(0, 1), 1.0, 0.5, 10)
+    times = np.linspace(0, 10, 21)
+    np.testing.assert_allclose(sym.lambdify_solution(sol)(times), ivp.sol(times)[0], atol=1e-7)

@@ -296,7 +296,11 @@ def _shifted(expr_of_tau: Any, tau: Symbol, at: Any) -> Any:
 
 
 def _plant(system: Oscillator) -> _Plant:
-    return _Plant(*_params(system), system.damping)
+    # the case is decided on the very numbers solved with: a float is taken at its
+    # shortest decimal form here (0.1 is 1/10), which may sit on the other side of
+    # critical damping than its binary value does (Oscillator.damping)
+    params = _params(system)
+    return _Plant(*params, classify(*params))
 
 
 # -- forces as expressions and transforms ---------------------------------------------
@@ -599,7 +603,7 @@ def solve(system: Oscillator, x0: Any = 0, v0: Any = 0, force: Any = None) -> An
     total += _forced(plant, force)
     if not exact_inputs:
         total = _to_floats(total)
-    return Eq(x(t), total)
+    return Eq(x(t), total, evaluate=False)
 
 
 def _forced(plant: _Plant, force: Any) -> Any:
