@@ -60,6 +60,9 @@ if TYPE_CHECKING:
 
 __all__ = [
     "F_0",
+    "F",
+    "X",
+    "a",
     "amplitude_phase",
     "classify",
     "d",
@@ -108,7 +111,9 @@ omega = Symbol("omega", positive=True)
 x = Function("x")
 """The displacement ``x(t)``."""
 X = Function("X")
+"""The Laplace transform ``X(s)`` of the displacement."""
 F = Function("F")
+"""The Laplace transform ``F(s)`` of the force."""
 m, r, k = sympy.symbols("m r k", positive=True)
 """Mass, damping constant and spring constant of the general (symbolic) oscillator."""
 x_0, v_0 = sympy.symbols("x_0 v_0", real=True)
