@@ -232,3 +232,19 @@ def test_describe_force_and_animation_repr():
     assert describe_force(osc.Step(1, 3)) == "3 u(t − 1)"
     assert isinstance(resonance_sweep([0.5], dpi=DPI), Animation)
     assert repr(resonance_sweep([0.5, 1], dpi=DPI)).startswith("<Animation: 2 frames")
+
+
+def test_energy_bar_adds_up_to_the_initial_energy():
+    system = osc.Oscillator(1, 0.5, 1)
+    anim = mass_spring(system, x0=2, duration=10, frames=6, dpi=DPI, energy=True)
+    t = anim.times
+    x = system.response(t, x0=2)
+    v = system.velocity(t, x0=2)
+    for i in range(anim.frame_count):
+        anim.set_frame(i)
+        kinetic, potential, dissipated = (bar.get_width() for bar in anim.energy_bars)
+        assert kinetic == pytest.approx(0.5 * v[i] ** 2, abs=1e-12)
+        assert potential == pytest.approx(0.5 * x[i] ** 2, abs=1e-12)
+        assert kinetic + potential + dissipated == pytest.approx(2.0, abs=1e-4)  # k x0^2 / 2
+        assert anim.energy_bars[1].get_x() == pytest.approx(kinetic)
+        assert np.array_equal(anim.frame(i), anim.redraw_frame(i))

@@ -480,6 +480,7 @@ def mass_spring(
     *,
     fps: float = 15.0,
     dpi: float = 100,
+    energy: bool = False,
     title: str | None = None,
     caption: str | None = None,
 ) -> Animation:
@@ -505,7 +506,11 @@ def mass_spring(
     fps : float
         Playback rate.
     dpi : float
-        Resolution; the frame is ``6.4 x 4.0`` inches (``6.4 x 5.0`` with a force panel).
+        Resolution; the frame is ``6.4 x 4.0`` inches (``6.4 x 5.0`` with a force panel,
+        0.8 inch more with the energy bar).
+    energy : bool
+        Add a bar under the mechanism splitting the energy into kinetic, potential and
+        dissipated parts (see :func:`oscillation.plots.energies`).
     title, caption : str, optional
         Figure title and alternative text (defaults describe the system).
 
@@ -541,14 +546,18 @@ def mass_spring(
     f_frames = force(times) if continuous else None
     f_scale = float(np.max(np.abs(f_curve))) if f_curve is not None else 0.0
 
-    rows = 3 if continuous else 2
-    fig = _new_figure((6.4, 5.0 if continuous else 4.0), dpi)
-    ratios = [1.25, 2.0, 1.2][:rows]
+    ratios = [1.25] + ([0.35] if energy else []) + [2.0] + ([1.2] if continuous else [])
+    height = (5.0 if continuous else 4.0) + (0.8 if energy else 0.0)
+    fig = _new_figure((6.4, height), dpi)
     grid = fig.add_gridspec(
-        rows, 1, height_ratios=ratios, left=0.11, right=0.97, top=0.88, bottom=0.1, hspace=0.4
-    )
+        len(ratios), 1, height_ratios=ratios, left=0.11, right=0.97, top=1 - 0.48 / height,
+        bottom=0.4 / height, hspace=0.4 * 4.0 / height,
+    )  # fmt: skip
     ax_m = fig.add_subplot(grid[0])
-    ax_x = fig.add_subplot(grid[1])
+    # Axes are drawn in the order they are added; each moving artist must lie above
+    # whatever later Axes draw, so the energy bar comes before the x(t) panel.
+    ax_e = fig.add_subplot(grid[1]) if energy else None
+    ax_x = fig.add_subplot(grid[2 if energy else 1])
     amax = float(np.max(np.abs(x_curve))) if x_curve.size else 0.0
     drawing = MassSpringDrawing(
         ax_m,
@@ -613,7 +622,7 @@ def mass_spring(
     moving = [*drawing.moving, marker, clock]
     f_marker = None
     if continuous:
-        ax_f = fig.add_subplot(grid[2], sharex=ax_x)
+        ax_f = fig.add_subplot(grid[-1], sharex=ax_x)
         ax_f.plot(t_curve, f_curve, color=PALETTE["green"], linestyle="--", linewidth=1.4)
         ax_f.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
         ax_f.set_ylabel("f(t) (N)")
@@ -634,6 +643,39 @@ def mass_spring(
         ax_x.tick_params(labelbottom=False)
     else:
         ax_x.set_xlabel("t (s)")
+    bars = None
+    if ax_e is not None:
+        from .plots import energies
+
+        e = energies(system, t_curve, x0=x0, v0=v0, force=force)
+        at_frames = np.searchsorted(t_curve, times)
+        parts = [e[key][at_frames] for key in ("kinetic", "potential", "dissipated")]
+        total = float(np.max(parts[0] + parts[1] + parts[2]))
+        ax_e.set_xlim(0.0, 1.02 * total if total > 0 else 1.0)
+        ax_e.set_ylim(0.0, 1.0)
+        ax_e.set_yticks([])
+        ax_e.tick_params(axis="x", labelsize=7, pad=1)
+        ax_e.set_ylabel("E (J)", fontsize=7, rotation=0, ha="right", va="center")
+        from matplotlib.patches import Rectangle
+
+        styles = [
+            ("kinetic", PALETTE["vermillion"], ""),
+            ("potential", PALETTE["sky"], "////"),
+            ("dissipated", "#bbbbbb", ".."),
+        ]
+        bars = []
+        for j, (name, colour, hatch) in enumerate(styles):
+            bar = Rectangle(
+                (0.0, 0.15), 0.0, 0.7, facecolor=colour, hatch=hatch, edgecolor="white",
+                linewidth=0.3, label=name, zorder=10 + 0.01 * j,
+            )  # fmt: skip
+            ax_e.add_patch(bar)
+            bars.append(bar)
+        ax_e.legend(
+            handles=bars, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, fontsize=7,
+            frameon=False, borderaxespad=0.1, handlelength=1.2,
+        )  # fmt: skip
+        moving.extend(bars)
     dt = duration / max(len(times) - 1, 1)
     strikes = [float(b.at) for b in impulses]
 
@@ -646,6 +688,12 @@ def mass_spring(
         clock.set_text(f"t = {t:.2f} s")
         if f_marker is not None:
             f_marker.set_data([t], [f_frames[i]])
+        if bars is not None:
+            left = 0.0
+            for bar, part in zip(bars, parts, strict=True):
+                bar.set_x(left)
+                bar.set_width(float(part[i]))
+                left += float(part[i])
 
     update(0)
     if caption is None:
@@ -662,6 +710,7 @@ def mass_spring(
     anim.drawing = drawing
     anim.x = x
     anim.system = system
+    anim.energy_bars = bars
     return anim
 
 
