@@ -283,6 +283,7 @@ class Unknown(Force):
         (object(), TypeError, "object"),
         (lambda u: u, TypeError, "function"),
         (Unknown(), TypeError, "known force class"),
+        (Impulse(1) + Unknown(), TypeError, "known force class, got <test_symbolic.Unknown"),
         (Eq(t, 1), TypeError, "Equality"),
         (sin(sympy.Symbol("w") * t), ValueError, "also in w"),
         (x(t), ValueError, "explicit expression"),

@@ -52,7 +52,7 @@ from sympy import (
 )
 
 from ._numbers import _is_sympy, check_number, is_exact
-from .forcing import Force, ForceSum, Harmonic, Impulse, Pulse, Step
+from .forcing import Force, Harmonic, Impulse, Pulse, Step
 from .model import Damping, Oscillator
 
 if TYPE_CHECKING:
@@ -173,8 +173,9 @@ def _check_system(system: Any) -> Oscillator:
 def _check_force(force: Any) -> Any:
     """``force`` if it is None, a known force or a sympy expression of ``t``; else raise."""
     if force is None or isinstance(force, Force):
-        if isinstance(force, Force) and not isinstance(force, (*_CLASSES, ForceSum)):
-            raise TypeError(f"force must be a known force class, got {force!r}")
+        for term in () if force is None else force.terms:
+            if not isinstance(term, _CLASSES):
+                raise TypeError(f"force must be a known force class, got {term!r}")
         return force
     if isinstance(force, str):
         raise TypeError(
