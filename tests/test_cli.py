@@ -74,7 +74,7 @@ def test_animate_writes_a_video(tmp_path, capsys):
     assert "8 frames" in capsys.readouterr().out
     gif = tmp_path / "blow.gif"
     argv = ["animate", "--m", "1", "--r", "3", "--k", "1", "--impulse", "3.14", "5",
-            "--frames", "5", "--dpi", "30", "--out", str(gif)]  # fmt: skip
+            "--frames", "5", "--dpi", "30", "--energy", "--out", str(gif)]  # fmt: skip
     assert main(argv) == 0
     with Image.open(gif) as im:
         assert im.n_frames == 5

@@ -169,6 +169,7 @@ def build_parser() -> argparse.ArgumentParser:
     ani.add_argument("--frames", type=_positive_int, default=150, help="number of frames")
     ani.add_argument("--fps", type=_positive, default=15, help="frames per second")
     ani.add_argument("--dpi", type=_positive, default=100, help="resolution")
+    ani.add_argument("--energy", action="store_true", help="add the energy bar")
     ani.add_argument("--out", type=Path, required=True, help="output file: .mp4, .gif or .webp")
     ani.set_defaults(subparser=ani)
     return parser
@@ -243,7 +244,7 @@ def _animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         parser.error(f"the folder of --out does not exist: {args.out.parent}")
     anim = mass_spring(
         system, x0=args.x0, v0=args.v0, force=force, duration=float(args.duration),
-        frames=args.frames, fps=float(args.fps), dpi=float(args.dpi),
+        frames=args.frames, fps=float(args.fps), dpi=float(args.dpi), energy=args.energy,
     )  # fmt: skip
     anim.save(args.out)
     print(f"wrote {args.out} ({anim.frame_count} frames)")
