@@ -80,13 +80,17 @@ def _all_pages(book: BookBuild) -> dict[str, str]:
 
 def test_build_is_clean(book: BookBuild) -> None:
     assert "Executing notebook failed" not in book.log
-    assert "WARNING" not in book.log.replace("[IPKernelApp] WARNING", "")
+    log = book.log.replace("[IPKernelApp] WARNING", "")  # the kernel's own start-up notice
+    for word in ("WARNING", "ERROR", "CRITICAL", "SEVERE"):
+        assert word not in log, f"the build printed a {word}"
     assert (book.html / "index.html").is_file()
 
 
 @pytest.mark.parametrize("chapter", CHAPTERS)
 def test_chapter_present_and_numbered(pages: dict[str, str], chapter: str) -> None:
-    title = re.search(r"<h1>(.*?)<a class=\"headerlink\"", pages[chapter], re.S)
+    title = re.search(
+        r"<h1><span class=\"section-number\">(.*?)<a class=\"headerlink\"", pages[chapter]
+    )
     assert title, f"{chapter}: no <h1>"
     text = re.sub(r"<[^>]+>", "", title.group(1)).replace("\xa0", " ").strip()
     assert text.startswith(TITLES[chapter]), text
@@ -95,8 +99,9 @@ def test_chapter_present_and_numbered(pages: dict[str, str], chapter: str) -> No
 @pytest.mark.parametrize("chapter", CHAPTERS)
 def test_no_execution_errors_in_pages(pages: dict[str, str], chapter: str) -> None:
     page = pages[chapter]
-    assert "Traceback (most recent call last)" not in page
+    # (tracebacks inside docstring examples of the API reference are not cell outputs)
     assert 'class="output traceback' not in page
+    assert 'class="output error' not in page
     assert "cell_output docutils container" in page or chapter == "api"
 
 
@@ -107,7 +112,7 @@ def test_paper_figure_present(pages: dict[str, str], n: int) -> None:
     fig = _figure_html(page, n)
     assert "<figcaption" in fig, f"Fig. {n}: no caption"
     caption = re.sub(r"<[^>]+>", "", fig[fig.index("<figcaption") :]).replace("\xa0", " ")
-    assert f"paper's Fig. {n}." in caption, caption
+    assert re.search(rf"paper.s Fig\. {n}\.", caption), caption
     if n in ANIMATED:
         assert "data:video/mp4;base64," in fig or "data:image/png;base64," in fig, (
             f"Fig. {n} should be an embedded animation"

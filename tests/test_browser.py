@@ -80,7 +80,8 @@ def test_math_typeset_offline(open_page, book: BookBuild, chapter: str) -> None:
     if not book.offline_mathjax:
         pytest.skip("MathJax is not vendored (npm missing: apt-get install -y npm)")
     page, blocked, errors = open_page(chapter)
-    _typeset(page)
+    if page.locator("script[src*='tex-mml-chtml']").count():
+        _typeset(page)
     math = page.locator("mjx-container").count()
     raw = page.locator("main").inner_text()
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)

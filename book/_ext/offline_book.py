@@ -69,7 +69,32 @@ def _add_ipynb_download(
     target = Path(app.outdir) / "_sources" / f"{pagename}.ipynb"
     target.parent.mkdir(parents=True, exist_ok=True)
     shutil.copy2(executed, target)
+    _merge_cached_outputs(app, target)
     context["ipynb_source"] = f"{pagename}.ipynb"
+
+
+def _merge_cached_outputs(app: Sphinx, notebook_path: Path) -> None:
+    """Put the cached outputs into a notebook that myst-nb wrote without them.
+
+    When a chapter comes from the execution cache, myst-nb 1.4 renders the cached
+    outputs but writes ``jupyter_execute/<page>.ipynb`` from the unexecuted notebook.
+    """
+    import nbformat
+
+    notebook = nbformat.read(notebook_path, as_version=4)
+    code = [cell for cell in notebook.cells if cell.cell_type == "code"]
+    if not code or any(cell.get("outputs") for cell in code):
+        return
+    from jupyter_cache import get_cache
+
+    cache_path = app.config.nb_execution_cache_path or str(
+        Path(app.outdir).parent / ".jupyter_cache"
+    )
+    try:
+        _, merged = get_cache(cache_path).merge_match_into_notebook(notebook)
+    except KeyError:  # not in the cache (execution off): offer it unexecuted
+        return
+    nbformat.write(merged, notebook_path)
 
 
 def _is_thebe_asset(asset: Any) -> bool:
