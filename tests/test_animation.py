@@ -248,3 +248,15 @@ def test_energy_bar_adds_up_to_the_initial_energy():
         assert kinetic + potential + dissipated == pytest.approx(2.0, abs=1e-4)  # k x0^2 / 2
         assert anim.energy_bars[1].get_x() == pytest.approx(kinetic)
         assert np.array_equal(anim.frame(i), anim.redraw_frame(i))
+
+
+def test_dropped_frames_in_the_player_are_an_error(monkeypatch):
+    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=3, dpi=DPI)
+
+    class Truncating:  # what matplotlib returns when it stops at the embed limit
+        def to_jshtml(self, fps, default_mode):
+            return 'frames[0] = "data:image/png;base64,AAAA"'
+
+    monkeypatch.setattr(anim, "to_funcanimation", Truncating)
+    with pytest.raises(RuntimeError, match="holds 1 of 3 frames"):
+        anim.to_jshtml()

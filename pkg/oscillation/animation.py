@@ -341,17 +341,20 @@ class Animation:
             buf = io.BytesIO()
             self.figure.savefig(buf, format="png")
         estimate = 1.5 * self.frame_count * len(base64.encodebytes(buf.getvalue())) / 2**20
-        limit = max(float(mpl.rcParams["animation.embed_limit"]), estimate + 1.0)
-        with mpl.rc_context({"animation.embed_limit": limit}), self.full_redraw():
-            html = self.to_funcanimation().to_jshtml(fps=self.fps, default_mode="once")
-        self._background = None
-        found = html.count("data:image/png;base64,")
-        if found != self.frame_count:
-            raise RuntimeError(
-                f"the HTML player holds {found} of {self.frame_count} frames: "
-                "animation.embed_limit was exceeded"
-            )
-        return html
+        found = 0
+        for _ in range(2):  # a second try sized from the first, should frames grow
+            limit = max(float(mpl.rcParams["animation.embed_limit"]), estimate + 1.0)
+            with mpl.rc_context({"animation.embed_limit": limit}), self.full_redraw():
+                html = self.to_funcanimation().to_jshtml(fps=self.fps, default_mode="once")
+            self._background = None
+            found = html.count("data:image/png;base64,")
+            if found == self.frame_count:
+                return html
+            estimate = 2.0 * limit * self.frame_count / max(found, 1)
+        raise RuntimeError(
+            f"the HTML player holds {found} of {self.frame_count} frames: "
+            "animation.embed_limit was exceeded"
+        )
 
     def _repr_html_(self) -> str:
         if self._html is None:
