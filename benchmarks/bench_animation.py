@@ -4,8 +4,8 @@ The figure is the paper's Fig. 19 (a forced mass-spring animation, three panels)
 100 frames and 100 dpi. Three comparisons, each of the same figure state:
 
 - frames: our blitting (restore the background, draw only the moving artists) vs
-  ``FuncAnimation.save`` with a writer that grabs each fully redrawn frame; the
-  frames are compared pixel for pixel;
+  ``FuncAnimation.save`` with a writer that keeps each frame FuncAnimation fully
+  redrew (one full draw per frame); the frames are compared pixel for pixel;
 - MP4: ``Animation.save`` (blitted frames piped to ffmpeg) vs ``FuncAnimation.save``
   through matplotlib's ``FFMpegWriter``, same ffmpeg binary and encoder settings;
 - HTML: our embedded H.264 ``<video>`` vs ``FuncAnimation.to_jshtml`` (PNG frames),
@@ -30,16 +30,20 @@ DPI = 100
 
 
 class _GrabFrames(AbstractMovieWriter):
-    """A writer that keeps each frame matplotlib redraws (no encoding)."""
+    """A writer that keeps each frame as FuncAnimation drew it (no encoding, no extra draw).
+
+    ``FuncAnimation.save`` redraws the whole figure after each frame update (its
+    ``draw_idle``); this writer only copies that canvas, so the comparison is one full
+    redraw per frame against one blit per frame. (Real writers such as ``FFMpegWriter``
+    add a second full draw through ``savefig``: see the MP4 row.)
+    """
 
     def setup(self, fig, outfile, dpi=None):
         super().setup(fig, outfile, dpi)
         self.frames = []
 
     def grab_frame(self, **savefig_kwargs):
-        canvas = self.fig.canvas
-        canvas.draw()
-        self.frames.append(np.asarray(canvas.buffer_rgba())[..., :3].copy())
+        self.frames.append(np.asarray(self.fig.canvas.buffer_rgba())[..., :3].copy())
 
     def finish(self):
         pass
