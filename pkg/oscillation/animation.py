@@ -149,7 +149,14 @@ class Animation:
     # -- basic facts ------------------------------------------------------------------
     @property
     def frame_count(self) -> int:
-        """The number of frames."""
+        """The number of frames.
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> anim.frame_count
+        2
+        """
         return len(self.times)
 
     def __len__(self) -> int:
@@ -157,7 +164,14 @@ class Animation:
 
     @property
     def size(self) -> tuple[int, int]:
-        """``(width, height)`` of a frame in pixels."""
+        """``(width, height)`` of a frame in pixels.
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> anim.size  # 6.4 x 4 inches at 20 dpi
+        (128, 80)
+        """
         w, h = self.figure.canvas.get_width_height()
         return int(w), int(h)
 
@@ -167,7 +181,15 @@ class Animation:
 
     # -- rendering ------------------------------------------------------------------------
     def set_frame(self, i: int) -> None:
-        """Put the moving artists in the state of frame ``i`` (nothing is drawn)."""
+        """Put the moving artists in the state of frame ``i`` (nothing is drawn).
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> anim.set_frame(1)
+        >>> anim.moving[2].get_text()
+        'r = 1.00 N s/m'
+        """
         n = self.frame_count
         if not -n <= i < n:
             raise IndexError(f"frame index {i} out of range for {n} frames")
@@ -189,26 +211,57 @@ class Animation:
         return canvas.buffer_rgba()
 
     def frame(self, i: int) -> np.ndarray:
-        """Frame ``i`` as an ``(height, width, 3)`` uint8 RGB array, rendered by blitting."""
+        """Frame ``i`` as an ``(height, width, 3)`` uint8 RGB array, rendered by blitting.
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> anim.frame(-1).shape, anim.frame(0).dtype
+        ((80, 128, 3), dtype('uint8'))
+        """
         if self._frames is not None:
             return self._frames[i]
         return np.asarray(self._blit(i))[..., :3].copy()
 
     def iter_frames(self) -> Iterator[np.ndarray]:
-        """Every frame in order (RGB arrays), rendered by blitting."""
+        """Every frame in order (RGB arrays), rendered by blitting.
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> sum(1 for _ in anim.iter_frames())
+        2
+        """
         for i in range(self.frame_count):
             yield self.frame(i)
 
     @property
     def frames(self) -> list[np.ndarray]:
-        """All frames as RGB arrays (rendered once, then kept)."""
+        """All frames as RGB arrays (rendered once, then kept).
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> len(anim.frames), anim.frames[0] is anim.frame(0)
+        (2, True)
+        """
         if self._frames is None:
             self._frames = list(self.iter_frames())
         return self._frames
 
     @contextlib.contextmanager
     def full_redraw(self) -> Iterator[None]:
-        """Within this context the moving artists are ordinary: a full draw shows them."""
+        """Within this context the moving artists are ordinary: a full draw shows them.
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> with anim.full_redraw():
+        ...     anim.moving[0].get_animated()
+        False
+        >>> anim.moving[0].get_animated()
+        True
+        """
         for artist in self.moving:
             artist.set_animated(False)
         try:
@@ -218,7 +271,14 @@ class Animation:
                 artist.set_animated(True)
 
     def redraw_frame(self, i: int) -> np.ndarray:
-        """Frame ``i`` rendered by matplotlib's full redraw (slow; for comparisons)."""
+        """Frame ``i`` rendered by matplotlib's full redraw (slow; for comparisons).
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> bool(np.array_equal(anim.redraw_frame(0), anim.frame(0)))
+        True
+        """
         self.set_frame(i)
         with self.full_redraw():
             self.figure.canvas.draw()
@@ -231,6 +291,14 @@ class Animation:
 
         Save or render it inside :meth:`full_redraw` (otherwise the moving artists,
         being animated, are left out of each full draw).
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> with anim.full_redraw():
+        ...     html = anim.to_funcanimation().to_jshtml()
+        >>> html.count("data:image/png;base64,")
+        2
         """
         from matplotlib.animation import FuncAnimation
 
@@ -295,7 +363,14 @@ class Animation:
             raise RuntimeError(f"ffmpeg failed: {err.strip()}")
 
     def to_mp4(self, fps: float | None = None) -> bytes:
-        """The animation as H.264 MP4 bytes (``VIDEO_OPTIONS``; needs ffmpeg)."""
+        """The animation as H.264 MP4 bytes (``VIDEO_OPTIONS``; needs ffmpeg).
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> find_ffmpeg() is None or anim.to_mp4()[4:8] == b"ftyp"
+        True
+        """
         with tempfile.TemporaryDirectory() as tmp:
             path = Path(tmp, "animation.mp4")
             self._encode(path, VIDEO_OPTIONS, fps or self.fps)
@@ -305,6 +380,12 @@ class Animation:
         """A ``<video controls>`` element with the MP4 embedded as base64.
 
         Raises ``ValueError`` when the video exceeds ``animation.embed_limit`` (MB).
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> find_ffmpeg() is None or anim.to_html5_video().startswith("<video controls")
+        True
         """
         import matplotlib as mpl
 
@@ -331,6 +412,12 @@ class Animation:
         ``animation.embed_limit`` is raised explicitly, for this call only, to what the
         frames need, and the result is checked to hold every frame: matplotlib would
         otherwise drop the frames past the limit with only a log message.
+
+        Examples
+        --------
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> anim.to_jshtml().count("data:image/png;base64,")
+        2
         """
         import io
 

@@ -392,6 +392,14 @@ class MassSpringDrawing:
             drawn as an arrow above the mass when the drawing has one.
         blow : bool
             Show the hammer-blow flash (when the drawing has one).
+
+        Examples
+        --------
+        >>> from matplotlib.figure import Figure
+        >>> picture = MassSpringDrawing(Figure().add_subplot(), force_arrow=True)
+        >>> picture.update(0.5, force=1.0)
+        >>> float(picture.spring.get_xdata()[-1]), float(picture.arrow.get_xy()[3][0])
+        (5.5, 8.0)
         """
         left = self.mass_left(x)
         w, h = self.mass_width, self.mass_height
