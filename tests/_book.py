@@ -72,9 +72,10 @@ def build_book(tmp_root: Path) -> BookBuild:
     cmd = [_jupyter_book(), "build", str(ROOT), "--path-output", str(out)]
     cmd += ["--builder", "html", "-W", "-n", "--keep-going"]
     start = time.perf_counter()
-    proc = subprocess.run(
-        cmd, cwd=ROOT, capture_output=True, text=True, env={**os.environ, "MPLBACKEND": "Agg"}
-    )
+    # The kernels must use their inline backend to show pyplot figures: the test
+    # session's MPLBACKEND=Agg (conftest) is not passed on.
+    env = {key: value for key, value in os.environ.items() if key != "MPLBACKEND"}
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env)
     seconds = time.perf_counter() - start
     log = proc.stdout + proc.stderr
     if proc.returncode != 0:

@@ -123,6 +123,16 @@ def test_paper_figure_present(pages: dict[str, str], n: int) -> None:
         assert all(re.search(r'alt="[^"]{10,}"', img) for img in imgs), f"Fig. {n}: no alt text"
 
 
+# Figures beyond the paper's (energy, phase portrait, error plots, Bode plot, exercises).
+IMAGES = {"animation": 1, "free": 8, "impulse": 3, "resonance": 8}
+
+
+@pytest.mark.parametrize("chapter", sorted(IMAGES))
+def test_all_figures_rendered(pages: dict[str, str], chapter: str) -> None:
+    images = len(re.findall(r"<img[^>]*src=\"[^\"]+\"", pages[chapter]))
+    assert images >= IMAGES[chapter], f"{chapter}: {images} images"
+
+
 @pytest.mark.parametrize("n", sorted(ANIMATED))
 def test_animation_within_budget(pages: dict[str, str], n: int) -> None:
     page = next(p for p in pages.values() if f'id="fig-paper-{n:02d}"' in p)

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import os
-
 import pytest
 from _book import CHAPTERS, ROOT
 
@@ -18,7 +16,7 @@ def test_chapter_executes(chapter: str, monkeypatch: pytest.MonkeyPatch) -> None
     path = ROOT / "book" / f"{chapter}.md"
     notebook = jupytext.read(path)
     assert notebook.metadata["kernelspec"]["name"] == "python3"
-    monkeypatch.setenv("MPLBACKEND", "module://matplotlib_inline.backend_inline")
+    monkeypatch.delenv("MPLBACKEND", raising=False)  # the kernel's inline backend shows figures
     client = nbclient.NotebookClient(
         notebook,
         timeout=600,
@@ -33,4 +31,6 @@ def test_chapter_executes(chapter: str, monkeypatch: pytest.MonkeyPatch) -> None
             assert output.get("output_type") != "error", f"{chapter}: {output.get('ename')}"
             if output.get("output_type") == "stream" and output.get("name") == "stderr":
                 pytest.fail(f"{chapter} wrote to stderr: {output.get('text')!r}")
-    assert os.path.isfile(path)
+        if "plt." in cell.source or "plot_" in cell.source:
+            shown = [o for o in cell.get("outputs", []) if "image/png" in o.get("data", {})]
+            assert shown, f"{chapter}: a plotting cell shows no figure:\n{cell.source[:200]}"
