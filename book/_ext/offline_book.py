@@ -15,6 +15,12 @@ No launch service
     page, for a "launch" button this book does not have. Both are removed here, so that
     no page names anything to fetch from the network.
 
+Property docstrings
+    napoleon reads a property docstring whose first line is ``something: text`` as
+    ``type: description`` and prints "Type: something". The package's properties use
+    that shape for prose ("The damping case: undamped when ..."), so the first colon of
+    such a line is shown as a dash instead (in the API reference only).
+
 Notebook downloads
     sphinx-book-theme offers a page's executed notebook for download only when a launch
     service (Binder, JupyterHub, ...) is configured, which this offline book does not
@@ -24,6 +30,7 @@ Notebook downloads
 
 from __future__ import annotations
 
+import re
 import shutil
 from pathlib import Path
 from typing import Any
@@ -119,8 +126,22 @@ def _drop_thebe_config(app: Sphinx, doctree: nodes.document, docname: str) -> No
             node.parent.remove(node)
 
 
+_INLINE_TYPE = re.compile(r"^(?P<head>[^:]*?[^:\s]):(?!:)\s+(?P<rest>.*)$")
+
+
+def _property_prose(
+    app: Sphinx, what: str, name: str, obj: Any, options: Any, lines: list[str]
+) -> None:
+    if what == "property" and lines and not lines[0].startswith(":"):
+        match = _INLINE_TYPE.match(lines[0])
+        if match and "`" not in match["head"].replace("``", ""):
+            lines[0] = f"{match['head']} \N{EM DASH} {match['rest']}"
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
     app.connect("config-inited", _use_local_mathjax)
+    # Before napoleon turns the docstring into fields (default priority 500).
+    app.connect("autodoc-process-docstring", _property_prose, priority=400)
     app.connect("html-page-context", _drop_thebe_assets, priority=900)
     # After sphinx-thebe adds its configuration node (default priority 500).
     app.connect("doctree-resolved", _drop_thebe_config, priority=900)
