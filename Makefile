@@ -20,7 +20,7 @@ test: $(STAMP)
 
 # The book: chapters executed at build time (cached in _build/.jupyter_cache; OSC_BOOK_FRESH=1,
 # as in CI, clears the cache so every chapter runs afresh); any warning or failing cell fails it.
-CHAPTERS := $(wildcard book/*.md)
+CHAPTERS := $(filter-out book/index.md,$(wildcard book/*.md))
 
 book: $(STAMP)
 	bash book/_tools/fetch_mathjax.sh
