@@ -102,6 +102,15 @@ def _constant_force(m: mpf, a: list[list[mpf]], amp: mpf, tau: mpf) -> mpmath.ma
     return _expm(big, tau) * mpmath.matrix([mpf(0), mpf(0), mpf(1)])
 
 
+def steady_amplitude(params: tuple[float, float, float], amplitude: float, omega: float) -> float:
+    """``|amplitude / (k - m w^2 + i r w)|`` at 50 digits; 0.0 where it is infinite."""
+    with mp.workdps(DPS):
+        m, r, k = (mpf(p) for p in params)
+        w = mpf(omega)
+        den = mpmath.mpc(k - m * w * w, r * w)
+        return 0.0 if den == 0 else float(abs(mpf(amplitude) / den))
+
+
 def states(params, times, x0=0.0, v0=0.0, force=()) -> tuple[list[float], list[float]]:
     """:func:`state` at each time, rounded to floats: ``(xs, vs)``."""
     xs, vs = [], []

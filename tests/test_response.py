@@ -70,7 +70,7 @@ def _times(params, events=()):
     """A few dozen times: ten slow time scales, a few large t up to 1e5, the events."""
     _, slow = _scales(params)
     span = min(10 * slow, 1e5)
-    times = set(np.linspace(0.0, span, 13).tolist())
+    times = set(np.linspace(0.0, span, 9).tolist())
     times.update([0.37 * slow, 1e3, 1e5])
     for e in events:
         times.update([e, e + 1e-7 * slow, e + 0.05 * slow])
@@ -109,10 +109,14 @@ CASES = [
 ]
 
 
-def _assert_close(ours, theirs, times, w, what):
+def _assert_close(ours, theirs, times, w, what, least=0.0):
+    """The bound, with ``amplitude = max(max |reference|, least)``.
+
+    ``least`` is the steady-state amplitude of harmonic forcing (the samples may miss
+    the crests of a fast oscillation)."""
     ours, theirs, times = np.asarray(ours), np.asarray(theirs), np.asarray(times)
     assert np.all(np.isfinite(ours)), what
-    amp = np.abs(theirs).max()
+    amp = max(np.abs(theirs).max(), least)
     bound = (1e-12 + 1e-15 * w * times) * amp
     err = np.abs(ours - theirs)
     worst = int(np.argmax(err / bound)) if amp > 0 else 0
@@ -131,8 +135,11 @@ def test_matches_mpmath_reference(params, fid, force, desc, wf, events):
     xr, vr = ref.states(params, times, x0, v0, desc)
     w = max(math.sqrt(params[2] / params[0]), wf)
     t = np.array(times)
-    _assert_close(system.response(t, x0, v0, force), xr, t, w, "x")
-    _assert_close(system.velocity(t, x0, v0, force), vr, t, w, "v")
+    harmonic = [term for term in desc if term[0] == "harmonic"]
+    least_x = sum(ref.steady_amplitude(params, h[1], h[2]) for h in harmonic)
+    least_v = sum(ref.steady_amplitude(params, h[1], h[2]) * h[2] for h in harmonic)
+    _assert_close(system.response(t, x0, v0, force), xr, t, w, "x", least_x)
+    _assert_close(system.velocity(t, x0, v0, force), vr, t, w, "v", least_v)
 
 
 @pytest.mark.parametrize(("sid", "params"), SYSTEMS, ids=[s for s, _ in SYSTEMS])

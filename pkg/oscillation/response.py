@@ -106,10 +106,6 @@ def _check_force(force: Any, *, allow_callable: bool) -> Any:
 
 
 # -- constants of one oscillator ---------------------------------------------------
-def _exact_float(value: Any) -> float:
-    return float(value)
-
-
 @dataclass(frozen=True)
 class _Consts:
     m: float
@@ -138,7 +134,7 @@ def _consts(system: Oscillator) -> _Consts:
     elif sign == 0:
         case = "crit"
     else:
-        g = math.sqrt(_exact_float(system._discriminant_exact)) / (2.0 * m)
+        g = math.sqrt(float(system._discriminant_exact)) / (2.0 * m)
         s2 = -(a + g)
         s1 = -w0sq / (a + g)
         case = "over"
@@ -268,14 +264,10 @@ def _psi(c: _Consts, tau: np.ndarray) -> np.ndarray:
 
 
 # -- harmonic forcing --------------------------------------------------------------
-def _exact_omega(force: Harmonic) -> Any:
-    return exact(force.omega)
-
-
 def _harmonic_numbers(system: Oscillator, force: Harmonic) -> tuple[float, float, float]:
     """``(w, k - m w^2, w_d^2 - w^2)`` with the differences computed exactly."""
     m, r, k = system._exact
-    w = _exact_omega(force)
+    w = exact(force.omega)
     if _is_sympy(m) or _is_sympy(w):
         from ._numbers import to_sympy
 
