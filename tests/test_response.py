@@ -42,6 +42,8 @@ SYSTEMS = [
     ("d=+1e-15r2", _near_critical(1e-15)),
     ("d=-1e-9r2", _near_critical(-1e-9)),
     ("d=+1e-9r2", _near_critical(1e-9)),
+    ("zeta-1.1", (1.0, 2.2, 1.0)),  # next to critical, g < a/2
+    ("zeta-1.2", (1.0, 2.4, 1.0)),  # g > a/2: the two-exponential forms
     ("paper-overdamped", (1.0, 4.0, 1.0)),
     ("zeta-1e4", (1e-3, 2e4 * math.sqrt(10.0), 1e4)),
     ("zeta-1e8", (1.0, 2e8, 1.0)),
@@ -305,3 +307,25 @@ def test_steady_state_undamped_at_resonance_raises():
 def test_steady_state_needs_harmonic():
     with pytest.raises(TypeError, match="force must be a Harmonic"):
         Oscillator(1, 0, 4).steady_state(Step())
+
+
+def test_two_subtracted_steps_would_fail_the_bound():
+    """The bound is sharp enough to see the cancellation DESIGN.md warns of.
+
+    A pulse of width 1e-6 written as the difference of two steps loses about six digits;
+    our pulse meets (1e-12 + 1e-15 w t) * amplitude against the mpmath reference.
+    """
+    params = (1.0, 0.25, 4.0)
+    system = Oscillator(*params)
+    at, width, strength = 1.0, 1e-6, 2.0
+    times = [1.5, 3.0, 7.0, 20.0]
+    xr, _ = ref.states(params, times, force=[("pulse", at, width, strength)])
+    height = strength / width
+    naive = system.response(times, force=Step(at, height)) - system.response(
+        times, force=Step(at + width, height)
+    )
+    ours = system.response(times, force=Pulse(at, width, strength))
+    amp = np.abs(xr).max()
+    bound = (1e-12 + 1e-15 * 2.0 * np.array(times)) * amp
+    assert np.all(np.abs(ours - xr) <= bound)
+    assert np.any(np.abs(naive - xr) > 10 * bound)
