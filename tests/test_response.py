@@ -253,8 +253,11 @@ def test_no_warnings_at_extremes():
             force = (
                 Impulse(1.0) + Step(2.0) + Pulse(3.0, 1e-6) + Harmonic(1, w0) + Harmonic(1, 3 * w0)
             )
+            m, r, _ = params
+            rate = max(w0, 3 * w0, r / m)  # the fastest rate: up to 1e300 / rate is valid
+            times = np.append(t, [1e250, 0.9e300 / rate])
             for fn in (system.response, system.velocity):
-                assert np.all(np.isfinite(fn(t, 1.0, 1.0, force)))
+                assert np.all(np.isfinite(fn(times, 1.0, 1.0, force)))
 
 
 # -- steady state ------------------------------------------------------------------

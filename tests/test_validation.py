@@ -170,3 +170,12 @@ def test_system_must_be_an_oscillator():
 
     with pytest.raises(TypeError, match=r"^system must be an Oscillator, got \(1, 2, 3\)"):
         response((1, 2, 3), [0.0])
+
+
+def test_time_beyond_the_float_range_of_the_phase():
+    """t * rate above 1e300 cannot give a finite phase: a clear ValueError naming t."""
+    system = Oscillator(1, 0.0, 4.0)
+    with pytest.raises(ValueError, match=r"^t must be below 1e300 / 2 .* got 1e\+300$"):
+        system.response([0.0, 1e300])
+    with pytest.raises(ValueError, match=r"^t must be below 1e300 / 6 "):
+        system.velocity([1e300], force=Harmonic(1, 6.0))

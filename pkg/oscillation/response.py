@@ -167,7 +167,7 @@ def _basis(c: _Consts, tau: np.ndarray, p: float, q: float) -> np.ndarray:
         arg = tau * c.wd
         return np.exp(-c.a * tau) * (p * np.cos(arg) + (q / c.wd) * np.sin(arg))
     if c.case == "crit":
-        return np.exp(-c.a * tau) * (p + q * tau)
+        return p * np.exp(-c.a * tau) + q * (tau * np.exp(-c.a * tau))
     frac = -np.expm1((-2.0 * c.g) * tau) / (2.0 * c.g)
     return np.exp(c.s1 * tau) * (p + q * frac)
 
@@ -352,6 +352,14 @@ def _closed_form(
             harmonics.append(term)
 
     flat = t.reshape(-1)
+    if flat.size:
+        rate = max([math.sqrt(c.w0sq), -c.s2, c.wd] + [float(h.omega) for h in harmonics])
+        tmax = float(flat.max())
+        if tmax * rate > 1e300:  # the phase has no digit left long before this
+            raise ValueError(
+                f"t must be below 1e300 / {rate:.6g} (the system's fastest rate) so that "
+                f"rate * t stays finite, got {tmax!r}"
+            )
     out: np.ndarray | None = None
     basis = _free_x if want == "x" else _free_v
 
@@ -479,7 +487,9 @@ def response(
     Raises
     ------
     ValueError
-        For negative or non-finite ``t``, or non-finite ``x0``, ``v0``.
+        For negative or non-finite ``t``, non-finite ``x0``, ``v0``, or ``t`` beyond
+        ``1e300 / rate`` (``rate`` the fastest frequency or decay rate of the system
+        and its forces: the phase has no significant digit long before that).
     TypeError
         For a ``t``, ``x0``, ``v0`` or ``force`` of the wrong type.
 
