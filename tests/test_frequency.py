@@ -199,3 +199,25 @@ def test_bandwidth_light_damping_is_r_over_m():
     width = half_power_bandwidth(Oscillator(*params))
     assert width == pytest.approx(float(hi_ref - lo_ref), rel=1e-12)
     assert width == pytest.approx(2e-6, rel=1e-11)
+
+
+@pytest.mark.parametrize("params", [(1.0, 0.5, 1.0), (1e-3, 1e10, 1e4), (1.0, 0.0, 1.0)])
+def test_huge_frequencies_are_finite_and_accurate(params):
+    """w up to 1.7e308: no overflow warning; |H| and arg H as mpmath gives them (r w > 0 side)."""
+    w = np.array([0.0, 0.5, 3.0, 1e10, 1e100, 1e150, 1e200, 1e300, 1.7e308])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        mag, phase = frequency_response(Oscillator(*params), w)
+    with mp.workdps(50):
+        ref = [_h_mp(params, x) for x in w]
+    ref_mag = np.array([float(abs(h)) for h in ref])
+    normal = ref_mag > 1e-300  # below that, 0 is as good as a subnormal
+    assert np.allclose(mag[normal], ref_mag[normal], rtol=1e-14, atol=0)
+    assert np.all(mag[~normal] <= 1e-300)
+    assert np.all(np.isfinite(phase))
+    if params[1] == 0:  # undamped: exactly -pi above w0
+        assert np.all(phase[w > 1e10] == -math.pi)
+    # the reference's arg of a negative real is +pi; ours is the limit -pi from above
+    ref_phase = np.array([float(mpmath.arg(h)) for h in ref])
+    ref_phase[ref_phase > 0] -= 2 * math.pi
+    assert np.allclose(phase, ref_phase, rtol=0, atol=1e-14)

@@ -98,30 +98,55 @@ def frequency_response(
         arr = arr.reshape(1)
     m, r, _ = system._floats
     w0 = system.natural_frequency
-    # three buffers in all: D = m (w0 - w)(w0 + w), r w, and the phase
-    detune = np.subtract(w0, arr)
-    damp = np.add(w0, arr)
-    detune *= damp
-    if m != 1.0:
-        detune *= m
-    np.multiply(arr, r, out=damp)
-    with np.errstate(divide="ignore"):
-        if r > 0:  # (r w, D) lies in the right half plane: arctan of the ratio is the angle
-            phase = np.divide(detune, damp)  # +inf at w = 0, where D = k
-            np.arctan(phase, out=phase)
-            phase -= math.pi / 2
-        else:  # 0 below w0, -pi above, -pi/2 at w0 exactly
-            phase = np.where(detune > 0, 0.0, np.where(detune < 0, -math.pi, -math.pi / 2))
-        top = float(arr.max()) if arr.size else 0.0
-        if m * (w0 + top) ** 2 < 1e150 and r * top < 1e150:  # squares cannot overflow: faster
-            mag = np.multiply(detune, detune, out=detune)
-            mag += np.multiply(damp, damp, out=damp)
-            np.sqrt(mag, out=mag)
-        else:
-            mag = np.hypot(detune, damp, out=detune)
-        np.divide(1.0, mag, out=mag)
+    top = float(arr.max()) if arr.size else 0.0
+    if max(top, w0) > 1e75 or m * (w0 + top) ** 2 >= 1e150 or r * top >= 1e150:
+        mag, phase = _huge_frequencies(m, r, w0, arr)
+    else:
+        # three buffers in all: D = m (w0 - w)(w0 + w), r w, and the phase
+        detune = np.subtract(w0, arr)
+        damp = np.add(w0, arr)
+        detune *= damp
+        if m != 1.0:
+            detune *= m
+        np.multiply(arr, r, out=damp)
+        phase = _phase(detune, damp, r)
+        mag = np.multiply(detune, detune, out=detune)  # squares cannot overflow here
+        mag += np.multiply(damp, damp, out=damp)
+        np.sqrt(mag, out=mag)
+        with np.errstate(divide="ignore"):  # inf at r = 0, w = w0
+            np.divide(1.0, mag, out=mag)
     if scalar:
         return mag[0], phase[0]
+    return mag, phase
+
+
+def _phase(detune: np.ndarray, damp: np.ndarray, r: float) -> np.ndarray:
+    """``arg 1/(D + i r w)`` from ``D`` and ``r w`` (or both divided by one positive scale)."""
+    if r > 0:  # (r w, D) lies in the right half plane: arctan of the ratio is the angle
+        with np.errstate(divide="ignore"):
+            phase = np.divide(detune, damp)  # +inf at w = 0, where D = k
+        np.arctan(phase, out=phase)
+        phase -= math.pi / 2
+        return phase
+    # r = 0: 0 below w0, -pi above, -pi/2 at w0 exactly
+    return np.where(detune > 0, 0.0, np.where(detune < 0, -math.pi, -math.pi / 2))
+
+
+def _huge_frequencies(
+    m: float, r: float, w0: float, arr: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """The same for frequencies so large that ``m w^2`` or ``r w`` could overflow.
+
+    Divides ``D`` and ``r w`` by ``s = max(w, 1)`` first; what still overflows is a
+    magnitude below the smallest float (0) or a phase at its limit (``-pi``).
+    """
+    with np.errstate(over="ignore"):
+        scale = np.maximum(arr, 1.0)
+        detune = m * (w0 - arr) * ((w0 + arr) / scale)
+        damp = r * (arr / scale)
+        phase = _phase(detune, damp, r)
+        with np.errstate(divide="ignore"):
+            mag = 1.0 / (scale * np.hypot(detune, damp))
     return mag, phase
 
 
