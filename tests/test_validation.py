@@ -179,3 +179,7 @@ def test_time_beyond_the_float_range_of_the_phase():
         system.response([0.0, 1e300])
     with pytest.raises(ValueError, match=r"^t must be below 1e300 / 6 "):
         system.velocity([1e300], force=Harmonic(1, 6.0))
+    ss = system.steady_state(Harmonic(1, 3.0))
+    for fn in (ss, ss.velocity, ss.transient):
+        with pytest.raises(ValueError, match=r"^t must be below 1e300 / "):
+            fn([1e300])

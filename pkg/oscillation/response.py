@@ -141,6 +141,22 @@ def _consts(system: Oscillator) -> _Consts:
     return _Consts(m, r, k, a, w0sq, case, wd, g, s1, s2)
 
 
+def _fastest(c: _Consts) -> float:
+    return max(math.sqrt(c.w0sq), -c.s2, c.wd)
+
+
+def _check_horizon(flat: np.ndarray, rates: list[float]) -> None:
+    """Refuse ``t`` with ``rate * t > 1e300``: the phase has no digit left long before."""
+    if flat.size:
+        rate = max(rates)
+        tmax = float(flat.max())
+        if tmax * rate > 1e300:
+            raise ValueError(
+                f"t must be below 1e300 / {rate:.6g} (the system's fastest rate) so that "
+                f"rate * t stays finite, got {tmax!r}"
+            )
+
+
 # -- the free-motion basis ---------------------------------------------------------
 def _basis(c: _Consts, tau: np.ndarray, p: float, q: float) -> np.ndarray:
     """``e^{-a tau}(p cos(w_d tau) + q sin(w_d tau)/w_d)`` and its critical/overdamped forms.
@@ -352,14 +368,7 @@ def _closed_form(
             harmonics.append(term)
 
     flat = t.reshape(-1)
-    if flat.size:
-        rate = max([math.sqrt(c.w0sq), -c.s2, c.wd] + [float(h.omega) for h in harmonics])
-        tmax = float(flat.max())
-        if tmax * rate > 1e300:  # the phase has no digit left long before this
-            raise ValueError(
-                f"t must be below 1e300 / {rate:.6g} (the system's fastest rate) so that "
-                f"rate * t stays finite, got {tmax!r}"
-            )
+    _check_horizon(flat, [_fastest(c)] + [float(h.omega) for h in harmonics])
     out: np.ndarray | None = None
     basis = _free_x if want == "x" else _free_v
 
@@ -593,6 +602,7 @@ class SteadyState:
         array([-1.])
         """
         arr, scalar = _as_time(t)
+        _check_horizon(arr.reshape(-1), [self.omega])
         return _finish(self.amplitude * np.cos(self.omega * arr + self.phase), scalar)
 
     def velocity(self, t: np.typing.ArrayLike) -> np.ndarray:
@@ -607,6 +617,7 @@ class SteadyState:
         """
         arr, scalar = _as_time(t)
         w = self.omega
+        _check_horizon(arr.reshape(-1), [w])
         return _finish(-w * self.amplitude * np.sin(w * arr + self.phase), scalar)
 
     def transient(self, t: np.typing.ArrayLike, x0: Number = 0, v0: Number = 0) -> np.ndarray:
@@ -628,7 +639,9 @@ class SteadyState:
         x = float(check_number("x0", x0)) - xs
         v = float(check_number("v0", v0)) - vs
         flat = arr.reshape(-1)
-        out = _free_x(_consts(self.system), flat, x, v).reshape(arr.shape)
+        c = _consts(self.system)
+        _check_horizon(flat, [_fastest(c)])
+        out = _free_x(c, flat, x, v).reshape(arr.shape)
         return _finish(out, scalar)
 
     def expr(self) -> Any:
