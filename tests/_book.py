@@ -57,6 +57,27 @@ def _jupyter_book() -> str:
     return str(exe) if exe.exists() else "jupyter-book"
 
 
+def _run_build(out: Path) -> tuple[subprocess.CompletedProcess[str], float]:
+    """``make book``'s jupyter-book command, with the output under ``out``."""
+    cmd = [_jupyter_book(), "build", str(ROOT), "--path-output", str(out)]
+    cmd += ["--builder", "html", "-W", "-n", "--keep-going"]
+    # The kernels must use their inline backend to show pyplot figures: the test
+    # session's MPLBACKEND=Agg (conftest) is not passed on.
+    env = {key: value for key, value in os.environ.items() if key != "MPLBACKEND"}
+    start = time.perf_counter()
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env)
+    return proc, time.perf_counter() - start
+
+
+def rebuild(book: BookBuild) -> tuple[str, float]:
+    """Build the same book again into the same folder; return its log and duration."""
+    proc, seconds = _run_build(book.html.parents[1])
+    log = proc.stdout + proc.stderr
+    if proc.returncode != 0:
+        raise RuntimeError(f"the rebuild failed (exit {proc.returncode}):\n{log[-6000:]}")
+    return log, seconds
+
+
 def build_book(tmp_root: Path) -> BookBuild:
     """Build the book into ``tmp_root`` (once per session); raise if the build fails."""
     global _BUILD, _FAILURE
@@ -69,14 +90,7 @@ def build_book(tmp_root: Path) -> BookBuild:
     cache = ROOT / "_build" / ".jupyter_cache"
     if not os.environ.get("OSC_BOOK_FRESH") and cache.is_dir():
         shutil.copytree(cache, out / "_build" / ".jupyter_cache")
-    cmd = [_jupyter_book(), "build", str(ROOT), "--path-output", str(out)]
-    cmd += ["--builder", "html", "-W", "-n", "--keep-going"]
-    start = time.perf_counter()
-    # The kernels must use their inline backend to show pyplot figures: the test
-    # session's MPLBACKEND=Agg (conftest) is not passed on.
-    env = {key: value for key, value in os.environ.items() if key != "MPLBACKEND"}
-    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env)
-    seconds = time.perf_counter() - start
+    proc, seconds = _run_build(out)
     log = proc.stdout + proc.stderr
     if proc.returncode != 0:
         _FAILURE = f"the book build failed (exit {proc.returncode}):\n{log[-6000:]}"

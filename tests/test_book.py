@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import base64
 import json
+import os
 import re
 from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
-from _book import ANIMATED, CHAPTERS, BookBuild, build_book
+from _book import ANIMATED, CHAPTERS, BookBuild, build_book, rebuild
 
 pytestmark = pytest.mark.slow
 
@@ -231,3 +232,15 @@ def test_root_index_opens_the_book(book: BookBuild) -> None:
     index = (book.html / "index.html").read_text(encoding="utf-8")
     assert "book/index.html" in index
     assert Path(book.html / "book" / "index.html").is_file()
+
+
+def test_clean_build_within_three_minutes(book: BookBuild) -> None:
+    if not os.environ.get("OSC_BOOK_FRESH"):
+        pytest.skip("timed only for a clean build (OSC_BOOK_FRESH=1, as in CI)")
+    assert book.seconds < 180, f"a clean build took {book.seconds:.0f} s"
+
+
+def test_rebuild_without_changes_is_fast(book: BookBuild) -> None:
+    log, seconds = rebuild(book)
+    assert "Executing notebook" not in log, "a chapter was executed again"
+    assert seconds < 30, f"a rebuild with no change took {seconds:.1f} s"
