@@ -167,12 +167,14 @@ def peak_amplitude(system: Oscillator, F0: Number = 1) -> float:
     Parameters
     ----------
     system : Oscillator
+        The oscillator.
     F0 : number
-        The force amplitude.
+        The force amplitude (its sign does not matter).
 
     Returns
     -------
     float
+        The peak steady-state amplitude (m).
 
     Examples
     --------
@@ -208,6 +210,7 @@ def half_power_band(system: Oscillator) -> tuple[float, float]:
     Parameters
     ----------
     system : Oscillator
+        The oscillator.
 
     Returns
     -------
@@ -249,6 +252,17 @@ def half_power_bandwidth(system: Oscillator) -> float:
     """The width ``hi - lo`` of :func:`half_power_band`, computed without cancellation.
 
     For light damping it is close to ``r/m = w0/Q``.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+
+    Returns
+    -------
+    float
+        ``hi - lo`` in rad/s (``0.0`` when ``r = 0``), from
+        ``(hi^2 - lo^2) / (hi + lo)`` with ``hi^2 - lo^2 = 2 r w_d / m``.
 
     Examples
     --------

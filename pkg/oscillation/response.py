@@ -573,7 +573,9 @@ class SteadyState:
     amplitude, phase, omega : float
         As above.
     system : Oscillator
+        The driven oscillator.
     force : Harmonic
+        The driving force.
 
     Examples
     --------
