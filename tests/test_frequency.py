@@ -89,6 +89,7 @@ def test_phase_continuous_and_in_range(params):
 
 
 def test_scalar_and_shape():
+    """A scalar omega gives 0-d results; shapes are kept; |H(i w0)| = 1/(r w0) = 2."""
     system = Oscillator(1, 0.5, 1)
     mag, phase = frequency_response(system, 1.0)
     assert np.ndim(mag) == 0

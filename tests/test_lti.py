@@ -23,6 +23,7 @@ def _physical_ss(m, r, k):
 
 @pytest.mark.parametrize("params", PARAMS)
 def test_to_control_is_the_transfer_function(params):
+    """1 / (m s^2 + r s + k): numerator [1], denominator [m, r, k] (the definition)."""
     tf = Oscillator(*params).to_control()
     assert isinstance(tf, control.TransferFunction)
     assert tf.num[0][0].tolist() == [1.0]
@@ -31,6 +32,7 @@ def test_to_control_is_the_transfer_function(params):
 
 @pytest.mark.parametrize("params", PARAMS)
 def test_frequency_response_agrees(params):
+    """control.frequency_response of to_control() is our (|H|, arg H)."""
     system = Oscillator(*params)
     w = np.geomspace(0.05, 20, 100)  # avoids w0 = 1, where python-control divides by 0
     resp = control.frequency_response(system.to_control(), w)
@@ -51,6 +53,7 @@ def test_impulse_response_agrees(params):
 
 @pytest.mark.parametrize("params", PARAMS)
 def test_initial_response_agrees(params):
+    """control.initial_response of the hand-written state space from (x0, v0)."""
     system = Oscillator(*params)
     t = np.linspace(0, 15, 301)
     resp = control.initial_response(_physical_ss(*params), T=t, X0=[1.5, -0.5])
@@ -69,6 +72,7 @@ def test_step_response_agrees(params):
 
 
 def test_to_control_rejects_non_oscillator():
+    """A clear TypeError naming system (DESIGN.md: bad input names the parameter)."""
     from oscillation.lti import to_control
 
     with pytest.raises(TypeError, match="system must be an Oscillator"):

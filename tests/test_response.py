@@ -308,6 +308,7 @@ def test_steady_state_undamped_at_resonance_raises():
 
 
 def test_steady_state_needs_harmonic():
+    """Only a Harmonic has a steady state (DESIGN.md API): a TypeError naming force."""
     with pytest.raises(TypeError, match="force must be a Harmonic"):
         Oscillator(1, 0, 4).steady_state(Step())
 
