@@ -18,13 +18,15 @@ test: $(STAMP)
 	$(VENV)/bin/ruff format --check pkg tests benchmarks
 	$(PY) -m pytest
 
-# The book: chapters executed at build time (cached in _build/.jupyter_cache; OSC_BOOK_FRESH=1,
-# as in CI, clears the cache so every chapter runs afresh); any warning or failing cell fails it.
+# The book: chapters executed at build time, cached in _build/.jupyter_cache. The cache knows
+# only the chapters' code, so it is cleared when the package changed since it was last written,
+# and when OSC_BOOK_FRESH=1 (CI). Any warning or failing cell fails the build.
 CHAPTERS := $(filter-out book/index.md,$(wildcard book/*.md))
 
 book: $(STAMP)
 	bash book/_tools/fetch_mathjax.sh
-	if [ -n "$$OSC_BOOK_FRESH" ]; then rm -rf _build/.jupyter_cache _build/.doctrees _build/jupyter_execute; fi
+	if [ -n "$$OSC_BOOK_FRESH" ] || [ -n "$$(find pkg -name '*.py' -newer _build/.jupyter_cache/global.db 2>/dev/null)" ]; then \
+		rm -rf _build/.jupyter_cache _build/.doctrees _build/jupyter_execute; fi
 	$(VENV)/bin/jupyter-book build . --builder html -W -n --keep-going
 
 # Every chapter as a Jupyter notebook (unexecuted) in notebooks/.
