@@ -2,9 +2,9 @@
 
 The book is built the way ``make book`` builds it (``jupyter-book build . -W -n
 --keep-going``, chapters executed), but into a temporary folder. Unless
-``OSC_BOOK_FRESH`` is set (CI), a copy of the execution cache of an earlier ``make
-book`` is used, so that unchanged chapters are not executed again; the copy keeps the
-test from ever changing the developer's cache.
+``OSC_BOOK_FRESH`` is set (CI) or the package changed since, a copy of the execution
+cache of an earlier ``make book`` is used, so that unchanged chapters are not executed
+again; the copy keeps the test from ever changing the developer's cache.
 """
 
 from __future__ import annotations
@@ -57,6 +57,15 @@ def _jupyter_book() -> str:
     return str(exe) if exe.exists() else "jupyter-book"
 
 
+def _cache_is_current(cache: Path) -> bool:
+    """The execution cache exists and the package has not changed since it was written."""
+    db = cache / "global.db"
+    if not db.is_file():
+        return False
+    written = db.stat().st_mtime
+    return all(p.stat().st_mtime <= written for p in (ROOT / "pkg").rglob("*.py"))
+
+
 def _run_build(out: Path) -> tuple[subprocess.CompletedProcess[str], float]:
     """``make book``'s jupyter-book command, with the output under ``out``."""
     cmd = [_jupyter_book(), "build", str(ROOT), "--path-output", str(out)]
@@ -88,7 +97,7 @@ def build_book(tmp_root: Path) -> BookBuild:
     subprocess.run(["bash", str(ROOT / "book" / "_tools" / "fetch_mathjax.sh")], check=False)
     out = tmp_root / "book-build"
     cache = ROOT / "_build" / ".jupyter_cache"
-    if not os.environ.get("OSC_BOOK_FRESH") and cache.is_dir():
+    if not os.environ.get("OSC_BOOK_FRESH") and _cache_is_current(cache):
         shutil.copytree(cache, out / "_build" / ".jupyter_cache")
     proc, seconds = _run_build(out)
     log = proc.stdout + proc.stderr
