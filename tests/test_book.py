@@ -10,11 +10,14 @@ import base64
 import json
 import os
 import re
+import shutil
+import subprocess
+import sys
 from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
-from _book import ANIMATED, CHAPTERS, BookBuild, build_book, rebuild
+from _book import ANIMATED, CHAPTERS, ROOT, BookBuild, build_book, rebuild
 
 pytestmark = pytest.mark.slow
 
@@ -244,3 +247,43 @@ def test_rebuild_without_changes_is_fast(book: BookBuild) -> None:
     log, seconds = rebuild(book)
     assert "Executing notebook" not in log, "a chapter was executed again"
     assert seconds < 30, f"a rebuild with no change took {seconds:.1f} s"
+
+
+HEADER = """---
+jupytext:
+  text_representation: {extension: .md, format_name: myst}
+kernelspec: {display_name: Python 3, language: python, name: python3}
+---
+"""
+
+
+@pytest.mark.parametrize(
+    ("cell", "message"),
+    [
+        ('raise RuntimeError("a deliberately failing cell")', "Executing notebook failed"),
+        ('import warnings; warnings.warn("a stray warning")', "stderr was found"),
+    ],
+    ids=["exception", "stderr"],
+)
+def test_a_failing_cell_fails_the_build(tmp_path: Path, cell: str, message: str) -> None:
+    """The book's own configuration, on a one-chapter book whose cell fails or warns."""
+    for name in ("_config.yml", "references.bib"):
+        shutil.copy(ROOT / name, tmp_path / name)
+    shutil.copytree(ROOT / "book" / "_ext", tmp_path / "book" / "_ext")
+    (tmp_path / "_toc.yml").write_text(
+        "format: jb-book\nroot: book/index\nchapters:\n  - file: book/chapter\n"
+    )
+    (tmp_path / "book" / "index.md").write_text("# A book\n\nSee {cite}`pleym`.\n")
+    chapter = f"{HEADER}\n# A chapter\n\n```{{code-cell}} ipython3\n{cell}\n```\n"
+    chapter += "\n```{bibliography}\n```\n"
+    (tmp_path / "book" / "chapter.md").write_text(chapter)
+    cmd = [str(Path(sys.executable).with_name("jupyter-book")), "build", str(tmp_path)]
+    env = {key: value for key, value in os.environ.items() if key != "MPLBACKEND"}
+    proc = subprocess.run(
+        [*cmd, "--builder", "html", "-W", "-n", "--keep-going"],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
+    assert proc.returncode != 0, "the build passed despite the cell"
+    assert message in proc.stdout + proc.stderr
