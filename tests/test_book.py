@@ -219,8 +219,8 @@ def test_exercises_with_hidden_solutions(pages: dict[str, str], chapter: str) ->
 
 
 def test_bibliography(pages: dict[str, str]) -> None:
-    text = re.sub(r"<[^>]+>", "", pages["summary"])
-    assert "Visualizing free and forced harmonic oscillations" in text
+    text = re.sub(r"<[^>]+>", "", pages["summary"]).lower()
+    assert "visualizing free and forced harmonic oscillations using maple v r5" in text
 
 
 @pytest.mark.parametrize(
