@@ -60,6 +60,8 @@ def test_animated_figure_builds_with_requested_frames(n):
 
 
 def test_fig1_undamped_cosine():
+    # The caption says x(0) = 2 m; the paper's plotting command passes x0 = 1
+    # (book/_data/misprints.md). The figure follows the caption: 2 cos t.
     (line,) = _curves(figure(1).axes[0])
     t, x = line.get_data()
     assert (t[0], t[-1]) == (0.0, 19.0)
@@ -128,6 +130,8 @@ def test_fig14_input_and_steady_state():
 
 
 def test_fig15_amplitude_for_the_papers_r():
+    # The caption's A = 2 |H(iw)| (the paper's command plots |H| itself, cut at 2.5;
+    # book/_data/misprints.md). Expected values: the caption's own formula.
     fig = figure(15)
     rs = (0.1, 0.25, 0.5, 0.75, 1, 1.41)
     assert _labels(fig) == [f"r = {r:g}" for r in rs]
