@@ -51,14 +51,17 @@ def test_discriminant_stays_exact_for_fractions_and_sympy():
     assert Oscillator(1, 2 * sympy.sqrt(sympy.pi), sympy.pi).damping is Damping.CRITICAL
 
 
-def test_float_discriminant_is_decided_without_tolerance():
-    """0.1**2 - 4*0.0025 is not exactly zero in binary, and the sign says which side."""
-    exact = Fraction(0.1) ** 2 - 4 * Fraction(0.0025)
-    system = Oscillator(0.0025, 0.1, 1)
-    expected = {1: Damping.OVERDAMPED, -1: Damping.UNDERDAMPED}[(exact > 0) - (exact < 0)]
-    assert exact != 0
-    assert system.damping is expected
-    assert system.discriminant == float(exact)
+def test_floats_are_taken_as_typed_without_tolerance():
+    """0.2**2 - 4*0.01 is 0 on paper (but not in binary floats): critical, as typed."""
+    system = Oscillator(1, 0.2, 0.01)
+    assert system.damping is Damping.CRITICAL
+    assert system.discriminant == 0.0
+    assert system.damped_frequency == 0.0
+    # the neighbours on either side, one unit in the last decimal digit away
+    assert Oscillator(1, 0.20000000000000004, 0.01).damping is Damping.OVERDAMPED
+    assert Oscillator(1, 0.19999999999999998, 0.01).damping is Damping.UNDERDAMPED
+    # a sympy Float is read by its decimal digits too
+    assert Oscillator(1, sympy.Float(0.6), sympy.Float(0.09)).damping is Damping.CRITICAL
 
 
 @pytest.mark.parametrize(
@@ -90,10 +93,14 @@ def test_derived_numbers_against_mpmath(m, r, k):
 
 
 def test_damped_frequency_keeps_its_digits_next_to_critical():
-    """r = 2 - 1e-9 (m = k = 1): k/m - r^2/4m^2 cancels in floats; sqrt(-d)/2m does not."""
-    r = 2 - 1e-9
+    """r = 1.999999999 (m = k = 1): k/m - r^2/4m^2 cancels in floats; sqrt(-d)/2m does not.
+
+    The expected value is mpmath's at 50 digits for r as typed (floats are read by
+    their shortest decimal form).
+    """
+    r = 1.999999999
     mpmath.mp.dps = 50
-    expected = mpmath.sqrt(1 - mpmath.mpf(r) ** 2 / 4)
+    expected = mpmath.sqrt(1 - mpmath.mpf("1.999999999") ** 2 / 4)
     assert Oscillator(1, r, 1).damped_frequency == pytest.approx(float(expected), rel=1e-14)
 
 

@@ -64,7 +64,7 @@ def check_number(
     TypeError: r must be a real number, got '0.5' (str)
     """
     kind = type(value).__name__
-    if isinstance(value, bool) or type(value).__name__ == "bool_":
+    if isinstance(value, bool):
         raise TypeError(f"{name} must be a real number, got {value!r} (bool)")
     if _is_sympy(value):
         sympy = sys.modules["sympy"]
@@ -98,21 +98,43 @@ def is_exact(value: Number) -> bool:
 
 
 def exact(value: Number) -> Fraction | Any:
-    """The exact value of a checked number: a Fraction, or the sympy number itself.
+    """The exact value of a checked number: a Fraction, or an exact sympy number.
 
-    A float becomes the Fraction of its binary value, so comparisons built on it
-    (the sign of the discriminant) are exact, with no tolerance.
+    A float is taken at its shortest decimal form, the number that was typed
+    (``0.1`` is ``1/10``), so ``Oscillator(1, 0.2, 0.01)`` is critically damped, as
+    it is on paper; a sympy Float likewise becomes the Rational of its decimal digits.
+    Every layer (the damping case, the numeric core, ``solve()``) uses this one rule.
 
     Examples
     --------
-    >>> exact(0.5), exact(3)
-    (Fraction(1, 2), Fraction(3, 1))
+    >>> exact(0.5), exact(3), exact(0.1)
+    (Fraction(1, 2), Fraction(3, 1), Fraction(1, 10))
     """
     if _is_sympy(value):
-        return value
+        sympy = sys.modules["sympy"]
+        return sympy.nsimplify(value, rational=True) if value.has(sympy.Float) else value
     if isinstance(value, numbers.Rational):
         return Fraction(int(value.numerator), int(value.denominator))
-    return Fraction(float(value))
+    return Fraction(repr(float(value)))
+
+
+def sign(value: Fraction | Any) -> int:
+    """The exact sign (-1, 0 or 1) of a Fraction or a sympy number; raise if undecidable.
+
+    Examples
+    --------
+    >>> sign(Fraction(-1, 3)), sign(Fraction(0))
+    (-1, 0)
+    """
+    if isinstance(value, Fraction):
+        return (value > 0) - (value < 0)
+    if value.is_zero:
+        return 0
+    if value.is_positive:
+        return 1
+    if value.is_negative:
+        return -1
+    raise ValueError(f"cannot decide the sign of d = r**2 - 4*m*k = {value}")
 
 
 def to_sympy(value: Fraction | Any) -> Any:

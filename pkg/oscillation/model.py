@@ -10,11 +10,10 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
-from fractions import Fraction
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
-from ._numbers import Number, _is_sympy, check_number, exact, is_exact, to_sympy
+from ._numbers import Number, _is_sympy, check_number, exact, is_exact, sign, to_sympy
 
 if TYPE_CHECKING:
     import numpy as np
@@ -103,8 +102,9 @@ class Oscillator:
     def discriminant(self) -> Any:
         """``d = r^2 - 4 m k``: exact for exact inputs, a float if any input is a float.
 
-        Computed exactly in every case (a float is taken at its binary value), so its
-        sign, and hence :attr:`damping`, involves no rounding.
+        Computed exactly in every case (a float is taken at its shortest decimal form,
+        the number typed: ``0.1`` is ``1/10``), so its sign, and hence :attr:`damping`,
+        involves no rounding and no tolerance.
 
         Examples
         --------
@@ -121,16 +121,7 @@ class Oscillator:
 
     @cached_property
     def _sign(self) -> int:
-        d = self._discriminant_exact
-        if isinstance(d, Fraction):
-            return (d > 0) - (d < 0)
-        if d.is_zero:
-            return 0
-        if d.is_positive:
-            return 1
-        if d.is_negative:
-            return -1
-        raise ValueError(f"cannot decide the sign of the discriminant r**2 - 4*m*k = {d}")
+        return sign(self._discriminant_exact)
 
     @property
     def damping(self) -> Damping:

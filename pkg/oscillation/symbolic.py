@@ -29,7 +29,6 @@ Eq(x(t), 2*cos(t))
 from __future__ import annotations
 
 import numbers
-from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
 import sympy
@@ -51,7 +50,7 @@ from sympy import (
     sqrt,
 )
 
-from ._numbers import _is_sympy, check_number, is_exact
+from ._numbers import _is_sympy, check_number, exact, is_exact, sign, to_sympy
 from .forcing import Force, Harmonic, Impulse, Pulse, Step
 from .model import Damping, Oscillator
 
@@ -130,16 +129,10 @@ a = Symbol("a", nonnegative=True)
 
 # -- numbers -------------------------------------------------------------------------
 def _rational(value: Any) -> Any:
-    """An exact sympy number for ``value``; floats by their shortest decimal repr."""
-    if _is_sympy(value):
-        if value.has(Float):
-            return sympy.nsimplify(value, rational=True)
-        return value
-    if isinstance(value, numbers.Rational) and not isinstance(value, bool):
-        return Rational(int(value.numerator), int(value.denominator))
-    if isinstance(value, numbers.Real):
-        q = Fraction(repr(float(value)))
-        return Rational(q.numerator, q.denominator)
+    """An exact sympy number for ``value`` (floats by their shortest decimal form, as
+    everywhere in the package: see :func:`oscillation._numbers.exact`)."""
+    if _is_sympy(value) or (isinstance(value, numbers.Real) and not isinstance(value, bool)):
+        return to_sympy(exact(value))
     raise TypeError(f"expected a real number, got {value!r} ({type(value).__name__})")
 
 
@@ -214,7 +207,7 @@ def _all_exact(system: Oscillator, values: tuple[Any, ...], force: Any) -> bool:
 
 
 def _params(system: Oscillator) -> tuple[Any, Any, Any]:
-    return tuple(_rational(v) for v in (system.m, system.r, system.k))
+    return tuple(to_sympy(v) for v in system._exact)
 
 
 def _to_floats(expr: Any) -> Any:
@@ -302,11 +295,7 @@ def _shifted(expr_of_tau: Any, tau: Symbol, at: Any) -> Any:
 
 
 def _plant(system: Oscillator) -> _Plant:
-    # the case is decided on the very numbers solved with: a float is taken at its
-    # shortest decimal form here (0.1 is 1/10), which may sit on the other side of
-    # critical damping than its binary value does (Oscillator.damping)
-    params = _params(system)
-    return _Plant(*params, classify(*params))
+    return _Plant(*_params(system), system.damping)
 
 
 # -- forces as expressions and transforms ---------------------------------------------
@@ -811,17 +800,11 @@ def classify(m: Any, r: Any, k: Any) -> Damping:
     ...
     ValueError: cannot decide the sign of d = r**2 - 4*m*k = 1 - 4*m
     """
-    mm, rr, kk = (_rational(v) if not _is_sympy(v) else v for v in (m, r, k))
+    mm, rr, kk = (_rational(v) for v in (m, r, k))
     if rr == 0:
         return Damping.UNDAMPED
-    disc = sympy.expand(rr**2 - 4 * mm * kk)
-    if disc.is_zero:
-        return Damping.CRITICAL
-    if disc.is_positive:
-        return Damping.OVERDAMPED
-    if disc.is_negative:
-        return Damping.UNDERDAMPED
-    raise ValueError(f"cannot decide the sign of d = r**2 - 4*m*k = {disc}")
+    cases = {1: Damping.OVERDAMPED, 0: Damping.CRITICAL, -1: Damping.UNDERDAMPED}
+    return cases[sign(sympy.expand(rr**2 - 4 * mm * kk))]
 
 
 def damping_conditions() -> dict[Damping, Any]:
