@@ -15,7 +15,7 @@ from ._numbers import Number, check_number
 if TYPE_CHECKING:
     import numpy as np
 
-__all__ = ["Force", "ForceSum", "Harmonic", "Impulse", "Pulse", "Step"]
+__all__ = ["ELEMENTARY", "Force", "ForceSum", "Harmonic", "Impulse", "Pulse", "Step"]
 
 
 class Force:
@@ -227,3 +227,7 @@ class ForceSum(Force):
     @property
     def terms(self) -> tuple[Force, ...]:
         return self.parts
+
+
+ELEMENTARY: tuple[type[Force], ...] = (Impulse, Pulse, Step, Harmonic)
+"""The force classes with closed-form responses; every term of a force must be one."""
