@@ -51,7 +51,7 @@ from sympy import (
 )
 
 from ._numbers import _is_sympy, check_number, exact, is_exact, sign, to_sympy
-from .forcing import Force, Harmonic, Impulse, Pulse, Step
+from .forcing import ELEMENTARY, Force, Harmonic, Impulse, Pulse, Step
 from .model import Damping, Oscillator
 
 if TYPE_CHECKING:
@@ -167,7 +167,7 @@ def _check_force(force: Any) -> Any:
     """``force`` if it is None, a known force or a sympy expression of ``t``; else raise."""
     if force is None or isinstance(force, Force):
         for term in () if force is None else force.terms:
-            if not isinstance(term, _CLASSES):
+            if not isinstance(term, ELEMENTARY):
                 raise TypeError(f"force must be a known force class, got {term!r}")
         return force
     if isinstance(force, str):
@@ -191,9 +191,6 @@ def _check_force(force: Any) -> Any:
     if force.has(I) or force.is_real is False:
         raise ValueError(f"force must be real, got {force}")
     return force
-
-
-_CLASSES = (Impulse, Pulse, Step, Harmonic)
 
 
 def _all_exact(system: Oscillator, values: tuple[Any, ...], force: Any) -> bool:
@@ -266,8 +263,8 @@ class _Plant:
         c = height / self.k
         return c - self.inverse(c * self.m, c * self.r, tau)
 
-    def harmonic(self, amplitude: Any, w: Any, kind: str, x0: Any, v0: Any) -> Any:
-        """The response to ``amplitude * cos(w t)`` (or sin) from ``x0, v0``."""
+    def harmonic(self, amplitude: Any, w: Any, kind: str) -> Any:
+        """The response to ``amplitude * cos(w t)`` (or sin) from rest."""
         mm, rr, kk = self.m, self.r, self.k
         delta = kk - mm * w**2
         denom = delta**2 + (rr * w) ** 2
@@ -277,14 +274,14 @@ class _Plant:
             else:
                 c = _tidy(amplitude / (2 * mm * w**2))
                 forced = c * sin(w * t) - _tidy(c * w) * t * cos(w * t)
-            return forced + self.free(x0, v0, t)
+            return forced
         if kind == "cos":
             cc, cs = amplitude * delta / denom, amplitude * rr * w / denom
         else:
             cc, cs = -amplitude * rr * w / denom, amplitude * delta / denom
         cc, cs = _tidy(cc), _tidy(cs)
         steady = cc * cos(w * t) + cs * sin(w * t)
-        return steady + self.free(x0 - cc, v0 - cs * w, t)
+        return steady + self.free(-cc, -cs * w, t)
 
 
 def _shifted(expr_of_tau: Any, tau: Symbol, at: Any) -> Any:
@@ -296,6 +293,24 @@ def _shifted(expr_of_tau: Any, tau: Symbol, at: Any) -> Any:
 
 def _plant(system: Oscillator) -> _Plant:
     return _Plant(*_params(system), system.damping)
+
+
+# -- the rectangular pulse, shared by the force classes and the paper's delta_eps ------
+def _pulse_expression(at: Any, width: Any, strength: Any) -> Any:
+    """``strength * (u(t - at) - u(t - at - width)) / width`` from sympy values."""
+    return strength / width * (Heaviside(t - at) - Heaviside(t - at - width))
+
+
+def _pulse_transform(at: Any, width: Any, strength: Any) -> Any:
+    """The Laplace transform of :func:`_pulse_expression`."""
+    return strength * exp(-at * s) * (1 - exp(-width * s)) / (width * s)
+
+
+def _pulse_response(plant: _Plant, at: Any, width: Any, strength: Any) -> Any:
+    """The response from rest to :func:`_pulse_expression`: two shifted step responses."""
+    tau = Symbol("tau", real=True)
+    shape = plant.step(tau, strength / width)
+    return _shifted(shape, tau, at) - _shifted(shape, tau, at + width)
 
 
 # -- forces as expressions and transforms ---------------------------------------------
@@ -339,9 +354,7 @@ def force_expression(force: Any, *, exact: bool = False) -> Any:
         if isinstance(term, Impulse):
             total += num(term.strength) * DiracDelta(t - num(term.at))
         elif isinstance(term, Pulse):
-            at, w = num(term.at), num(term.width)
-            height = num(term.strength) / w
-            total += height * Heaviside(t - at) - height * Heaviside(t - at - w)
+            total += _pulse_expression(num(term.at), num(term.width), num(term.strength))
         elif isinstance(term, Step):
             total += num(term.amplitude) * Heaviside(t - num(term.at))
         else:
@@ -360,13 +373,23 @@ def _laplace_of_expression(expr: Any) -> Any:
 def force_transform(force: Any) -> Any:
     """The Laplace transform ``F(s)`` of a force (exact: floats become rationals).
 
+    Parameters
+    ----------
+    force : Force, sympy expression of t, number or None
+        ``None`` is no force (0); an expression goes through ``laplace_transform``.
+
+    Returns
+    -------
+    sympy.Expr
+        ``F(s)``, an expression of :data:`s`.
+
     Examples
     --------
     >>> from oscillation import Impulse, Pulse, Harmonic, Step
     >>> force_transform(Impulse(at=sympy.pi, strength=5))
     5*exp(-pi*s)
     >>> force_transform(Pulse(at=0, width=3))
-    1/(3*s) - exp(-3*s)/(3*s)
+    (1 - exp(-3*s))/(3*s)
     >>> force_transform(Harmonic(2, 2))
     2*s/(s**2 + 4)
     >>> force_transform(t * sympy.exp(-t))
@@ -382,9 +405,7 @@ def force_transform(force: Any) -> Any:
         if isinstance(term, Impulse):
             total += _rational(term.strength) * exp(-_rational(term.at) * s)
         elif isinstance(term, Pulse):
-            at, w = _rational(term.at), _rational(term.width)
-            h = _rational(term.strength) / w
-            total += h * exp(-at * s) / s - h * exp(-(at + w) * s) / s
+            total += _pulse_transform(*(_rational(v) for v in _force_numbers(term)))
         elif isinstance(term, Step):
             total += _rational(term.amplitude) * exp(-_rational(term.at) * s) / s
         else:
@@ -434,6 +455,18 @@ def laplace_equation(system: Oscillator | None = None, force: Any = None) -> Any
     paper prints it. Without a system it is in the symbols :data:`m`, :data:`r`,
     :data:`k`; without a force the right side is ``F(s)``.
 
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    force : Force, sympy expression of t, or None
+        Its transform is the right side; ``None`` leaves ``F(s)``.
+
+    Returns
+    -------
+    sympy.Eq
+        The equation, linear in ``X(s)``.
+
     Examples
     --------
     >>> laplace_equation()
@@ -459,6 +492,20 @@ def laplace_solution(
     ``X(s) = (m s x(0) + m x'(0) + r x(0) + F(s)) / (m s^2 + r s + k)``.
 
     ``x0``, ``v0`` left as ``None`` stay the symbols ``x(0)``, ``x'(0)``.
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    x0, v0 : number or None
+        ``x(0)`` and ``x'(0)``; ``None`` keeps the symbols.
+    force : Force, sympy expression of t, or None
+        Its transform replaces ``F(s)``; ``None`` leaves ``F(s)``.
+
+    Returns
+    -------
+    sympy.Eq
+        ``Eq(X(s), ...)``.
 
     Examples
     --------
@@ -486,6 +533,16 @@ def laplace_solution(
 
 def transfer_function(system: Oscillator | None = None) -> Any:
     """``H(s) = 1 / (m s^2 + r s + k)``: ``X(s) = H(s) F(s)`` from rest.
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+
+    Returns
+    -------
+    sympy.Expr
+        ``H(s)``, a rational function of :data:`s` (floats stay floats).
 
     Examples
     --------
@@ -525,6 +582,21 @@ def inverse_laplace(transform: Any) -> Any:
 
     Each term ``R(s) exp(-a s)`` becomes ``r(t - a) u(t - a)``; the rational parts
     ``R`` are inverted by sympy.
+
+    Parameters
+    ----------
+    transform : sympy expression of s
+        A sum of rational functions of :data:`s` times ``exp(-a s)`` factors.
+
+    Returns
+    -------
+    sympy.Expr
+        The original function of :data:`t`, for ``t >= 0``.
+
+    Raises
+    ------
+    ValueError
+        For a transform sympy cannot invert, or ``exp`` of a non-linear function of s.
 
     Examples
     --------
@@ -619,13 +691,9 @@ def _forced(plant: _Plant, force: Any) -> Any:
             shape = plant.step(tau, _rational(term.amplitude))
             total += _shifted(shape, tau, _rational(term.at))
         elif isinstance(term, Pulse):
-            at, w = _rational(term.at), _rational(term.width)
-            shape = plant.step(tau, _rational(term.strength) / w)
-            total += _shifted(shape, tau, at) - _shifted(shape, tau, at + w)
+            total += _pulse_response(plant, *(_rational(v) for v in _force_numbers(term)))
         else:
-            total += plant.harmonic(
-                _rational(term.amplitude), _rational(term.omega), term.kind, 0, 0
-            )
+            total += plant.harmonic(_rational(term.amplitude), _rational(term.omega), term.kind)
     return total
 
 
@@ -636,12 +704,31 @@ def lambdify_solution(solution: Any) -> Any:
     :func:`general_solution` hold in one damping case only and are not for this).
     ``Heaviside`` is evaluated as 1 at its jump, like the numeric core.
 
+    Parameters
+    ----------
+    solution : sympy.Eq or sympy.Expr
+        ``Eq(x(t), ...)`` from :func:`solve`, or its right side: a function of
+        :data:`t` only.
+
+    Returns
+    -------
+    callable
+        ``f(times)``: a float array shaped like ``times``, or a ``numpy.float64`` for
+        a scalar time (as :meth:`oscillation.Oscillator.response` gives).
+
+    Raises
+    ------
+    ValueError
+        When the solution has other free symbols than :data:`t`.
+
     Examples
     --------
     >>> from oscillation import Oscillator
     >>> f = lambdify_solution(Oscillator(1, 0, 1).solve(x0=2))
     >>> f([0.0, 3.141592653589793]).round(12)
     array([ 2., -2.])
+    >>> type(f(0.0)).__name__, float(f(0.0))
+    ('float64', 2.0)
     """
     import numpy as np
 
@@ -651,9 +738,10 @@ def lambdify_solution(solution: Any) -> Any:
     expr = expr.replace(Heaviside, lambda arg, *rest: Heaviside(arg, 1))
     fn = sympy.lambdify(t, expr, modules="numpy")
 
-    def evaluate(times: np.typing.ArrayLike) -> np.ndarray:
+    def evaluate(times: np.typing.ArrayLike) -> np.ndarray | np.float64:
         times = np.asarray(times, dtype=float)
-        return np.broadcast_to(np.asarray(fn(times), dtype=float), times.shape).copy()
+        values = np.broadcast_to(np.asarray(fn(times), dtype=float), times.shape).copy()
+        return values[()] if values.ndim == 0 else values  # a scalar t gives a np.float64
 
     return evaluate
 
@@ -661,6 +749,11 @@ def lambdify_solution(solution: Any) -> Any:
 # -- the paper's general derivation through d ------------------------------------------
 def mass_from_discriminant() -> Any:
     """``m`` solved from ``d = r^2 - 4 m k``: ``(r^2 - d) / (4 k)`` (the paper's ``mv``).
+
+    Returns
+    -------
+    sympy.Expr
+        ``m`` in terms of :data:`d`, :data:`r`, :data:`k`.
 
     Examples
     --------
@@ -676,6 +769,17 @@ def equation_in_d(d_symbol: Any = d) -> Any:
 
     ``(r^2 - d) x'' + 4 k (r x' + k x) = 0``: overdamped for ``d > 0``, critically
     damped for ``d = 0``, underdamped for ``d < 0``.
+
+    Parameters
+    ----------
+    d_symbol : sympy.Symbol
+        The symbol standing for ``d`` (default :data:`d`; one with a sign assumption
+        lets sympy pick the case's solutions).
+
+    Returns
+    -------
+    sympy.Eq
+        The equation, in ``x(t)`` and the symbols ``r``, ``k``, ``d``.
 
     Examples
     --------
@@ -788,6 +892,23 @@ def classify(m: Any, r: Any, k: Any) -> Damping:
 
     Works on numbers and on sympy expressions whose sign sympy can decide.
 
+    Parameters
+    ----------
+    m, r, k : number or sympy expression
+        Mass, damping and spring constant (a float is read by its shortest decimal
+        form, as in :class:`~oscillation.Oscillator`, so the two always agree).
+
+    Returns
+    -------
+    Damping
+        ``UNDAMPED`` for ``r = 0``, else ``OVERDAMPED``, ``CRITICAL`` or ``UNDERDAMPED``
+        for ``d > 0``, ``d = 0``, ``d < 0``.
+
+    Raises
+    ------
+    ValueError
+        When sympy cannot decide the sign of ``d``.
+
     Examples
     --------
     >>> classify(1, 4, 1), classify(1, 2, 1), classify(1, Rational(1, 5), 1)
@@ -809,6 +930,11 @@ def classify(m: Any, r: Any, k: Any) -> Damping:
 
 def damping_conditions() -> dict[Damping, Any]:
     """The condition of each damping case, as sympy relations in ``d`` and ``r``.
+
+    Returns
+    -------
+    dict
+        ``{Damping: relation}``: ``r = 0``, ``d > 0``, ``d = 0``, ``d < 0``.
 
     Examples
     --------
@@ -833,6 +959,45 @@ def _mrk(system: Oscillator | None, mm: Any, rr: Any, kk: Any) -> tuple[Any, Any
     )
 
 
+def _exact_mrk(
+    system: Oscillator | None, mm: Any, rr: Any, kk: Any
+) -> tuple[tuple[Any, Any, Any], bool]:
+    """The parameters as exact sympy values, and whether every one was given exactly.
+
+    A float (the system's or an override) is read by its shortest decimal form, as in
+    :class:`~oscillation.Oscillator`, so a branch decided here is the one the numeric
+    layer takes; symbols are kept.
+    """
+    if system is None:
+        base, exact_in = (m, r, k), True
+    else:
+        base = _params(_check_system(system))
+        exact_in = all(is_exact(v) for v in (system.m, system.r, system.k))
+    values = []
+    for b, c in zip(base, (mm, rr, kk), strict=True):
+        if c is None:
+            values.append(b)
+        else:
+            values.append(_rational(c))
+            exact_in = exact_in and is_exact(c)
+    return (values[0], values[1], values[2]), exact_in
+
+
+def _floats_unless(exact_in: bool, value: Any) -> Any:
+    """``value``, or its 15-digit float form when an input was a float."""
+    return value if exact_in or not isinstance(value, sympy.Basic) else _to_floats(value)
+
+
+def _resonance_margin(mm: Any, rr: Any, kk: Any) -> Any:
+    """``w_r^2 = k/m - r^2/(2 m^2)``, or None when it is known not to be positive."""
+    margin = kk / mm - rr**2 / (2 * mm**2)
+    if margin.is_positive is False:
+        return None
+    if margin.is_number and margin.is_positive is None:  # pragma: no cover - sympy gave up
+        raise ValueError(f"cannot decide the sign of 2*m*k - r**2 = {2 * mm * kk - rr**2}")
+    return margin
+
+
 def magnitude(
     system: Oscillator | None = None,
     *,
@@ -845,6 +1010,20 @@ def magnitude(
 
     Keyword parameters override the system's (or the general symbols), e.g. a
     symbol ``r`` for the paper's families of curves.
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    m, r, k : number or sympy expression, optional
+        Replace the system's mass, damping or spring constant.
+    w : number or sympy expression
+        The angular frequency; default the symbol :data:`omega`.
+
+    Returns
+    -------
+    sympy.Expr
+        ``|H(i w)|`` (floats stay floats).
 
     Examples
     --------
@@ -865,6 +1044,24 @@ def phase(
 ) -> Any:
     """``arg H(i w) = atan2(-r w, k - m w^2)``, in ``[-pi, 0]``.
 
+    For ``r = 0``, ``H`` is real: the phase is 0 below the natural frequency, ``-pi``
+    above it and ``-pi/2`` at it, the limit of ``arg H(i w0)`` as ``r -> 0+`` (as in
+    :func:`oscillation.frequency.frequency_response`).
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    m, r, k : number or sympy expression, optional
+        Replace the system's mass, damping or spring constant.
+    w : number or sympy expression
+        The angular frequency; default the symbol :data:`omega`.
+
+    Returns
+    -------
+    sympy.Expr
+        ``arg H(i w)``: an ``atan2``, or for ``r = 0`` a ``Piecewise`` in ``w``.
+
     Examples
     --------
     >>> phase(m=1, r=sympy.Symbol("r", positive=True), k=4)
@@ -872,18 +1069,37 @@ def phase(
     >>> phase(m=1, r=Rational(1, 4), k=4, w=2)
     -pi/2
     >>> phase(m=1, r=0, k=4)
-    Piecewise((0, omega**2 < 4), (-pi, True))
+    Piecewise((0, omega**2 < 4), (-pi/2, Eq(omega**2, 4)), (-pi, True))
+    >>> phase(m=1, r=0, k=4, w=2)
+    -pi/2
     """
     mm, rr, kk = _mrk(system, m, r, k)
-    if rr == 0:  # H is real: arg 0 below the natural frequency, -pi above it
-        return sympy.Piecewise((0, mm * w**2 < kk), (-sympy.pi, True))
+    if rr == 0:  # H is real: 0 below the natural frequency, -pi above, -pi/2 at it
+        return sympy.Piecewise(
+            (0, mm * w**2 < kk), (-sympy.pi / 2, Eq(mm * w**2, kk)), (-sympy.pi, True)
+        )
     return atan2(-rr * w, kk - mm * w**2)
 
 
 def amplitude_phase(system: Oscillator, force: Harmonic) -> tuple[Any, Any]:
     """The steady-state amplitude ``F0 |H(i w)|`` and phase ``arg H(i w)`` of a harmonic force.
 
-    Exact for exact inputs, floats otherwise.
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    force : Harmonic
+        The force ``F0 cos(w t)`` (or ``F0 sin(w t)``).
+
+    Returns
+    -------
+    (sympy.Expr, sympy.Expr)
+        The amplitude and the phase; exact for exact inputs, floats otherwise.
+
+    Raises
+    ------
+    ValueError
+        At undamped resonance (``r = 0``, ``w`` the natural frequency): no steady state.
 
     Examples
     --------
@@ -910,7 +1126,18 @@ def amplitude_phase(system: Oscillator, force: Harmonic) -> tuple[Any, Any]:
 def steady_state(system: Oscillator | None = None, force: Harmonic | None = None) -> Any:
     """The steady state ``F0 |H(i w)| cos(w t + arg H(i w))`` (``sin`` for a sine force).
 
-    Without arguments, the general formula in ``F_0, m, r, k, omega``.
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without it (and without a force), the general formula in
+        ``F_0, m, r, k, omega``.
+    force : Harmonic or None
+        The harmonic force (required with a system).
+
+    Returns
+    -------
+    sympy.Expr
+        The steady state as an expression of :data:`t`.
 
     Examples
     --------
@@ -934,6 +1161,23 @@ def resonance_frequency(
 ) -> Any:
     """``sqrt(k/m - r^2/(2 m^2))``, where ``|H(i w)|`` peaks; ``None`` if ``r^2 >= 2 m k``.
 
+    The case is decided on exact values (a float by its shortest decimal form), so it
+    is the one :attr:`oscillation.Oscillator.resonance_frequency` takes, also on the
+    boundary ``r^2 = 2 m k``.
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    m, r, k : number or sympy expression, optional
+        Replace the system's mass, damping or spring constant.
+
+    Returns
+    -------
+    sympy.Expr or None
+        The resonance frequency (exact for exact inputs, a float otherwise), or
+        ``None`` when ``r^2 >= 2 m k`` (then ``|H(i w)|`` is largest at ``w = 0``).
+
     Examples
     --------
     >>> resonance_frequency()
@@ -942,12 +1186,14 @@ def resonance_frequency(
     2
     >>> resonance_frequency(m=1, r=3, k=4) is None
     True
+    >>> resonance_frequency(m=1, r=0.25, k=4)
+    1.99217218131365
     """
-    mm, rr, kk = _mrk(system, m, r, k)
-    margin = kk / mm - rr**2 / (2 * mm**2)
-    if margin.is_nonpositive:
+    (mm, rr, kk), exact_in = _exact_mrk(system, m, r, k)
+    margin = _resonance_margin(mm, rr, kk)
+    if margin is None:
         return None
-    return sqrt(margin)
+    return _floats_unless(exact_in, sqrt(margin))
 
 
 def peak_amplitude(
@@ -958,10 +1204,25 @@ def peak_amplitude(
     r: Any = None,
     k: Any = None,
 ) -> Any:
-    """The largest steady-state amplitude over ``w``: ``2 m F0 / (r sqrt(4 m k - r^2))``.
+    """The largest steady-state amplitude over ``w``: ``2 m |F0| / (r sqrt(4 m k - r^2))``.
 
-    That is ``F0 |H|`` at :func:`resonance_frequency`; when ``r^2 >= 2 m k`` the
-    peak is at ``w = 0`` and is ``F0 / k``; ``oo`` when ``r = 0``.
+    That is ``|F0| |H|`` at :func:`resonance_frequency`; when ``r^2 >= 2 m k`` the
+    peak is at ``w = 0`` and is ``|F0| / k``. It is ``oo`` when ``r = 0`` (and
+    ``F0 != 0``), and 0 when ``F0 = 0``, as in :func:`oscillation.frequency.peak_amplitude`.
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    F0 : number or sympy expression
+        The force amplitude (its sign does not matter); default the symbol :data:`F_0`.
+    m, r, k : number or sympy expression, optional
+        Replace the system's mass, damping or spring constant.
+
+    Returns
+    -------
+    sympy.Expr
+        The peak amplitude: exact for exact inputs, a float otherwise.
 
     Examples
     --------
@@ -969,37 +1230,86 @@ def peak_amplitude(
     2*F_0*m/(r*sqrt(4*k*m - r**2))
     >>> peak_amplitude(m=1, r=Rational(1, 4), k=4, F0=2)
     64*sqrt(255)/255
+    >>> peak_amplitude(m=1, r=Rational(1, 4), k=4, F0=-2)
+    64*sqrt(255)/255
+    >>> peak_amplitude(m=1, r=0, k=4, F0=2), peak_amplitude(m=1, r=0, k=4, F0=0)
+    (oo, 0)
     """
-    mm, rr, kk = _mrk(system, m, r, k)
-    F0 = F0 if isinstance(F0, sympy.Basic) else _as_sympy(F0)
+    (mm, rr, kk), exact_in = _exact_mrk(system, m, r, k)
+    if not isinstance(F0, sympy.Basic):
+        check_number("F0", F0)
+    exact_in = exact_in and is_exact(F0)
+    size = abs(_rational(F0))
+    if size.is_zero:
+        return Integer(0)
     if rr == 0:
-        return sympy.oo
-    if (rr**2 - 2 * mm * kk).is_nonnegative:
-        return F0 / kk
-    peak = 2 * mm * F0 / (rr * sqrt(4 * mm * kk - rr**2))
-    return sympy.radsimp(peak) if peak.is_number else peak
+        return (
+            sympy.oo if size.is_positive else sympy.Piecewise((0, Eq(size, 0)), (sympy.oo, True))
+        )
+    if _resonance_margin(mm, rr, kk) is None:
+        return _floats_unless(exact_in, size / kk)
+    peak = 2 * mm * size / (rr * sqrt(4 * mm * kk - rr**2))
+    return _floats_unless(exact_in, sympy.radsimp(peak) if peak.is_number else peak)
 
 
 # -- the rectangular pulse delta_eps ----------------------------------------------------
+def _pulse_value(name: str, value: Any, **rule: bool) -> Any:
+    """A pulse parameter: a symbol or expression as given, a number checked and exact."""
+    if isinstance(value, sympy.Basic) and not value.is_number:
+        return value
+    return _rational(check_number(name, value, **rule))
+
+
 def delta_eps(at: Any = a, width: Any = eps) -> Any:
     """The rectangular pulse ``delta_eps(t - a) = (u(t - a) - u(t - a - eps)) / eps``.
+
+    The same expression as :func:`force_expression` gives for ``Pulse(at, width)``.
+
+    Parameters
+    ----------
+    at : number or sympy expression
+        The start ``a`` of the pulse (default the symbol :data:`a`).
+    width : number or sympy expression
+        Its width ``eps > 0`` (default the symbol :data:`eps`).
+
+    Returns
+    -------
+    sympy.Expr
+        The pulse as an expression of :data:`t` (of height ``1/eps``, area 1).
 
     Examples
     --------
     >>> delta_eps(sympy.pi, 3)
     Heaviside(t - pi)/3 - Heaviside(t - pi - 3)/3
+    >>> delta_eps()
+    (Heaviside(-a + t) - Heaviside(-a - epsilon + t))/epsilon
     """
-    return (Heaviside(t - at) - Heaviside(t - at - width)) / width
+    at = _pulse_value("at", at, nonnegative=True)
+    return _pulse_expression(at, _pulse_value("width", width, positive=True), Integer(1))
 
 
 def delta_eps_area(at: Any = a, width: Any = eps) -> Any:
     """The area of :func:`delta_eps`: 1 for every ``a`` and ``eps``.
+
+    Parameters
+    ----------
+    at : number or sympy expression
+        The start ``a`` of the pulse (default the symbol :data:`a`).
+    width : number or sympy expression
+        Its width ``eps > 0`` (default the symbol :data:`eps`).
+
+    Returns
+    -------
+    sympy.Expr
+        The integral of the pulse's height ``1/eps`` over ``[a, a + eps]``.
 
     Examples
     --------
     >>> delta_eps_area()
     1
     """
+    at = _pulse_value("at", at, nonnegative=True)
+    width = _pulse_value("width", width, positive=True)
     pulse = sympy.Piecewise((1 / width, (t >= at) & (t < at + width)), (0, True))
     return sympy.simplify(sympy.integrate(pulse, (t, at, at + width)))
 
@@ -1007,12 +1317,27 @@ def delta_eps_area(at: Any = a, width: Any = eps) -> Any:
 def delta_eps_transform(at: Any = a, width: Any = eps) -> Any:
     """The Laplace transform of :func:`delta_eps`: ``e^{-a s} (1 - e^{-eps s}) / (eps s)``.
 
+    The same expression as :func:`force_transform` gives for ``Pulse(at, width)``.
+
+    Parameters
+    ----------
+    at : number or sympy expression
+        The start ``a`` of the pulse (default the symbol :data:`a`).
+    width : number or sympy expression
+        Its width ``eps > 0`` (default the symbol :data:`eps`).
+
+    Returns
+    -------
+    sympy.Expr
+        The transform, an expression of :data:`s`.
+
     Examples
     --------
     >>> delta_eps_transform()
     (1 - exp(-epsilon*s))*exp(-a*s)/(epsilon*s)
     """
-    return exp(-at * s) * (1 - exp(-width * s)) / (width * s)
+    at = _pulse_value("at", at, nonnegative=True)
+    return _pulse_transform(at, _pulse_value("width", width, positive=True), Integer(1))
 
 
 def delta_eps_response(
@@ -1020,8 +1345,24 @@ def delta_eps_response(
 ) -> Any:
     """The exact response from rest to ``strength * delta_eps(t - a)``, for any ``eps``.
 
-    ``at``, ``width`` may be numbers or symbols (``eps`` by default). It is the
-    difference of two step responses; see :func:`delta_eps_limit` for ``eps -> 0``.
+    It is the difference of two step responses, computed as :func:`solve` computes
+    it for a ``Pulse``; see :func:`delta_eps_limit` for ``eps -> 0``.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    at : number or sympy expression
+        The start ``a`` of the pulse (default the symbol :data:`a`).
+    width : number or sympy expression
+        Its width ``eps > 0`` (default the symbol :data:`eps`).
+    strength : number or sympy expression
+        The pulse's area.
+
+    Returns
+    -------
+    sympy.Expr
+        ``x(t)`` for ``t >= 0``, with ``Heaviside`` factors at ``a`` and ``a + eps``.
 
     Examples
     --------
@@ -1030,11 +1371,9 @@ def delta_eps_response(
     -(1/2 - cos(t - 2)/2)*Heaviside(t - 2) - cos(t)/2 + 1/2
     """
     plant = _plant(_check_system(system))
-    at, width = (v if isinstance(v, sympy.Basic) else _rational(v) for v in (at, width))
-    strength = strength if isinstance(strength, sympy.Basic) else _rational(strength)
-    tau = Symbol("tau", real=True)
-    shape = plant.step(tau, strength / width)
-    return _shifted(shape, tau, at) - _shifted(shape, tau, at + width)
+    at = _pulse_value("at", at, nonnegative=True)
+    width = _pulse_value("width", width, positive=True)
+    return _pulse_response(plant, at, width, _pulse_value("strength", strength))
 
 
 def delta_eps_limit(system: Oscillator, at: Any = a, strength: Any = 1) -> Any:
@@ -1045,6 +1384,20 @@ def delta_eps_limit(system: Oscillator, at: Any = a, strength: Any = 1) -> Any:
     ``eps = 0``, so by l'Hopital's rule the limit is the numerator's ``eps``-derivative
     there (computed from the pulse response, not from the Dirac formula).
 
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    at : number or sympy expression
+        The time ``a`` of the blow (default the symbol :data:`a`).
+    strength : number or sympy expression
+        The pulse's area, the blow's impulse.
+
+    Returns
+    -------
+    sympy.Expr
+        The limit, valid for ``t > a`` (no ``Heaviside`` factor).
+
     Examples
     --------
     >>> from oscillation import Oscillator
@@ -1052,8 +1405,8 @@ def delta_eps_limit(system: Oscillator, at: Any = a, strength: Any = 1) -> Any:
     sin(t)
     """
     plant = _plant(_check_system(system))
-    at = at if isinstance(at, sympy.Basic) else _rational(at)
-    strength = strength if isinstance(strength, sympy.Basic) else _rational(strength)
+    at = _pulse_value("at", at, nonnegative=True)
+    strength = _pulse_value("strength", strength)
     tau = Symbol("tau", real=True)
     step = plant.step(tau)
     numerator = step.subs(tau, t - at) - step.subs(tau, t - at - eps)
