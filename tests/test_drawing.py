@@ -101,3 +101,22 @@ def test_animated_flag_marks_only_moving_artists():
     zs = [a.get_zorder() for a in picture.moving]
     assert zs == sorted(zs)
     assert min(zs) > max(a.get_zorder() for a in static if a is not ax.patch)
+
+
+@pytest.mark.parametrize("damped", [True, False])
+def test_ground_and_walls(damped):
+    ax = Figure().add_subplot()
+    picture = MassSpringDrawing(ax, damped=damped)
+    walls = sorted(
+        (p for p in ax.patches if p.get_hatch() and p not in picture.moving),
+        key=lambda p: (p.get_y(), p.get_x()),
+    )
+    ground, left, *right = walls
+    assert len(right) == (1 if damped else 0)  # a right wall holds the dashpot's cylinder
+    assert ground.get_width() > ground.get_height()  # lying flat under everything
+    assert left.get_x() + left.get_width() == 0.0  # the spring's fixed end is on it
+    assert left.get_y() == ground.get_y() + ground.get_height()  # standing on the ground
+    if damped:
+        cylinder_end = max(line.get_xdata()[-1] for line in ax.get_lines()[:3])
+        assert right[0].get_x() >= cylinder_end
+        assert right[0].get_x() + right[0].get_width() <= ground.get_x() + ground.get_width()

@@ -148,6 +148,24 @@ def arrow_polygon(
     return pts
 
 
+def _wall(ax: Axes, corner: tuple[float, float], width: float, height: float) -> None:
+    """Add a fixed, hatched grey block (ground or wall) with lower-left ``corner``."""
+    from matplotlib.patches import Rectangle
+
+    ax.add_patch(
+        Rectangle(
+            corner,
+            width,
+            height,
+            facecolor="#d9d9d9",
+            edgecolor="#555555",
+            hatch="////",
+            linewidth=0.8,
+            zorder=1,
+        )
+    )
+
+
 class MassSpringDrawing:
     """Wall, spring, mass block, optional dashpot and ground, drawn on ``ax``.
 
@@ -229,31 +247,8 @@ class MassSpringDrawing:
             cyl0 = L + w + A + 0.3
             cyl1 = cyl0 + 2 * A + 1.2
             right_end = cyl1 + 0.35
-        hatch = "////"
-        ax.add_patch(
-            Rectangle(
-                (-0.45, ground - 0.35),
-                right_end + 0.9,
-                0.35,
-                facecolor="#d9d9d9",
-                edgecolor="#555555",
-                hatch=hatch,
-                linewidth=0.8,
-                zorder=1,
-            )
-        )
-        ax.add_patch(
-            Rectangle(
-                (-0.45, ground),
-                0.45,
-                h + 0.6,
-                facecolor="#d9d9d9",
-                edgecolor="#555555",
-                hatch=hatch,
-                linewidth=0.8,
-                zorder=1,
-            )
-        )
+        _wall(ax, (-0.45, ground - 0.35), right_end + 0.9, 0.35)  # the ground
+        _wall(ax, (-0.45, ground), 0.45, h + 0.6)  # the left wall
         ax.add_line(
             Line2D(
                 [L + w / 2] * 2,
@@ -289,18 +284,7 @@ class MassSpringDrawing:
                 )
             )
             ax.add_line(Line2D([cyl1, right_end], [0, 0], color="#333333", linewidth=2.0))
-            ax.add_patch(
-                Rectangle(
-                    (right_end, ground),
-                    0.45,
-                    h + 0.6,
-                    facecolor="#d9d9d9",
-                    edgecolor="#555555",
-                    hatch=hatch,
-                    linewidth=0.8,
-                    zorder=1,
-                )
-            )
+            _wall(ax, (right_end, ground), 0.45, h + 0.6)  # the right wall
         # -- moving parts --------------------------------------------------------
         self.spring = moving(
             ax.add_line(
