@@ -86,9 +86,11 @@ def main() -> None:
             anim.save(ours_mp4)
 
         def theirs_save():
+            # FFMpegWriter takes the codec on its own: take "-c:v" and its value out
+            # by name, whatever their place in VIDEO_OPTIONS.
             opts = list(VIDEO_OPTIONS)
-            codec = opts[opts.index("-c:v") + 1]
-            extra = [o for i, o in enumerate(opts) if i not in (0, 1)]
+            i = opts.index("-c:v")
+            codec, extra = opts[i + 1], opts[:i] + opts[i + 2 :]
             writer = FFMpegWriter(fps=anim.fps, codec=codec, extra_args=extra)
             with mpl.rc_context({"animation.ffmpeg_path": ffmpeg}), anim.full_redraw():
                 anim.to_funcanimation().save(str(theirs_mp4), writer=writer, dpi=DPI)
