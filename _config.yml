@@ -88,6 +88,7 @@ sphinx:
     autodoc_default_options:
       members: true
       undoc-members: false
+      no-value: true  # module constants by their doc comment, not their (long) repr
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     napoleon_use_param: false
