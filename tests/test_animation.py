@@ -13,8 +13,12 @@ import pytest
 from PIL import Image
 
 import oscillation as osc
+from oscillation import plots
 from oscillation.animation import (
     Animation,
+    MassSpringAnimation,
+    PulseAnimation,
+    SweepAnimation,
     describe_force,
     mass_spring,
     phase_sweep,
@@ -88,9 +92,9 @@ def test_hammer_flash_only_right_after_the_blow(blow):
 @pytest.mark.parametrize("which", ["forced", "blow"])
 def test_blitted_frames_equal_full_redraw(which, request):
     anim, _, _ = request.getfixturevalue(which)
+    anim._frames = None  # blit each frame here, not from another test's cache
     for i in (0, anim.frame_count // 2, anim.frame_count - 1):
-        blitted = anim.frame(i) if anim._frames is None else anim.frames[i]
-        assert np.array_equal(blitted, anim.redraw_frame(i))
+        assert np.array_equal(anim.frame(i), anim.redraw_frame(i))
     # blitting again after a full redraw still gives the same pixels
     assert np.array_equal(anim.frame(3), anim.redraw_frame(3))
 
@@ -167,7 +171,7 @@ def test_repr_html_is_an_h264_video_with_controls():
     assert html.startswith("<video controls")
     data = base64.b64decode(re.search(r"base64,([A-Za-z0-9+/=]+)", html).group(1))
     assert data[4:8] == b"ftyp"  # an MP4 container
-    assert b"avc1" in data[:4096] or b"avc1" in data  # H.264
+    assert b"avc1" in data  # H.264
     assert 'aria-label="Animation of a mass on a spring' in html
     assert anim._repr_html_() is html  # encoded once
 
@@ -214,8 +218,11 @@ def test_missing_ffmpeg_is_a_clear_error(monkeypatch, tmp_path):
 
 def test_bad_arguments():
     system = osc.Oscillator(1, 1, 1)
-    with pytest.raises(ValueError, match="frames"):
+    with pytest.raises(ValueError, match="frames must be a positive integer, got 0"):
         mass_spring(system, frames=0)
+    for bad in (True, 2.5, "3"):  # one check for every frame count (figure() and the CLI too)
+        with pytest.raises(TypeError, match=f"frames must be a positive integer, got {bad!r}"):
+            mass_spring(system, frames=bad)
     with pytest.raises(ValueError, match="duration"):
         mass_spring(system, duration=-1)
     with pytest.raises(ValueError, match="widths"):
@@ -260,3 +267,52 @@ def test_dropped_frames_in_the_player_are_an_error(monkeypatch):
     monkeypatch.setattr(anim, "to_funcanimation", Truncating)
     with pytest.raises(RuntimeError, match="holds 1 of 3 frames"):
         anim.to_jshtml()
+
+
+def test_builders_return_their_documented_subclasses():
+    system = osc.Oscillator(1, 3, 1)
+    anim = mass_spring(system, x0=1, frames=2, dpi=DPI)
+    assert isinstance(anim, MassSpringAnimation)
+    assert anim.number is None  # set only by figures.figure
+    assert anim.force_marker is None  # no continuous force
+    assert anim.energy_bars is None
+    assert isinstance(pulse_convergence(system, 1.0, [1.0], dpi=DPI), PulseAnimation)
+    assert isinstance(phase_sweep([0.5], dpi=DPI), SweepAnimation)
+
+
+def test_pulse_convergence_errors_are_plots_pulse_errors():
+    # Fig. 11's animation and plots.pulse_errors measure the same thing, on the same grid.
+    system, widths = osc.Oscillator(1, 3, 1), [3.0, 0.5, 0.1]
+    anim = pulse_convergence(system, math.pi, widths, 5, dpi=DPI)
+    assert anim.t[-1] == pytest.approx(5 * math.pi)  # the default t_max, 5 at
+    errors = plots.pulse_errors(system, math.pi, widths, 5, num=anim.t.size)
+    assert np.array_equal(errors, anim.errors)
+    with pytest.raises(ValueError, match="widths"):
+        plots.pulse_errors(system, math.pi, [0.1, 0.0])
+
+
+@pytest.mark.parametrize("r", [0.25, 1.0, 2.0, 2.5, 3.0])
+def test_resonance_dot_is_the_papers_peak(r):
+    # m = 1, k = 4, F0 = 2: the peak of 2 |H(iw)| is at w_r = sqrt(4 - r^2/2), of height
+    # 2 / (r sqrt(4 - r^2/4)); shown only when w_r exists and lies in the axis 1..3.
+    anim = resonance_sweep([r], dpi=DPI)
+    anim.set_frame(0)
+    dot = anim.moving[1]
+    wr2 = 4 - r * r / 2
+    if wr2 > 1:
+        assert dot.get_xdata()[0] == pytest.approx(math.sqrt(wr2), rel=1e-12)
+        assert dot.get_ydata()[0] == pytest.approx(2 / (r * math.sqrt(4 - r * r / 4)), rel=1e-12)
+        assert max(anim.line.get_ydata()) <= dot.get_ydata()[0] * (1 + 1e-12)
+    else:
+        assert len(dot.get_xdata()) == 0
+    assert anim.moving[2].get_text() == f"r = {r:.2f} N s/m"
+
+
+def test_phase_dot_marks_minus_half_pi_at_the_natural_frequency():
+    anim = phase_sweep([0.25, 1.0], dpi=DPI)
+    for i in range(2):
+        anim.set_frame(i)
+        assert list(anim.moving[1].get_xdata()) == [2.0]
+        assert list(anim.moving[1].get_ydata()) == [-math.pi / 2]
+        i0 = int(np.flatnonzero(anim.omega == 2.0)[0])  # w0 = 2 lies on the grid
+        assert anim.line.get_ydata()[i0] == pytest.approx(-math.pi / 2, abs=1e-15)

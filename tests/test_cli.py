@@ -92,14 +92,15 @@ def test_animate_writes_a_video(tmp_path, capsys):
         (["animate", "--m", "1", "--k", "1", "--out", "x.avi"], "--out must end in"),
         (
             ["animate", "--m", "1", "--k", "1", "--frames", "2.5", "--out", "x.mp4"],
-            "positive integer",
+            "frames must be a positive integer, got 2.5",
         ),
         (
             ["animate", "--m", "1", "--k", "1", "--harmonic", "2", "0", "--out", "x.mp4"],
             "omega must be positive",
         ),
         (["animate", "--m", "1", "--k", "1"], "--out"),
-        (["figures", "out", "--only", "25"], "figures 1 to 20"),
+        (["figures", "out", "--only", "25"], "the paper has figures 1 to 20, got 25"),
+        (["figures", "out", "--frames", "0"], "frames must be a positive integer, got 0"),
         (["figures", "out", "--format", "avi"], "invalid choice"),
         (["frobnicate"], "invalid choice"),
     ],

@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import math
 import re
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -150,6 +151,22 @@ def test_fig17_phase_for_the_papers_r():
         assert np.allclose(phi, np.arctan2(-r * w, -(w**2) + 4), atol=1e-12)
 
 
+S3, S11 = math.sqrt(3), math.sqrt(11)
+# The paper's solutions printed under Figs. 2, 4, 6 and 8 (m = k = 1, x(0) = 2); Fig. 4's
+# with the exponent misprint corrected (book/_data/misprints.md, row 6).
+PAPER_FREE = {
+    2: lambda t: 2 * np.cos(t),
+    4: lambda t: (
+        (2 / 3 * S3 + 1) * np.exp((-2 + S3) * t) + (1 - 2 / 3 * S3) * np.exp((-2 - S3) * t)
+    ),
+    6: lambda t: 2 * np.exp(-t) + 2 * np.exp(-t) * t,
+    8: lambda t: (
+        2 * np.exp(-t / 10) * np.cos(3 * S11 / 10 * t)
+        + 2 / 33 * S11 * np.exp(-t / 10) * np.sin(3 * S11 / 10 * t)
+    ),
+}
+
+
 @pytest.mark.parametrize(
     ("n", "r", "duration"), [(2, 0, 14), (4, 4, 14), (6, 2, 14), (8, 0.2, 20)]
 )
@@ -159,13 +176,15 @@ def test_free_motion_animations(n, r, duration):
     assert float(anim.system.r) == pytest.approx(r)
     assert (float(anim.system.m), float(anim.system.k)) == (1.0, 1.0)
     assert (anim.drawing.dashpot is None) == (r == 0)
+    paper = PAPER_FREE[n](anim.times)
+    assert paper[0] == pytest.approx(2.0)
     for i in range(anim.frame_count):
         anim.set_frame(i)
-        y = anim.marker.get_ydata()[0]
-        assert y == pytest.approx(float(anim.system.response([anim.times[i]], x0=2)[0]), abs=1e-12)
+        assert anim.marker.get_ydata()[0] == pytest.approx(paper[i], abs=1e-12)
         assert anim.drawing.spring.get_xdata()[-1] == anim.drawing.mass.get_x()
-    anim.set_frame(0)
-    assert anim.marker.get_ydata()[0] == pytest.approx(2.0)
+    # the curve drawn under the mechanism is the same solution
+    t, x = anim.figure.axes[1].get_lines()[0].get_data()
+    assert np.allclose(x, PAPER_FREE[n](t), atol=1e-12)
 
 
 def test_fig12_hammer_blow_is_the_papers_solution():
@@ -242,5 +261,23 @@ def test_bad_figure_numbers():
     for bad in (0, 21, 2.0, "3", True):
         with pytest.raises(ValueError, match="figures 1 to 20"):
             figure(bad)
-    with pytest.raises(ValueError, match="frames"):
+    with pytest.raises(ValueError, match="frames must be a positive integer, got 0"):
         figure(2, frames=0)
+    for bad in (True, 2.5, "6"):
+        with pytest.raises(TypeError, match=f"frames must be a positive integer, got {bad!r}"):
+            figure(2, frames=bad)
+
+
+def test_sweep_damping_constants_are_the_papers_rounded_values():
+    # r = 0.05 i, i = 1..28, as decimals (0.15, not 0.15000000000000002)
+    from oscillation.animation import SWEEP_R, phase_sweep, resonance_sweep
+    from oscillation.figures import PAPER_R
+
+    # float(Fraction(i, 20)) is the double nearest to i/20, the value the decimal names
+    assert tuple(float(Fraction(i, 20)) for i in range(1, 29)) == SWEEP_R
+    assert [repr(r) for r in SWEEP_R[:4]] == ["0.05", "0.1", "0.15", "0.2"]
+    assert SWEEP_R[-1] == 1.4
+    assert PAPER_R == (0.1, 0.25, 0.5, 0.75, 1.0, 1.41)
+    for sweep in (resonance_sweep, phase_sweep):
+        assert tuple(sweep(dpi=20).parameter) == SWEEP_R
+    assert tuple(figure(16, dpi=20).parameter) == SWEEP_R

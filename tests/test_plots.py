@@ -153,6 +153,40 @@ def test_energy_balance_with_and_without_force():
     assert len(ax.collections) == 3
 
 
+def test_energy_of_two_blows():
+    # m = k = 1, r = 0, at rest, blows of 1 at t = 1 and t = 2: x = sin(t - 1) + sin(t - 2)
+    # after both. The first blow does work 1/2; the second meets v = cos 1 and leaves
+    # cos 1 + 1, so it does 1 * (cos 1 + (cos 1 + 1)) / 2; in all 1 + cos 1 = (x^2 + v^2)/2.
+    t = np.linspace(0, 4, 4001)
+    force = osc.Impulse(2, 1) + osc.Impulse(1, 1)  # out of time order on purpose
+    e = plots.energies(osc.Oscillator(1, 0, 1), t, force=force)
+    assert np.all(e["work"][t < 1] == 0)
+    assert np.allclose(e["work"][(t >= 1) & (t < 2)], 0.5)
+    assert np.allclose(e["work"][t >= 2], 1 + math.cos(1))
+    late = t > 2
+    x = np.sin(t[late] - 1) + np.sin(t[late] - 2)
+    v = np.cos(t[late] - 1) + np.cos(t[late] - 2)
+    assert np.allclose(e["kinetic"][late] + e["potential"][late], (x**2 + v**2) / 2)
+    assert np.allclose(e["kinetic"] + e["potential"], e["work"], atol=1e-9)
+    assert np.all(e["dissipated"] == 0)
+
+
+def test_phase_axis_is_shared_by_plot_and_sweep():
+    from oscillation.animation import phase_sweep
+
+    ax = plots.plot_phase([0.5])
+    sweep_ax = phase_sweep([0.5], dpi=30).figure.axes[0]
+    for a in (ax, sweep_ax):
+        assert a.get_ylim() == pytest.approx((-1.02 * math.pi, 0.05))
+        assert [t.get_text() for t in a.get_yticklabels()] == ["−π", "−3π/4", "−π/2", "−π/4", "0"]
+        assert a.get_ylabel() == "φ = arg H(iω) (rad)"
+    # 10 points from 1 to 3 miss w0 = 2: it is added, and the curve passes through -π/2 there
+    w, phi = _curves(plots.plot_phase([0.5], num=10))[0].get_data()
+    assert len(w) == 11
+    assert np.all(np.diff(w) > 0)
+    assert phi[w == 2.0].tolist() == [pytest.approx(-math.pi / 2, abs=1e-15)]
+
+
 def test_phase_portrait_is_a_circle_when_undamped():
     ax = plots.plot_phase_portrait(
         [osc.Oscillator(1, 0, 1), osc.Oscillator(1, 0.2, 1)], x0=2, t=(0, 20)

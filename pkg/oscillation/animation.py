@@ -26,27 +26,36 @@ from __future__ import annotations
 
 import base64
 import contextlib
+import html
 import math
 import os
 import subprocess
 import tempfile
 from collections.abc import Callable, Iterator, Sequence
-from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .forcing import Force, Harmonic, Impulse, Pulse, Step
+from ._format import describe_force, fmt, system_text
+from .forcing import Force, Impulse
+from .plots import PAPER_R, _omega_grid, _phase_axis, _pulse_responses
 
 if TYPE_CHECKING:
     from matplotlib.animation import FuncAnimation
     from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Rectangle
 
+    from .drawing import MassSpringDrawing
     from .model import Oscillator
 
 __all__ = [
+    "SWEEP_R",
     "Animation",
+    "MassSpringAnimation",
+    "PulseAnimation",
+    "SweepAnimation",
     "describe_force",
     "find_ffmpeg",
     "mass_spring",
@@ -58,6 +67,9 @@ __all__ = [
 #: Embedded videos are encoded with these ffmpeg settings (H.264, 4:2:0, web-friendly).
 VIDEO_OPTIONS = ("-c:v", "libx264", "-preset", "veryfast", "-crf", "30", "-pix_fmt", "yuv420p")
 
+#: The damping constants of the sweeps in Figs. 16 and 18: r = 0.05 i, i = 1..28 (N s/m).
+SWEEP_R = tuple(round(0.05 * i, 2) for i in range(1, 29))
+
 
 def find_ffmpeg() -> str | None:
     """The path of an ffmpeg executable, or ``None`` when there is none.
@@ -65,6 +77,12 @@ def find_ffmpeg() -> str | None:
     ``OSCILLATION_FFMPEG`` overrides the search (an empty value means "none", which
     is how the tests exercise the frame-by-frame fallback); otherwise the binary
     shipped by the ``imageio-ffmpeg`` package is used.
+
+    Returns
+    -------
+    str or None
+        The executable to run, or ``None`` when ``OSCILLATION_FFMPEG`` is empty, or
+        unset and ``imageio-ffmpeg`` has no binary for this platform.
 
     Examples
     --------
@@ -88,6 +106,9 @@ def find_ffmpeg() -> str | None:
 class Animation:
     """A figure, its moving artists and a frame function: renders, embeds and saves.
 
+    The builders return subclasses with handles on what they draw:
+    :class:`MassSpringAnimation`, :class:`PulseAnimation` and :class:`SweepAnimation`.
+
     Parameters
     ----------
     figure : matplotlib.figure.Figure
@@ -108,6 +129,11 @@ class Animation:
         Its name (``"t"``, ``"eps"``, ``"r"``).
     caption : str
         Alternative text: what the animation shows.
+
+    Attributes
+    ----------
+    number : int or None
+        The paper's figure number when :func:`oscillation.figures.figure` built it.
 
     Examples
     --------
@@ -139,6 +165,7 @@ class Animation:
         self.parameter_name = parameter_name
         self.fps = float(fps)
         self.caption = caption
+        self.number: int | None = None
         self._background: Any = None
         self._frames: list[np.ndarray] | None = None
         self._html: str | None = None
@@ -397,7 +424,7 @@ class Animation:
                 f"({limit:.0f} bytes); raise that rcParam (in MB) to embed it"
             )
         w, h = self.size
-        label = _html_escape(self.caption or "animation")
+        label = html.escape(self.caption or "animation")
         b64 = base64.b64encode(data).decode("ascii")
         return (
             f'<video controls loop muted playsinline preload="metadata" width="{w}" '
@@ -496,65 +523,100 @@ class Animation:
         return path
 
 
-def _html_escape(text: str) -> str:
-    import html
+class MassSpringAnimation(Animation):
+    """What :func:`mass_spring` returns: an :class:`Animation` with handles on its parts.
 
-    return html.escape(text, quote=True)
+    Attributes
+    ----------
+    system : Oscillator
+        The oscillator animated.
+    x : ndarray
+        The displacement at each frame time.
+    marker : matplotlib.lines.Line2D
+        The square on the ``x(t)`` curve that moves with the mass.
+    force_marker : matplotlib.lines.Line2D or None
+        The dot on the ``f(t)`` curve (``None`` without a continuous force).
+    drawing : MassSpringDrawing
+        The mechanism.
+    energy_bars : list of matplotlib.patches.Rectangle or None
+        The kinetic, potential and dissipated parts of the energy bar (``None``
+        without ``energy=True``).
+    """
+
+    system: Oscillator
+    x: np.ndarray
+    marker: Line2D
+    force_marker: Line2D | None
+    drawing: MassSpringDrawing
+    energy_bars: list[Rectangle] | None
 
 
-# -- formatting numbers and forces -----------------------------------------------------------
-def _fmt(value: Any) -> str:
-    """A number as a reader writes it: 1/5, 0.25, 3, pi multiples as π."""
-    if isinstance(value, Fraction):
-        return str(value)
-    if type(value).__module__.startswith("sympy"):
-        return str(value).replace("pi", "π")
-    v = float(value)
-    if v != 0 and math.isclose(v / math.pi, round(v / math.pi), abs_tol=1e-12):
-        n = round(v / math.pi)
-        return "π" if n == 1 else f"{n}π"
-    return f"{v:g}"
+class PulseAnimation(Animation):
+    """What :func:`pulse_convergence` returns: an :class:`Animation` with its curves.
+
+    Attributes
+    ----------
+    t : ndarray
+        The time grid of the curves.
+    pulse_line : matplotlib.lines.Line2D
+        The response to the pulse of the current width (the moving curve).
+    errors : ndarray
+        The largest difference from the impulse response, one per frame.
+    """
+
+    t: np.ndarray
+    pulse_line: Line2D
+    errors: np.ndarray
 
 
-def describe_force(force: Force | None) -> str:
-    """A short readable formula for a force, for titles and captions.
+class SweepAnimation(Animation):
+    """What :func:`resonance_sweep` and :func:`phase_sweep` return: an :class:`Animation`.
+
+    Attributes
+    ----------
+    omega : ndarray
+        The frequency grid.
+    curves : list of ndarray
+        The curve of each frame, on ``omega``.
+    line : matplotlib.lines.Line2D
+        The moving curve.
+    """
+
+    omega: np.ndarray
+    curves: list[np.ndarray]
+    line: Line2D
+
+
+def _frame_count(frames: Any, name: str = "frames") -> int:
+    """``frames`` as an ``int >= 1``; the one check of a frame count, for every caller.
+
+    A non-integer (a bool or a float too) is a ``TypeError``, a count below 1 a
+    ``ValueError``; both messages name the parameter and the value.
 
     Examples
     --------
-    >>> import math
-    >>> describe_force(Impulse(at=math.pi, strength=5))
-    '5 δ(t − π)'
-    >>> describe_force(Harmonic(2, 2, kind="sin"))
-    '2 sin(2t)'
-    >>> describe_force(None)
-    '0'
+    >>> _frame_count(np.int64(3))
+    3
+    >>> _frame_count(True)
+    Traceback (most recent call last):
+    ...
+    TypeError: frames must be a positive integer, got True
     """
-    if force is None:
-        return "0"
-    parts = []
-    for term in force.terms:
-        if isinstance(term, Impulse):
-            parts.append(f"{_fmt(term.strength)} δ(t − {_fmt(term.at)})")
-        elif isinstance(term, Pulse):
-            parts.append(f"{_fmt(term.strength)} δ_ε(t − {_fmt(term.at)}), ε = {_fmt(term.width)}")
-        elif isinstance(term, Step):
-            parts.append(f"{_fmt(term.amplitude)} u(t − {_fmt(term.at)})")
-        elif isinstance(term, Harmonic):
-            parts.append(f"{_fmt(term.amplitude)} {term.kind}({_fmt(term.omega)}t)")
-        else:  # pragma: no cover - every force class is handled above
-            parts.append(repr(term))
-    return " + ".join(parts)
+    if isinstance(frames, bool) or not isinstance(frames, int | np.integer):
+        raise TypeError(f"{name} must be a positive integer, got {frames!r}")
+    if frames < 1:
+        raise ValueError(f"{name} must be a positive integer, got {frames!r}")
+    return int(frames)
 
 
-def _system_text(system: Oscillator) -> str:
-    return f"m = {_fmt(system.m)}, r = {_fmt(system.r)}, k = {_fmt(system.k)}"
-
-
-def _new_figure(figsize: tuple[float, float], dpi: float) -> Figure:
+def _new_figure(
+    figsize: tuple[float, float], dpi: float, figure_class: type[Figure] | None = None
+) -> Figure:
+    """A figure (of ``figure_class``, default ``Figure``) on an Agg canvas, outside pyplot."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=figsize, dpi=dpi)
+    fig = (figure_class or Figure)(figsize=figsize, dpi=dpi)
     FigureCanvasAgg(fig)
     return fig
 
@@ -573,7 +635,7 @@ def mass_spring(
     energy: bool = False,
     title: str | None = None,
     caption: str | None = None,
-) -> Animation:
+) -> MassSpringAnimation:
     """The mass on its spring (with a dashpot when ``r > 0``) above its displacement curve.
 
     The top panel is the mechanism, the middle one ``x(t)`` over the whole span with a
@@ -606,9 +668,9 @@ def mass_spring(
 
     Returns
     -------
-    Animation
-        With ``marker`` (the moving square), ``drawing`` (the mechanism) and the
-        per-frame displacements ``x``.
+    MassSpringAnimation
+        With ``marker`` (the moving square), ``drawing`` (the mechanism), the
+        per-frame displacements ``x`` and the other handles it lists.
 
     Examples
     --------
@@ -620,20 +682,21 @@ def mass_spring(
     """
     from .drawing import PALETTE, MassSpringDrawing
 
-    if not (isinstance(frames, int | np.integer) and frames >= 1):
-        raise ValueError(f"frames must be a positive integer, got {frames!r}")
+    frames = _frame_count(frames)
     duration = float(duration)
     if not (math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be positive, got {duration!r}")
-    times = np.linspace(0.0, duration, int(frames))
+    times = np.linspace(0.0, duration, frames)
+    # The curve's grid holds every frame time: one evaluation, indexed at the frames.
     t_curve = np.union1d(np.linspace(0.0, duration, 801), times)
+    at_frames = np.searchsorted(t_curve, times)
     x_curve = np.asarray(system.response(t_curve, x0=x0, v0=v0, force=force), dtype=float)
-    x = np.asarray(system.response(times, x0=x0, v0=v0, force=force), dtype=float)
+    x = x_curve[at_frames]
     terms = force.terms if force is not None else ()
     impulses = [f for f in terms if isinstance(f, Impulse)]
     continuous = [f for f in terms if not isinstance(f, Impulse)]
     f_curve = force(t_curve) if continuous else None
-    f_frames = force(times) if continuous else None
+    f_frames = f_curve[at_frames] if f_curve is not None else None
     f_scale = float(np.max(np.abs(f_curve))) if f_curve is not None else 0.0
 
     ratios = [1.25] + ([0.35] if energy else []) + [2.0] + ([1.2] if continuous else [])
@@ -658,7 +721,7 @@ def mass_spring(
         animated=True,
     )
     forced = f" under f(t) = {describe_force(force)}" if force is not None else ""
-    fig.suptitle(title or f"{_system_text(system)}{forced}", fontsize=10)
+    fig.suptitle(title or f"{system_text(system)}{forced}", fontsize=10)
     if drawing.scale != 1.0:
         ax_m.text(
             0.0,
@@ -690,7 +753,7 @@ def mass_spring(
             color=PALETTE["vermillion"],
         )
     marker = ax_x.plot(
-        [x[0] * 0 + times[0]],
+        [times[0]],
         [x[0]],
         marker="s",
         markersize=7,
@@ -738,7 +801,6 @@ def mass_spring(
         from .plots import energies
 
         e = energies(system, t_curve, x0=x0, v0=v0, force=force)
-        at_frames = np.searchsorted(t_curve, times)
         parts = [e[key][at_frames] for key in ("kinetic", "potential", "dissipated")]
         total = float(np.max(parts[0] + parts[1] + parts[2]))
         ax_e.set_xlim(0.0, 1.02 * total if total > 0 else 1.0)
@@ -789,12 +851,14 @@ def mass_spring(
     if caption is None:
         caption = (
             f"Animation of a mass on a spring{' with a dashpot' if drawing.damped else ''} "
-            f"({_system_text(system)}, x(0) = {_fmt(x0)}, x'(0) = {_fmt(v0)}"
+            f"({system_text(system)}, x(0) = {fmt(x0)}, x'(0) = {fmt(v0)}"
             f"{', f(t) = ' + describe_force(force) if force is not None else ''}) over "
             f"0 ≤ t ≤ {duration:g} s; below it the displacement x(t) with a square that "
             "moves with the mass."
         )
-    anim = Animation(fig, update, moving, times, fps=fps, parameter_name="t", caption=caption)
+    anim = MassSpringAnimation(
+        fig, update, moving, times, fps=fps, parameter_name="t", caption=caption
+    )
     anim.marker = marker
     anim.force_marker = f_marker
     anim.drawing = drawing
@@ -816,7 +880,7 @@ def pulse_convergence(
     dpi: float = 100,
     title: str | None = None,
     caption: str | None = None,
-) -> Animation:
+) -> PulseAnimation:
     """The response to ``strength * delta_eps(t - at)`` as ``eps`` runs through ``widths``.
 
     Each frame shows the response to the rectangular pulse of the current width
@@ -845,7 +909,7 @@ def pulse_convergence(
 
     Returns
     -------
-    Animation
+    PulseAnimation
         With ``parameter`` the widths, ``pulse_line`` the moving response curve and
         ``errors`` the largest difference per frame.
 
@@ -859,14 +923,9 @@ def pulse_convergence(
     from .drawing import PALETTE
 
     widths = np.asarray(widths, dtype=float)
-    if widths.ndim != 1 or widths.size == 0 or not np.all(widths > 0):
-        raise ValueError(f"widths must be a non-empty sequence of positive numbers, got {widths}")
     at = float(at)
-    t_max = float(t_max) if t_max is not None else (5 * at if at > 0 else 15.0)
-    t = np.linspace(0.0, t_max, 1201)
-    x_delta = system.response(t, force=Impulse(at, strength))
-    x_pulses = [system.response(t, force=Pulse(at, w, strength)) for w in widths]
-    errors = np.array([float(np.max(np.abs(xp - x_delta))) for xp in x_pulses])
+    t, x_delta, x_pulses, errors = _pulse_responses(system, at, widths, strength, t_max, 1201)
+    t_max = float(t[-1])
 
     fig = _new_figure((6.4, 4.0), dpi)
     grid = fig.add_gridspec(
@@ -876,7 +935,7 @@ def pulse_convergence(
     ax_p = fig.add_subplot(grid[1], sharex=ax)
     fig.suptitle(
         title
-        or f"Response to {_fmt(strength)} δ_ε(t − {_fmt(at)}) as ε → 0 ({_system_text(system)})",
+        or f"Response to {fmt(strength)} δ_ε(t − {fmt(at)}) as ε → 0 ({system_text(system)})",
         fontsize=10,
     )
     ax.plot(
@@ -884,7 +943,7 @@ def pulse_convergence(
         x_delta,
         color=PALETTE["blue"],
         linewidth=2.0,
-        label=f"{_fmt(strength)} δ(t − {_fmt(at)})",
+        label=f"{fmt(strength)} δ(t − {fmt(at)})",
     )
     lo = min(float(np.min(x_delta)), min(float(np.min(xp)) for xp in x_pulses))
     hi = max(float(np.max(x_delta)), max(float(np.max(xp)) for xp in x_pulses))
@@ -899,7 +958,7 @@ def pulse_convergence(
         color=PALETTE["vermillion"],
         linestyle="--",
         linewidth=2.0,
-        label=f"{_fmt(strength)} δ_ε(t − {_fmt(at)})",
+        label=f"{fmt(strength)} δ_ε(t − {fmt(at)})",
         zorder=10,
     )
     ax.legend(loc="upper right", fontsize=8)
@@ -933,13 +992,13 @@ def pulse_convergence(
     update(0)
     if caption is None:
         caption = (
-            f"Animation: the response of {_system_text(system)}, initially at rest, to a "
-            f"rectangular pulse of area {_fmt(strength)} starting at t = {_fmt(at)}, as its "
+            f"Animation: the response of {system_text(system)}, initially at rest, to a "
+            f"rectangular pulse of area {fmt(strength)} starting at t = {fmt(at)}, as its "
             f"width ε shrinks from {widths[0]:g} to {widths[-1]:g}, approaching the response "
-            f"to {_fmt(strength)} δ(t − {_fmt(at)}); the pulse is drawn below."
+            f"to {fmt(strength)} δ(t − {fmt(at)}); the pulse is drawn below."
         )
     times = np.arange(len(widths)) / fps
-    anim = Animation(
+    anim = PulseAnimation(
         fig,
         update,
         [line, label, shape],
@@ -956,9 +1015,6 @@ def pulse_convergence(
 
 
 # -- frequency response sweeps (paper Figs. 16 and 18) ----------------------------------------
-_PAPER_R = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41)
-
-
 def _sweep(
     kind: str,
     r_values: Sequence[float],
@@ -970,41 +1026,48 @@ def _sweep(
     dpi: float,
     title: str | None,
     caption: str | None,
-) -> Animation:
+) -> SweepAnimation:
     from .drawing import PALETTE
     from .model import Oscillator
 
     r_values = np.asarray(r_values, dtype=float)
     if r_values.ndim != 1 or r_values.size == 0 or not np.all(r_values >= 0):
         raise ValueError(f"r_values must be a non-empty sequence of numbers >= 0, got {r_values}")
-    w = np.linspace(float(omega_range[0]), float(omega_range[1]), 601)
+    w = _omega_grid(omega_range, 601, m, k)
     w0 = math.sqrt(float(k) / float(m))
-    if omega_range[0] < w0 < omega_range[1]:
-        w = np.union1d(w, [w0])
 
-    def curve(r: float) -> np.ndarray:
-        mag, phase = Oscillator(m, r, k).frequency_response(w)
+    def curve(system: Oscillator) -> np.ndarray:
+        mag, phase = system.frequency_response(w)
         return amplitude * mag if kind == "amplitude" else phase
 
-    curves = [curve(r) for r in r_values]
+    def peak(system: Oscillator) -> tuple[list[float], list[float]]:
+        """Where the frame's dot goes: the resonance peak, or -π/2 at w0 for the phase."""
+        if kind != "amplitude":
+            return [w0], [-math.pi / 2]
+        wr = system.resonance_frequency
+        if system.r == 0 or wr is None or not w[0] <= wr <= w[-1]:
+            return [], []
+        return [wr], [system.peak_amplitude(amplitude)]
+
+    systems = [Oscillator(m, float(r), k) for r in r_values]
+    curves = [curve(system) for system in systems]
+    dots = [peak(system) for system in systems]
+    labels = [f"r = {r:.2f} N s/m" for r in r_values]
+
     fig = _new_figure((6.4, 4.0), dpi)
     ax = fig.add_axes((0.12, 0.13, 0.84, 0.75))
-    for r in _PAPER_R:
-        ax.plot(w, curve(r), color="#c8c8c8", linewidth=1.0, zorder=1)
+    for r in PAPER_R:
+        ax.plot(w, curve(Oscillator(m, r, k)), color="#c8c8c8", linewidth=1.0, zorder=1)
     ax.set_xlim(w[0], w[-1])
     ax.set_xlabel("ω (rad/s)")
     if kind == "amplitude":
         top = max(float(np.max(c[np.isfinite(c)])) for c in curves)
         ax.set_ylim(0.0, 1.05 * top)
-        ax.set_ylabel(f"A = {_fmt(amplitude)} |H(iω)| (m)")
-        default = f"Displacement resonance: A(ω) as r varies (m = {_fmt(m)}, k = {_fmt(k)})"
+        ax.set_ylabel(f"A = {fmt(amplitude)} |H(iω)| (m)")
+        default = f"Displacement resonance: A(ω) as r varies (m = {fmt(m)}, k = {fmt(k)})"
     else:
-        ax.set_ylim(-math.pi * 1.02, 0.05)
-        ax.set_yticks([-math.pi, -3 * math.pi / 4, -math.pi / 2, -math.pi / 4, 0.0])
-        ax.set_yticklabels(["−π", "−3π/4", "−π/2", "−π/4", "0"])
-        ax.axhline(-math.pi / 2, color=PALETTE["grey"], linestyle=":", linewidth=1.0)
-        ax.set_ylabel("φ = arg H(iω) (rad)")
-        default = f"Phase shift φ(ω) as r varies (m = {_fmt(m)}, k = {_fmt(k)})"
+        _phase_axis(ax)
+        default = f"Phase shift φ(ω) as r varies (m = {fmt(m)}, k = {fmt(k)})"
     ax.axvline(w0, color=PALETTE["grey"], linestyle=":", linewidth=1.0)
     ax.set_title(title or default, fontsize=10)
     (line,) = ax.plot(w, curves[0], color=PALETTE["blue"], linewidth=2.2, zorder=10)
@@ -1022,29 +1085,19 @@ def _sweep(
     )
 
     def update(i: int) -> None:
-        r = float(r_values[i])
         line.set_ydata(curves[i])
-        system = Oscillator(m, r, k)
-        if kind == "amplitude":
-            wr = system.resonance_frequency
-            if wr is not None and w[0] <= wr <= w[-1] and r > 0:
-                dot.set_data([wr], [amplitude * float(system.frequency_response([wr])[0][0])])
-            else:
-                dot.set_data([], [])
-            label.set_text(f"r = {r:.2f} N s/m")
-        else:
-            dot.set_data([w0], [-math.pi / 2])
-            label.set_text(f"r = {r:.2f} N s/m")
+        dot.set_data(*dots[i])
+        label.set_text(labels[i])
 
     update(0)
     what = "amplitude A = F0 |H(iω)|" if kind == "amplitude" else "phase shift arg H(iω)"
     if caption is None:
         caption = (
             f"Animation of the {what} against ω from {w[0]:g} to {w[-1]:g} rad/s for "
-            f"m = {_fmt(m)}, k = {_fmt(k)}, as the damping constant r runs from "
+            f"m = {fmt(m)}, k = {fmt(k)}, as the damping constant r runs from "
             f"{r_values[0]:g} to {r_values[-1]:g} N s/m; the paper's six curves stay in grey."
         )
-    anim = Animation(
+    anim = SweepAnimation(
         fig,
         update,
         [line, dot, label],
@@ -1061,7 +1114,7 @@ def _sweep(
 
 
 def resonance_sweep(
-    r_values: Sequence[float] = tuple(0.05 * i for i in range(1, 29)),
+    r_values: Sequence[float] = SWEEP_R,
     m: float = 1,
     k: float = 4,
     amplitude: float = 2,
@@ -1071,7 +1124,7 @@ def resonance_sweep(
     dpi: float = 100,
     title: str | None = None,
     caption: str | None = None,
-) -> Animation:
+) -> SweepAnimation:
     """The amplitude ``A(ω) = amplitude * |H(iω)|`` as the damping constant r varies.
 
     The paper's Fig. 16: ``m = 1``, ``k = 4``, ``F0 = 2``, ``r = 0.05 i`` for
@@ -1097,7 +1150,7 @@ def resonance_sweep(
 
     Returns
     -------
-    Animation
+    SweepAnimation
         ``parameter`` holds the r values.
 
     Examples
@@ -1111,7 +1164,7 @@ def resonance_sweep(
 
 
 def phase_sweep(
-    r_values: Sequence[float] = tuple(0.05 * i for i in range(1, 29)),
+    r_values: Sequence[float] = SWEEP_R,
     m: float = 1,
     k: float = 4,
     omega_range: tuple[float, float] = (1.0, 3.0),
@@ -1120,7 +1173,7 @@ def phase_sweep(
     dpi: float = 100,
     title: str | None = None,
     caption: str | None = None,
-) -> Animation:
+) -> SweepAnimation:
     """The phase shift ``arg H(iω)`` as the damping constant runs through ``r_values``.
 
     The paper's Fig. 18 (``m = 1``, ``k = 4``, ``r = 0.05 i``, ``i = 1..28``): every
@@ -1144,7 +1197,7 @@ def phase_sweep(
 
     Returns
     -------
-    Animation
+    SweepAnimation
         ``parameter`` holds the r values.
 
     Examples

@@ -79,11 +79,14 @@ def parse_number(text: str) -> int | float | Fraction:
     raise argparse.ArgumentTypeError(f"not a number: {text!r}")
 
 
-def _positive_int(text: str) -> int:
-    value = parse_number(text)
-    if not isinstance(value, int) or value < 1:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
-    return value
+def _frames(text: str) -> int:
+    """``--frames``: a number, checked as every frame count is (animation._frame_count)."""
+    from .animation import _frame_count
+
+    try:
+        return _frame_count(parse_number(text))
+    except (TypeError, ValueError) as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def _positive(text: str) -> int | float | Fraction:
@@ -94,7 +97,23 @@ def _positive(text: str) -> int | float | Fraction:
 
 
 def parse_figure_list(text: str) -> list[int]:
-    """Read ``"3,11"`` or ``"1-5,9"`` into figure numbers (each 1 to 20).
+    """Read ``"3,11"`` or ``"1-5,9"`` into figure numbers (each one of the paper's).
+
+    Parameters
+    ----------
+    text : str
+        Comma-separated figure numbers and ranges ``lo-hi`` (both ends included).
+
+    Returns
+    -------
+    list of int
+        The figure numbers in the order given, each once.
+
+    Raises
+    ------
+    argparse.ArgumentTypeError
+        When ``text`` is not such a list, or names a figure the paper does not have
+        (checked against ``oscillation.figures.FIGURES``).
 
     Examples
     --------
@@ -105,6 +124,8 @@ def parse_figure_list(text: str) -> list[int]:
     ...
     argparse.ArgumentTypeError: the paper has figures 1 to 20, got 21
     """
+    from .figures import _lookup
+
     out: list[int] = []
     for part in text.split(","):
         part = part.strip()
@@ -113,8 +134,10 @@ def parse_figure_list(text: str) -> list[int]:
             raise argparse.ArgumentTypeError(f"not a list of figure numbers: {text!r}")
         numbers = range(int(lo), int(hi) + 1) if sep else [int(lo)]
         for n in numbers:
-            if not 1 <= n <= 20:
-                raise argparse.ArgumentTypeError(f"the paper has figures 1 to 20, got {n}")
+            try:
+                _lookup(n)
+            except ValueError as exc:
+                raise argparse.ArgumentTypeError(str(exc)) from None
             if n not in out:
                 out.append(n)
     if not out:
@@ -124,6 +147,13 @@ def parse_figure_list(text: str) -> list[int]:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``python -m oscillation``.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        With the subcommands ``figures`` and ``animate``; each parsed namespace
+        carries ``command`` and ``subparser`` (the subcommand's parser, for its
+        usage errors).
 
     Examples
     --------
@@ -145,7 +175,7 @@ def build_parser() -> argparse.ArgumentParser:
         "sheet of four frames); default mp4",
     )  # fmt: skip
     fig.add_argument("--only", type=parse_figure_list, help="figure numbers, e.g. 3,11 or 1-5")
-    fig.add_argument("--frames", type=_positive_int, help="frames per animation")
+    fig.add_argument("--frames", type=_frames, help="frames per animation")
     fig.add_argument("--dpi", type=_positive, default=100, help="resolution (default 100)")
     fig.add_argument("--quiet", action="store_true", help="no progress bar")
     fig.set_defaults(subparser=fig)
@@ -166,7 +196,7 @@ def build_parser() -> argparse.ArgumentParser:
     )  # fmt: skip
     ani.add_argument("--sin", action="store_true", help="use sine for --harmonic")
     ani.add_argument("--duration", type=_positive, default=14, help="seconds simulated")
-    ani.add_argument("--frames", type=_positive_int, default=150, help="number of frames")
+    ani.add_argument("--frames", type=_frames, default=150, help="number of frames")
     ani.add_argument("--fps", type=_positive, default=15, help="frames per second")
     ani.add_argument("--dpi", type=_positive, default=100, help="resolution")
     ani.add_argument("--energy", action="store_true", help="add the energy bar")
@@ -237,7 +267,7 @@ def _animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         if args.harmonic is not None:
             kind = "sin" if args.sin else "cos"
             terms.append(Harmonic(args.harmonic[0], args.harmonic[1], kind=kind))
-        force = sum(terms[1:], terms[0]) if terms else None
+        force = sum(terms) if terms else None
     except (ValueError, TypeError) as exc:
         parser.error(str(exc))
     if not args.out.parent.exists():

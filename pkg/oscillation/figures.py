@@ -28,24 +28,22 @@ import io
 import math
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any
+from typing import Any, cast
 
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from . import animation, plots
+from .animation import SWEEP_R, Animation, _frame_count, _new_figure
 from .forcing import Harmonic, Impulse, Pulse
 from .model import Oscillator
-
-if TYPE_CHECKING:
-    from .animation import Animation
+from .plots import PAPER_R
 
 __all__ = ["ANIMATED", "FIGURES", "STATIC", "FigureInfo", "PaperFigure", "caption", "figure"]
 
-#: The paper's damping constants in Figs. 15 and 17 (N s/m).
-PAPER_R = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41)
-#: The damping constants of the sweeps in Figs. 16 and 18: r = 0.05 i, i = 1..28.
-SWEEP_R = tuple(round(0.05 * i, 10) for i in range(1, 29))
+# The paper's damping constants are defined once, where they are first needed:
+# PAPER_R (Figs. 15 and 17) in oscillation.plots, SWEEP_R (Figs. 16 and 18) in
+# oscillation.animation; both stay importable from here.
 
 
 @dataclass(frozen=True)
@@ -64,125 +62,121 @@ class FigureInfo:
     caption: str
 
 
-def _info(n: int, animated: bool, title: str, text: str) -> FigureInfo:
-    return FigureInfo(n, animated, title, text)
-
-
 FIGURES: dict[int, FigureInfo] = {
     i.number: i
     for i in [
-        _info(
+        FigureInfo(
             1, False, "Undamped motion",
             "Undamped free motion x(t) = 2 cos t of a mass on a spring, m = 1 kg, "
             "k = 1 N/m, released from x(0) = 2 m at rest, for 0 ≤ t ≤ 19 s: a cosine "
             "of constant amplitude 2 m and period 2π s.",
         ),
-        _info(
+        FigureInfo(
             2, True, "Animation of an undamped motion",
             "Animation of the undamped mass on a spring (m = 1 kg, k = 1 N/m, x(0) = 2 m) "
             "over 14 s: the mass swings between +2 m and −2 m for ever; below it the curve "
             "x(t) with a square marking the mass's current position.",
         ),
-        _info(
+        FigureInfo(
             3, False, "Overdamped motion",
             "Overdamped free motion, m = 1 kg, k = 1 N/m, x(0) = 2 m, for the damping "
             "constants r = 4, 7 and 10 N s/m over 0 ≤ t ≤ 20 s: each curve creeps back to "
             "0 without crossing it, more slowly the larger r is.",
         ),
-        _info(
+        FigureInfo(
             4, True, "Animation of an overdamped motion",
             "Animation of the overdamped mass-spring system with a dashpot (m = 1 kg, "
             "k = 1 N/m, r = 4 N s/m, x(0) = 2 m) over 14 s: the mass returns slowly to "
             "its equilibrium without oscillating.",
         ),
-        _info(
+        FigureInfo(
             5, False, "Critically damped motion",
             "Critically damped free motion x(t) = 2(1 + t)e^(−t), m = 1 kg, k = 1 N/m, "
             "r = 2 N s/m, x(0) = 2 m, over 0 ≤ t ≤ 20 s: the fastest return to 0 "
             "without overshoot.",
         ),
-        _info(
+        FigureInfo(
             6, True, "Animation of a critically damped motion",
             "Animation of the critically damped mass-spring system (m = 1 kg, k = 1 N/m, "
             "r = 2 N s/m, x(0) = 2 m) over 14 s.",
         ),
-        _info(
+        FigureInfo(
             7, False, "Underdamped motion",
             "Underdamped free motion, m = 1 kg, k = 1 N/m, x(0) = 2 m, for r = 1/2 and "
             "1/5 N s/m over 0 ≤ t ≤ 20 s: oscillations inside an exponentially decaying "
             "envelope, decaying faster for the larger r.",
         ),
-        _info(
+        FigureInfo(
             8, True, "Animation of an underdamped motion",
             "Animation of the underdamped mass-spring system with a dashpot (m = 1 kg, "
             "k = 1 N/m, r = 1/5 N s/m, x(0) = 2 m) over 20 s: decaying oscillations of "
             "angular frequency 3√11/10 rad/s.",
         ),
-        _info(
+        FigureInfo(
             9, False, "Overdamped, critical and underdamped motion",
             "The free motion from x(0) = 2 m of m = 1 kg, k = 1 N/m for r = 7 (overdamped), "
             "r = 2 (critically damped), r = 1/2 and r = 1/5 N s/m (underdamped), over "
             "0 ≤ t ≤ 20 s: the critically damped mass settles first.",
         ),
-        _info(
+        FigureInfo(
             10, False, "A rectangular pulse",
             "The rectangular pulse δ_ε(t − a) with a = π and ε = 3 over 0 ≤ t ≤ 10: "
             "height 1/ε = 1/3 from t = π to t = π + 3, zero elsewhere, area 1.",
         ),
-        _info(
+        FigureInfo(
             11, True, "A rectangular pulse tending to the Dirac delta",
             "Animation: the response of m = 1, r = 3, k = 1, initially at rest, to the "
             "pulse 5 δ_ε(t − π) as ε shrinks from 3 to 0.1, drawn with the response to the "
             "impulse 5 δ(t − π) over 0 ≤ t ≤ 5π; the two curves become indistinguishable.",
         ),
-        _info(
+        FigureInfo(
             12, True, "A hammer blow",
             "Animation of the damped mass-spring system (m = 1 kg, r = 3 N s/m, k = 1 N/m) "
             "at rest until a sharp blow 5 δ(t − π) at t = π sets it moving; it then "
             "returns slowly to rest, over 14 s.",
         ),
-        _info(
+        FigureInfo(
             13, False, "Forced oscillations",
             "The displacement of m = 1 kg, r = 0.25 N s/m, k = 4 N/m driven by "
             "f(t) = 2 cos 2t from rest, over 0 ≤ t ≤ 40 s: the transient dies out and the "
             "motion settles to the steady oscillation 4 sin 2t of amplitude 4 m.",
         ),
-        _info(
+        FigureInfo(
             14, False, "Phase shift between input and steady-state response",
             "Over 30 ≤ t ≤ 39 s, the input f(t) = 2 cos 2t and the steady-state response "
             "x_s(t) = 4 cos(2t − π/2) of m = 1, r = 0.25, k = 4: the response lags the "
             "input by a quarter period (φ = −π/2).",
         ),
-        _info(
+        FigureInfo(
             15, False, "Displacement resonance",
             "The steady-state amplitude A = 2|H(iω)| = 2/√(ω⁴ − 8ω² + 16 + r²ω²) against "
             "ω from 1 to 3 rad/s for m = 1, k = 4 and r = 0.1, 0.25, 0.5, 0.75, 1 and "
             "1.41 N s/m: the smaller r, the higher and sharper the peak near ω = 2.",
         ),
-        _info(
+        FigureInfo(
             16, True, "Animation of the displacement resonance",
             "Animation of Fig. 15: the amplitude A = 2|H(iω)| against ω as the damping "
             "constant r runs from 0.05 to 1.4 N s/m in steps of 0.05, the current r shown "
             "and the resonance peak marked.",
         ),
-        _info(
+        FigureInfo(
             17, False, "Phase shift against frequency",
             "The phase shift φ = arg H(iω) against ω from 1 to 3 rad/s for m = 1, k = 4 and "
             "r = 0.1, 0.25, 0.5, 0.75, 1 and 1.41 N s/m: φ falls from near 0 to near −π, "
             "through −π/2 at ω = 2, more steeply the smaller r.",
         ),
-        _info(
+        FigureInfo(
             18, True, "Animation of the phase shift",
             "Animation of Fig. 17: the phase shift arg H(iω) against ω as the damping "
             "constant r runs from 0.05 to 1.4 N s/m in steps of 0.05.",
         ),
-        _info(
+        FigureInfo(
             19, True, "Forced oscillations of the mass-spring system",
             "Animation of the mass-spring system with a dashpot (m = 1 kg, r = 0.25 N s/m, "
             "k = 4 N/m) driven from rest by f(t) = 2 sin 2t over 20 s: the amplitude builds "
             "up towards the steady 4 m; the force is drawn as an arrow and a curve.",
         ),
-        _info(
+        FigureInfo(
             20, True, "Forced oscillations with almost no damping",
             "Animation of the same system with r = 0.01 N s/m over 11.5 s: driven at its "
             "natural frequency, the amplitude grows almost linearly in time (resonance).",
@@ -196,6 +190,21 @@ ANIMATED = tuple(n for n, i in FIGURES.items() if i.animated)
 def caption(n: int) -> str:
     """The caption (alternative text) of figure ``n``.
 
+    Parameters
+    ----------
+    n : int
+        The figure number, 1 to 20.
+
+    Returns
+    -------
+    str
+        What the figure shows, in words (the ``alt`` text of its image).
+
+    Raises
+    ------
+    ValueError
+        When the paper has no figure ``n``.
+
     Examples
     --------
     >>> caption(10).startswith("The rectangular pulse")
@@ -205,8 +214,9 @@ def caption(n: int) -> str:
 
 
 def _lookup(n: Any) -> FigureInfo:
+    """The :class:`FigureInfo` of figure ``n``; a ``ValueError`` for any other value."""
     if isinstance(n, bool) or not isinstance(n, int | np.integer) or int(n) not in FIGURES:
-        raise ValueError(f"the paper has figures 1 to 20, got {n!r}")
+        raise ValueError(f"the paper has figures {min(FIGURES)} to {max(FIGURES)}, got {n!r}")
     return FIGURES[int(n)]
 
 
@@ -241,16 +251,13 @@ class PaperFigure(Figure):
 
 
 def _new_static(n: int, dpi: float) -> PaperFigure:
-    fig = PaperFigure(figsize=(6.4, 4.0), dpi=dpi)
-    FigureCanvasAgg(fig)
+    fig = cast("PaperFigure", _new_figure((6.4, 4.0), dpi, PaperFigure))
     fig.caption = FIGURES[n].caption
     fig.number = n
     return fig
 
 
 def _static(n: int, dpi: float) -> PaperFigure:
-    from . import plots
-
     fig = _new_static(n, dpi)
     ax = fig.add_subplot()
     free = {"x0": 2, "t": (0.0, 20.0)}
@@ -283,8 +290,6 @@ def _static(n: int, dpi: float) -> PaperFigure:
 
 
 def _animated(n: int, frames: int | None, dpi: float) -> Animation:
-    from . import animation
-
     info = FIGURES[n]
     title = f"Fig. {n}. {info.title}"
     common = {"dpi": dpi, "caption": info.caption}
@@ -355,10 +360,8 @@ def figure(n: int, *, frames: int | None = None, dpi: float = 100) -> Any:
     ValueError: the paper has figures 1 to 20, got 21
     """
     info = _lookup(n)
-    if frames is not None and (
-        isinstance(frames, bool) or not isinstance(frames, int | np.integer) or frames < 1
-    ):
-        raise ValueError(f"frames must be a positive integer, got {frames!r}")
+    if frames is not None:
+        frames = _frame_count(frames)
     if info.animated:
-        return _animated(info.number, None if frames is None else int(frames), dpi)
+        return _animated(info.number, frames, dpi)
     return _static(info.number, dpi)

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .animation import _fmt
+from ._format import fmt, system_text
 from .drawing import PALETTE
 from .forcing import Force, Harmonic, Impulse, Pulse
 from .model import Oscillator
@@ -30,6 +30,7 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
 __all__ = [
+    "PAPER_R",
     "STYLES",
     "energies",
     "plot_amplitude",
@@ -44,6 +45,9 @@ __all__ = [
     "plot_steady_state",
     "pulse_errors",
 ]
+
+#: The paper's damping constants in Figs. 15 and 17 (N s/m), with m = 1, k = 4.
+PAPER_R = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41)
 
 #: (colour, line style) pairs, distinguishable without colour.
 STYLES = [
@@ -75,6 +79,28 @@ def _grid(t: tuple[float, float] | np.typing.ArrayLike, num: int) -> np.ndarray:
     if arr.shape == (2,):
         return np.linspace(arr[0], arr[1], num)
     return arr
+
+
+def _omega_grid(omega: tuple[float, float], num: int, m: Any, k: Any) -> np.ndarray:
+    """``num`` frequencies over ``omega``, plus ``sqrt(k/m)`` when it lies inside.
+
+    With the natural frequency on the grid, a phase curve passes exactly through
+    ``-π/2`` there and an amplitude curve of light damping keeps its peak.
+    """
+    w = np.linspace(float(omega[0]), float(omega[1]), num)
+    w0 = math.sqrt(float(k) / float(m))
+    if w[0] < w0 < w[-1]:
+        w = np.union1d(w, [w0])
+    return w
+
+
+def _phase_axis(ax: Axes) -> None:
+    """The phase axis ``[-π, 0]``: ticks in quarters of π, a dotted line at ``-π/2``."""
+    ax.axhline(-math.pi / 2, color=PALETTE["grey"], linestyle=":", linewidth=0.8, zorder=0.5)
+    ax.set_ylim(-math.pi * 1.02, 0.05)
+    ax.set_yticks([-math.pi, -3 * math.pi / 4, -math.pi / 2, -math.pi / 4, 0.0])
+    ax.set_yticklabels(["−π", "−3π/4", "−π/2", "−π/4", "0"])
+    ax.set_ylabel("φ = arg H(iω) (rad)")
 
 
 def plot_displacement(
@@ -126,7 +152,7 @@ def plot_displacement(
         systems = [systems]
     tt = _grid(t, num)
     for i, system in enumerate(systems):
-        label = labels[i] if labels is not None else f"r = {_fmt(system.r)}"
+        label = labels[i] if labels is not None else f"r = {fmt(system.r)}"
         x = system.response(tt, x0=x0, v0=v0, force=force)
         ax.plot(tt, x, linewidth=1.8, label=label, **_style(i))
         if label_at is not None:
@@ -185,7 +211,7 @@ def plot_comparison(
     ['r = 7 (overdamped)', 'r = 2 (critically damped)']
     """
     systems = [Oscillator(m, r, k) for r in r_values]
-    labels = [f"r = {_fmt(s.r)} ({s.damping})" for s in systems]
+    labels = [f"r = {fmt(s.r)} ({s.damping})" for s in systems]
     return plot_displacement(systems, x0=x0, t=t, labels=labels, ax=ax)
 
 
@@ -230,20 +256,20 @@ def plot_pulse(
         (a + w, 0.5 * height),
         arrowprops={"arrowstyle": "<->", "color": PALETTE["black"]},
     )
-    ax.text(a + w / 2, 0.5 * height, f"ε = {_fmt(pulse.width)}", ha="center", va="bottom")
+    ax.text(a + w / 2, 0.5 * height, f"ε = {fmt(pulse.width)}", ha="center", va="bottom")
     ax.text(
         a + w / 2,
         0.2 * height,
-        f"area = {_fmt(pulse.strength)}",
+        f"area = {fmt(pulse.strength)}",
         ha="center",
         va="bottom",
         fontsize=9,
     )
-    ax.text(a + w, height, f"  height {_fmt(pulse.strength)}/ε", va="center", fontsize=9)
+    ax.text(a + w, height, f"  height {fmt(pulse.strength)}/ε", va="center", fontsize=9)
     ax.set_xlim(t0, t1)
     ax.set_ylim(0.0, 1.25 * height)
     ax.set_xticks([t0, a, a + w, t1])
-    ax.set_xticklabels([f"{t0:g}", f"a = {_fmt(a)}", "a + ε", f"{t1:g}"])
+    ax.set_xticklabels([f"{t0:g}", f"a = {fmt(a)}", "a + ε", f"{t1:g}"])
     ax.set_xlabel("t")
     ax.set_ylabel("δ_ε(t − a)")
     return ax
@@ -371,7 +397,7 @@ def plot_steady_state(
 
 
 def plot_amplitude(
-    r_values: Sequence[float] = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41),
+    r_values: Sequence[float] = PAPER_R,
     m: float = 1,
     k: float = 4,
     amplitude: float = 2,
@@ -412,17 +438,17 @@ def plot_amplitude(
     w = np.linspace(float(omega[0]), float(omega[1]), num)
     for i, r in enumerate(r_values):
         mag, _ = Oscillator(m, r, k).frequency_response(w)
-        ax.plot(w, amplitude * mag, linewidth=1.8, label=f"r = {_fmt(r)}", **_style(i))
+        ax.plot(w, amplitude * mag, linewidth=1.8, label=f"r = {fmt(r)}", **_style(i))
     ax.set_xlim(w[0], w[-1])
     ax.set_ylim(bottom=0.0)
     ax.set_xlabel("ω (rad/s)")
-    ax.set_ylabel(f"A = {_fmt(amplitude)} |H(iω)| (m)")
+    ax.set_ylabel(f"A = {fmt(amplitude)} |H(iω)| (m)")
     ax.legend(fontsize=9, title="N s/m", title_fontsize=8)
     return ax
 
 
 def plot_phase(
-    r_values: Sequence[float] = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41),
+    r_values: Sequence[float] = PAPER_R,
     m: float = 1,
     k: float = 4,
     omega: tuple[float, float] = (1.0, 3.0),
@@ -457,20 +483,13 @@ def plot_phase(
     -1.570796
     """
     ax = _axes(ax)
-    w = np.linspace(float(omega[0]), float(omega[1]), num)
-    w0 = math.sqrt(float(k) / float(m))
-    if w[0] < w0 < w[-1]:
-        w = np.union1d(w, [w0])
+    w = _omega_grid(omega, num, m, k)
     for i, r in enumerate(r_values):
         _, phase = Oscillator(m, r, k).frequency_response(w)
-        ax.plot(w, phase, linewidth=1.8, label=f"r = {_fmt(r)}", **_style(i))
-    ax.axhline(-math.pi / 2, color=PALETTE["grey"], linestyle=":", linewidth=0.8, zorder=0.5)
+        ax.plot(w, phase, linewidth=1.8, label=f"r = {fmt(r)}", **_style(i))
+    _phase_axis(ax)
     ax.set_xlim(w[0], w[-1])
-    ax.set_ylim(-math.pi * 1.02, 0.05)
-    ax.set_yticks([-math.pi, -3 * math.pi / 4, -math.pi / 2, -math.pi / 4, 0.0])
-    ax.set_yticklabels(["−π", "−3π/4", "−π/2", "−π/4", "0"])
     ax.set_xlabel("ω (rad/s)")
-    ax.set_ylabel("φ = arg H(iω) (rad)")
     ax.legend(fontsize=9, title="N s/m", title_fontsize=8)
     return ax
 
@@ -516,25 +535,27 @@ def energies(
     True
     """
     t = np.asarray(t, dtype=float)
-    m, r, k = (float(v) for v in (system.m, system.r, system.k))
+    m, r, k = system._floats
     x = system.response(t, x0=x0, v0=v0, force=force)
     v = system.velocity(t, x0=x0, v0=v0, force=force)
+    # Each blow as (time, strength, velocity just after it), in time order.
+    terms = force.terms if force is not None else ()
+    blows = sorted((float(f.at), float(f.strength)) for f in terms if isinstance(f, Impulse))
+    after = system.velocity([at for at, _ in blows], x0=x0, v0=v0, force=force) if blows else []
+    blows_after = [(at, j, float(va)) for (at, j), va in zip(blows, after, strict=True)]
     # Integrate on t plus, at each blow, the velocity just before it: a zero-width
     # step there carries the jump, so no trapezoid straddles it.
-    blows = [f for f in (force.terms if force is not None else ()) if isinstance(f, Impulse)]
     ta, va, keep = t, v, np.arange(t.size)
-    for blow in sorted(blows, key=lambda f: float(f.at)):
-        at = float(blow.at)
+    for at, j, v_after in blows_after:
         if not t[0] < at <= t[-1]:
             continue
-        v_after = float(system.velocity([at], x0=x0, v0=v0, force=force)[0])
-        j = int(np.searchsorted(ta, at, side="left"))
-        insert_t, insert_v = [at, at], [v_after - float(blow.strength) / m, v_after]
-        if ta[j] == at:
+        i = int(np.searchsorted(ta, at, side="left"))
+        insert_t, insert_v = [at, at], [v_after - j / m, v_after]
+        if ta[i] == at:
             insert_t, insert_v = insert_t[:1], insert_v[:1]
-        ta = np.insert(ta, j, insert_t)
-        va = np.insert(va, j, insert_v)
-        keep = np.where(keep >= j, keep + len(insert_t), keep)
+        ta = np.insert(ta, i, insert_t)
+        va = np.insert(va, i, insert_v)
+        keep = np.where(keep >= i, keep + len(insert_t), keep)
 
     def cumulative(values: np.ndarray) -> np.ndarray:
         steps = 0.5 * np.diff(ta) * (values[1:] + values[:-1])
@@ -544,9 +565,7 @@ def energies(
     work = np.zeros_like(t)
     if force is not None:
         work = cumulative(force(ta) * va)
-        for blow in blows:
-            at, j = float(blow.at), float(blow.strength)
-            v_after = float(system.velocity([at], x0=x0, v0=v0, force=force)[0])
+        for at, j, v_after in blows_after:
             work = work + np.where(t >= at, j * (v_after - 0.5 * j / m), 0.0)
     return {
         "kinetic": 0.5 * m * v**2,
@@ -606,7 +625,8 @@ def plot_energy(
         colors=[PALETTE["vermillion"], PALETTE["sky"], "#bbbbbb"],
         hatch=["", "//", ".."], edgecolor="white", linewidth=0.3,
     )  # fmt: skip
-    e0 = 0.5 * float(system.m) * float(v0) ** 2 + 0.5 * float(system.k) * float(x0) ** 2
+    m, _, k = system._floats
+    e0 = 0.5 * m * float(v0) ** 2 + 0.5 * k * float(x0) ** 2
     ax.plot(tt, e0 + e["work"], color=PALETTE["black"], linestyle="--", label="initial + work")
     ax.set_xlim(tt[0], tt[-1])
     ax.set_ylim(bottom=0.0)
@@ -663,7 +683,7 @@ def plot_phase_portrait(
         systems = [systems]
     tt = _grid(t, num)
     for i, system in enumerate(systems):
-        label = labels[i] if labels is not None else f"r = {_fmt(system.r)}"
+        label = labels[i] if labels is not None else f"r = {fmt(system.r)}"
         x = system.response(tt, x0=x0, v0=v0, force=force)
         v = system.velocity(tt, x0=x0, v0=v0, force=force)
         ax.plot(x, v, linewidth=1.5, label=label, **_style(i))
@@ -716,15 +736,33 @@ def pulse_errors(
     >>> bool(7 < err[0] / err[1] < 11)  # first order: ten times narrower, ~ten times closer
     True
     """
+    return _pulse_responses(system, at, widths, strength, t_max, num)[3]
+
+
+def _pulse_responses(
+    system: Oscillator,
+    at: float,
+    widths: np.typing.ArrayLike,
+    strength: float,
+    t_max: float | None,
+    num: int,
+) -> tuple[np.ndarray, np.ndarray, list[np.ndarray], np.ndarray]:
+    """The pulses' responses against the impulse's, for :func:`pulse_errors` and Fig. 11.
+
+    Returns the grid ``t`` (``num`` points over ``[0, t_max]``, default ``5 at`` or 15
+    when ``at == 0``), the response to ``strength * delta(t - at)``, the response to
+    each pulse ``strength * delta_eps(t - at)`` and the largest difference of each.
+    """
+    widths = np.asarray(widths, dtype=float)
+    if widths.ndim != 1 or widths.size == 0 or not np.all(widths > 0):
+        raise ValueError(f"widths must be a non-empty sequence of positive numbers, got {widths}")
     at = float(at)
     t_max = float(t_max) if t_max is not None else (5 * at if at > 0 else 15.0)
-    widths = np.asarray(widths, dtype=float)
     t = np.linspace(0.0, t_max, num)
-    x_imp = system.response(t, force=Impulse(at, strength))
-    return np.array(
-        [float(np.max(np.abs(system.response(t, force=Pulse(at, w, strength)) - x_imp)))
-         for w in widths]
-    )  # fmt: skip
+    x_impulse = system.response(t, force=Impulse(at, strength))
+    x_pulses = [system.response(t, force=Pulse(at, w, strength)) for w in widths]
+    errors = np.array([float(np.max(np.abs(xp - x_impulse))) for xp in x_pulses])
+    return t, x_impulse, x_pulses, errors
 
 
 def plot_pulse_error(
@@ -781,12 +819,8 @@ def plot_pulse_error(
     ax.set_xlabel("pulse width ε")
     ax.set_ylabel("largest difference (m)")
     ax.set_title(
-        f"{_system_text(system)}: {_fmt(strength)} δ_ε vs {_fmt(strength)} δ at t = {_fmt(at)}",
+        f"{system_text(system)}: {fmt(strength)} δ_ε vs {fmt(strength)} δ at t = {fmt(at)}",
         fontsize=10,
     )
     ax.legend(fontsize=9)
     return ax
-
-
-def _system_text(system: Oscillator) -> str:
-    return f"m = {_fmt(system.m)}, r = {_fmt(system.r)}, k = {_fmt(system.k)}"
