@@ -79,12 +79,12 @@ def test_fig2_undamped_two_cos_t():
 
 def test_d_values_give_r_4_7_10():
     # paper, "Overdamped motion results": r = sqrt(d + 4 m k) = [4, 7, 10] for d = 12, 45, 96
-    rs = [sympy.sqrt(dv + 4 * 1 * 1) for dv in (12, 45, 96)]
-    assert rs == [4, 7, 10]
-    for rv, dv in zip(rs, (12, 45, 96), strict=True):
-        system = Oscillator(1, int(rv), 1)
+    # (m = k = 1); our discriminant and case of those r give the printed d back
+    for rv, dv in zip((4, 7, 10), (12, 45, 96), strict=True):
+        system = Oscillator(1, rv, 1)
         assert system.discriminant == dv
         assert sym.classify(1, rv, 1) is Damping.OVERDAMPED
+        assert system.damping is Damping.OVERDAMPED
 
 
 @pytest.mark.parametrize("rv", [4, 7, 10, 2, Rational(1, 2), Rational(1, 5)])
@@ -123,9 +123,11 @@ def test_fig4_fig6_printed_equations_lack_kx():
 
 
 def test_fig6_critical_solution():
-    # paper, Fig. 6 output: x(t) = 2 e^{-t} + 2 e^{-t} t; r = rk(0, 1, 1) = 2
-    assert sympy.sqrt(0 + 4) == 2
-    sol = Oscillator(1, 2, 1).solve(x0=2)
+    # paper, Fig. 6 output: x(t) = 2 e^{-t} + 2 e^{-t} t; r = rk(0, 1, 1) = 2, where d = 0
+    system = Oscillator(1, 2, 1)
+    assert system.discriminant == 0
+    assert system.damping is Damping.CRITICAL
+    sol = system.solve(x0=2)
     assert same(sol.rhs, 2 * exp(-t) + 2 * exp(-t) * t)
 
 
@@ -147,19 +149,22 @@ def test_fig8_underdamped_solution_and_frequency():
 # -- the general derivation through d ----------------------------------------------------
 def test_mv_misprint():
     # paper printed mv := (1 - d + r^2)/(4k); solving d = r^2 - 4 m k for m gives (r^2 - d)/(4k)
-    (independent,) = sympy.solve(Eq(d, r**2 - 4 * m * k), m)
-    assert same(sym.mass_from_discriminant(), independent)
-    assert same(independent, (r**2 - d) / (4 * k))
-    assert not same(independent, (1 - d + r**2) / (4 * k))
+    ours = sym.mass_from_discriminant()
+    assert same(ours, (r**2 - d) / (4 * k))
+    assert not same(ours, (1 - d + r**2) / (4 * k))
+    # independent: put it back into d = r^2 - 4 m k
+    assert same(r**2 - 4 * ours * k, d)
 
 
 def test_deq2_as_printed():
     # paper: deq2 := (-d + r^2) x'' + 4k (r x' + k x) = 0 (correct as printed)
-    deq1 = m * x(t).diff(t, 2) + r * x(t).diff(t) + k * x(t)
-    deq2 = sympy.expand(4 * k * deq1.subs(m, (r**2 - d) / (4 * k)))
     printed = (-d + r**2) * x(t).diff(t, 2) + 4 * k * (r * x(t).diff(t) + k * x(t))
-    assert sympy.expand(printed - deq2) == 0
-    assert sympy.expand(sym.equation_in_d().lhs - printed) == 0
+    ours = sym.equation_in_d()
+    assert ours.rhs == 0
+    assert sympy.expand(ours.lhs - printed) == 0
+    # independent: 4k times m x'' + r x' + k x with m = (r^2 - d)/(4k)
+    deq1 = m * x(t).diff(t, 2) + r * x(t).diff(t) + k * x(t)
+    assert sympy.expand(ours.lhs - 4 * k * deq1.subs(m, (r**2 - d) / (4 * k))) == 0
 
 
 def test_overdamped_general_solution_in_d():
@@ -353,7 +358,11 @@ def test_steady_state_4cos_2t_minus_pi_over_2():
     assert close10(float(amp), 4.000000000)
     assert close10(float(ph), -1.570796327)
     assert same(sym.steady_state(system, Harmonic(2, 2)), 4 * cos(2 * t - pi / 2))
-    assert same(4 * sin(2 * t) - 4 * cos(2 * t - pi / 2), 0)
+    # the paper's control: the steady part of the full solution is that same 4 cos(2t - pi/2)
+    full = system.solve(force=Harmonic(2, 2)).rhs
+    transient = full - 4 * cos(2 * t - pi / 2)
+    assert transient.has(exp(-t / 8))
+    assert abs(float(transient.subs(t, 400))) < 1e-15
 
 
 def test_habs_formula():
@@ -372,9 +381,11 @@ def test_resonance_r_solutions_as_printed():
     # paper: solving w^4 - 8w^2 + 16 + r^2 w^2 = 0 for r gives r = +-I (w + 2)(w - 2)/w
     w = sympy.Symbol("omega")
     rr = sympy.Symbol("r")
-    found = sympy.solve(w**4 - 8 * w**2 + 16 + rr**2 * w**2, rr)
+    denominator = 1 / sym.magnitude(m=1, r=rr, k=4, w=w) ** 2  # our |H|^-2 in r and w
+    found = sympy.solve(denominator, rr)
     paper = [I * (w + 2) * (w - 2) / w, -I * (w + 2) * (w - 2) / w]
     assert all(any(same(f, p) for f in found) for p in paper)
+    assert all(same(denominator.subs(rr, p), 0) for p in paper)
     # with r = 0 the resonance is at w = 2
     assert sym.resonance_frequency(m=1, r=0, k=4) == 2
 
@@ -414,6 +425,7 @@ def test_phase_goes_from_0_to_minus_pi():
     undamped = sym.phase(m=1, r=0, k=4)
     assert undamped.subs(w, Rational(3, 2)) == 0
     assert undamped.subs(w, Rational(5, 2)) == -pi
+    assert undamped.subs(w, 2) == -pi / 2  # at w0 itself: the limit r -> 0+, as for r > 0
 
 
 def _fig19_20(rv: float):
@@ -461,12 +473,20 @@ def test_fig20_coefficients():
 
 
 def test_fig19_20_damping_unit():
-    # paper's text gives r = 0.25 (N/s) and r = 0.01 (N/s); r x' is a force, so r is in N s/m
+    # paper's text gives r = 0.25 (N/s) and r = 0.01 (N/s); r x' is a force, so r is in N s/m:
+    # with it our |H(iw)| is in m/N (displacement per force); with N/s its terms cannot add
     from sympy.physics import units
+    from sympy.physics.units.util import check_dimensions
 
-    velocity = units.meter / units.second
-    assert sympy.simplify(units.newton * units.second / units.meter * velocity) == units.newton
-    assert sympy.simplify(units.newton / units.second * velocity) != units.newton
+    given = {m: units.kilogram, k: units.newton / units.meter, osc.omega: 1 / units.second}
+    right = sym.magnitude().subs({**given, r: units.newton * units.second / units.meter})
+    check_dimensions(right)
+    assert sympy.simplify(units.convert_to(right, [units.meter, units.newton])) == (
+        units.meter / units.newton
+    )
+    wrong = sym.magnitude().subs({**given, r: units.newton / units.second})
+    with pytest.raises(ValueError, match="incompatible dimensions"):
+        check_dimensions(wrong)
 
 
 def test_fig15_amplitude_curve():

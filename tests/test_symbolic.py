@@ -23,6 +23,7 @@ from sympy import (
     Eq,
     Float,
     Heaviside,
+    I,
     Rational,
     checkodesol,
     cos,
@@ -33,7 +34,7 @@ from sympy import (
 )
 
 import oscillation as osc
-from oscillation import Damping, Force, Harmonic, Impulse, Oscillator, Pulse, Step
+from oscillation import Damping, Force, Harmonic, Impulse, Oscillator, Pulse, Step, frequency
 from oscillation import symbolic as sym
 from oscillation.symbolic import k, m, r, s, t, v_0, x, x_0
 
@@ -392,6 +393,12 @@ def test_classify():
         assert sym.classify(system.m, system.r, system.k) is system.damping
     assert sym.classify(m, 2 * sqrt(m * k), k) is Damping.CRITICAL
     assert sym.classify(1, 0.25, 4) is Damping.UNDERDAMPED
+    # floats are the decimals typed: r^2 = 4 m k on paper, though not in binary
+    # (0.2**2 - 4*0.01 is 6.9e-18 in floats, 1.4**2 - 4*0.49 is -2.2e-16)
+    for mv, rv, kv in [(1, 0.2, 0.01), (1, 1.4, 0.49), (0.1, 1.2, 3.6), (1, 1.1, 0.3025)]:
+        assert rv * rv - 4 * mv * kv != 0
+        assert sym.classify(mv, rv, kv) is Damping.CRITICAL
+        assert Oscillator(mv, rv, kv).damping is Damping.CRITICAL
     with pytest.raises(ValueError, match="cannot decide"):
         sym.classify(1, r, 1)
     conditions = sym.damping_conditions()
@@ -409,6 +416,28 @@ def test_magnitude_and_phase_match_mpmath(mv, rv, kv):
         h = 1 / mpmath.mpc(kv - mv * wv**2, rv * wv)
         assert float(mag.subs(osc.omega, wv)) == pytest.approx(float(abs(h)), rel=1e-13)
         assert float(ph.subs(osc.omega, wv)) == pytest.approx(float(mpmath.arg(h)), abs=1e-13)
+
+
+@pytest.mark.parametrize(("mv", "kv"), [(1, 4), (2, 3), (Rational(1, 2), 5), (0.5, 2.0)])
+def test_phase_at_undamped_resonance_is_the_limit_r_to_0(mv, kv):
+    # definition: arg H(i w0) for r -> 0+ (sympy limit; mpmath at r = 1e-30), not the
+    # -pi of the branch above w0
+    rho = sympy.Symbol("rho", positive=True)
+    mq, kq = Rational(repr(mv)), Rational(repr(kv))
+    w0 = sqrt(kq / mq)
+    ref = sympy.limit(sympy.arg(1 / (kq - mq * w0**2 + I * rho * w0)), rho, 0, "+")
+    assert ref == -pi / 2
+    tiny = mpmath.arg(1 / mpmath.mpc(0, mpmath.mpf("1e-30") * mpmath.sqrt(kv / mv)))
+    assert float(tiny) == float(ref)
+    system = Oscillator(mv, 0, kv)
+    assert sym.phase(system).subs(osc.omega, w0) == ref
+    assert sym.phase(m=mv, r=0, k=kv, w=w0) == ref
+    # and either side of w0 the r = 0 phase is 0 and -pi (mpmath with r = 1e-30)
+    for wv in (w0 / 2, 2 * w0):
+        small = mpmath.arg(1 / mpmath.mpc(float(kq - mq * wv**2), 1e-30 * float(wv)))
+        assert float(sym.phase(system).subs(osc.omega, wv)) == pytest.approx(float(small))
+    # the numeric layer says the same
+    assert system.frequency_response(float(w0))[1] == float(ref)
 
 
 def test_resonance_frequency_is_where_the_magnitude_peaks():
@@ -436,8 +465,70 @@ def test_peak_amplitude_matches_numeric_maximum(mv, rv, kv):
     )
 
 
+BOUNDARY = [  # r^2 = 2 m k to about 16 digits: binary floats misjudge the sign of 2mk - r^2
+    (1, 0.1414213562373095, 0.01),
+    (0.1, 0.31622776601683794, 0.5),
+    (0.7, 1.1832159566199232, 1),
+    (0.3, 2.092844953645635, 7.3),
+    (1, 0.1, 0.005),  # exactly on the boundary: no resonance
+    (2, 2, 1),
+]
+
+
+@pytest.mark.parametrize(("mv", "rv", "kv"), BOUNDARY)
+def test_resonance_frequency_on_the_boundary(mv, rv, kv):
+    # expected: the typed decimals as sympy Rationals, sqrt(k/m - r^2/(2 m^2)) to 50 digits
+    mq, rq, kq = (Rational(repr(v)) for v in (mv, rv, kv))
+    margin = kq / mq - rq**2 / (2 * mq**2)
+    system = Oscillator(mv, rv, kv)
+    ours = sym.resonance_frequency(system)
+    again = sym.resonance_frequency(m=mv, r=rv, k=kv)
+    if margin <= 0:
+        assert ours is None
+        assert again is None
+        assert system.resonance_frequency is None
+        return
+    ref = float(sympy.N(sqrt(margin), 50))
+    assert float(ours) == pytest.approx(ref, rel=1e-14)
+    assert float(again) == pytest.approx(ref, rel=1e-14)
+    assert system.resonance_frequency == pytest.approx(ref, rel=1e-14)
+
+
+def _brute_peak(mv, rv, kv, f0):
+    # the largest |F0| |H(iw)| on a grid, then on a fine grid around the best point
+    w0 = math.sqrt(float(kv) / float(mv))
+    mv, rv, kv = float(mv), float(rv), float(kv)
+    grid = np.linspace(0, 3 * w0, 300001)
+    amp = abs(f0) / np.hypot(kv - mv * grid**2, rv * grid)
+    j = int(amp.argmax())
+    fine = np.linspace(grid[max(j - 1, 0)], grid[j + 1], 20001)
+    return (abs(f0) / np.hypot(kv - mv * fine**2, rv * fine)).max()
+
+
+@pytest.mark.parametrize(
+    ("mv", "rv", "kv"),
+    [(1, 0.25, 4), (2, 1, 3), (1, 3, 4), (1, Rational(1, 4), 4), (0.7, 1.1832159566199232, 1)],
+)
+@pytest.mark.parametrize("f0", [2, -2, 0, -0.5])
+def test_peak_amplitude_agrees_with_numeric_and_brute_force(mv, rv, kv, f0):
+    system = Oscillator(mv, rv, kv)
+    ours = sym.peak_amplitude(system, f0)
+    assert float(ours) == pytest.approx(_brute_peak(mv, rv, kv, f0), rel=1e-12)
+    assert float(ours) == pytest.approx(frequency.peak_amplitude(system, f0), rel=1e-14)
+    assert float(sym.peak_amplitude(m=mv, r=rv, k=kv, F0=f0)) == float(ours)
+    if f0 == 0:
+        assert ours == 0
+
+
 def test_peak_amplitude_limits():
     assert sym.peak_amplitude(Oscillator(1, 0, 4), 2) == sympy.oo
+    assert sym.peak_amplitude(Oscillator(1, 0, 4), -2) == sympy.oo
+    assert sym.peak_amplitude(Oscillator(1, 0, 4), 0) == 0
+    assert frequency.peak_amplitude(Oscillator(1, 0, 4), 0) == 0.0
+    # the sign of F0 does not matter: |F0| 2m/(r sqrt(4mk - r^2)) with m = 1, r = 1/4, k = 4
+    assert sym.peak_amplitude(m=1, r=Rational(1, 4), k=4, F0=-2) == 16 / sqrt(Rational(255, 16))
+    with pytest.raises(TypeError, match="F0 must be a real number"):
+        sym.peak_amplitude(Oscillator(1, 1, 1), "2")
     # r^2 >= 2 m k: the largest amplitude is at w = 0, F0/k (a grid of w confirms it)
     peak = sym.peak_amplitude(Oscillator(1, 3, 4), 2)
     grid = np.linspace(0, 10, 100001)
@@ -464,6 +555,21 @@ def test_delta_eps_transform_matches_sympy():
     for at, width in [(pi, 3), (0, Rational(1, 10)), (2, 1)]:
         ref = sympy.laplace_transform(sym.delta_eps(at, width), t, s, noconds=True)
         assert sympy.simplify(sym.delta_eps_transform(at, width) - ref) == 0
+
+
+def test_delta_eps_transform_with_symbols_matches_sympy():
+    ref = sympy.laplace_transform(sym.delta_eps(), t, s, noconds=True)
+    assert sympy.simplify(sym.delta_eps_transform() - ref) == 0
+    assert sym.delta_eps_transform(sym.a, sym.eps).has(sym.eps, sym.a)
+
+
+def test_delta_eps_bad_numbers():
+    with pytest.raises(ValueError, match="width must be positive, got -1"):
+        sym.delta_eps_response(Oscillator(1, 1, 1), 0, -1)
+    with pytest.raises(ValueError, match="at must be non-negative"):
+        sym.delta_eps(-1, 2)
+    with pytest.raises(TypeError, match="width must be a real number"):
+        sym.delta_eps_transform(0, "2")
 
 
 def test_delta_eps_area():
@@ -515,6 +621,19 @@ def test_lambdified_solution_matches_solve_ivp(system, force):
     np.testing.assert_allclose(sol(times), ivp.sol(times)[0], atol=2e-7)
 
 
+def test_lambdified_solution_of_a_scalar_time_is_a_float64():
+    # like Oscillator.response: a scalar t gives a numpy.float64, an array its shape
+    f = sym.lambdify_solution(Oscillator(1, 0, 1).solve(x0=2))
+    value = f(math.pi)
+    assert type(value) is np.float64
+    assert type(value) is type(Oscillator(1, 0, 1).response(math.pi, x0=2))
+    assert value == pytest.approx(-2, abs=1e-15)  # 2 cos(pi)
+    assert f(np.array([[0.0, math.pi]])).shape == (1, 2)
+    rest = sym.lambdify_solution(Oscillator(1, 1, 1).solve())  # x = 0: a constant
+    assert type(rest(1.0)) is np.float64
+    assert rest([1.0, 2.0]).tolist() == [0.0, 0.0]
+
+
 def test_lambdify_refuses_general_solutions():
     with pytest.raises(ValueError, match="function of t only"):
         sym.lambdify_solution(sym.general_solution(Damping.OVERDAMPED))
@@ -542,16 +661,55 @@ def test_agrees_with_numeric_response(system, force):
 
 
 @pytest.mark.parametrize(
-    "system",
-    [Oscillator(0.1, 2.0, 10), Oscillator(1, 2.0000000000000004, 1), Oscillator(1, 2 - 2e-16, 1)],
-    ids=["decimal-critical", "just-overdamped", "just-underdamped"],
+    ("mv", "rv", "kv"),
+    [(1, 0.2, 0.01), (0.1, 2.0, 10), (1, 1.4, 0.49), (0.1, 1.2, 3.6)],
 )
-def test_floats_next_to_critical_damping(system):
-    # 0.1 * 10 is 1 in decimals but not in binary: the case follows the numbers solved with;
-    # expected values: scipy's solve_ivp (the closed form in floats cancels about 1e-9 here)
-    sol = system.solve(x0=1, v0=0.5)
-    assert isinstance(sol, Eq)
-    assert not sol.rhs.has(sympy.nan, sympy.zoo, sympy.oo)
+def test_floats_at_critical_damping_give_the_critical_form(mv, rv, kv):
+    # r^2 = 4 m k in the decimals typed (not all in binary): .damping and solve() agree,
+    # and the solution is the paper's critical form (x0 + (v0 + a x0) t) e^{-a t},
+    # a = r/(2m), with float coefficients
+    system = Oscillator(mv, rv, kv)
+    assert system.damping is Damping.CRITICAL
+    x0, v0 = 1.5, -0.25
+    sol = system.solve(x0=x0, v0=v0).rhs
+    assert sol.has(Float)
+    assert not sol.has(sin, cos)
+    rates = {f.args[0].coeff(t) for f in sol.atoms(exp)}
+    alpha = Rational(repr(rv)) / (2 * Rational(repr(mv)))  # the decimals, exactly
+    assert rates == {-Float(alpha, 15)}
+    slope = Rational(repr(v0)) + alpha * Rational(repr(x0))
+    expected = (Float(x0, 15) + Float(slope, 15) * t) * exp(-Float(alpha, 15) * t)
+    assert sympy.expand(sol - expected) == 0
+    # and it solves the equation (scipy's solve_ivp)
+    ivp = _ivp(system, Harmonic(0, 1), x0, v0, 10)
+    times = np.linspace(0, 10, 21)
+    np.testing.assert_allclose(sym.lambdify_solution(sol)(times), ivp.sol(times)[0], atol=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("system", "damping"),
+    [
+        (Oscillator(1, 2.0000000000000004, 1), Damping.OVERDAMPED),
+        (Oscillator(1, 2 - 2e-16, 1), Damping.UNDERDAMPED),
+    ],
+    ids=["just-overdamped", "just-underdamped"],
+)
+def test_floats_next_to_critical_damping(system, damping):
+    # d = r^2 - 4 = +-8.9e-16 in the decimals typed: the case and the form of solve()
+    # follow it (two real exponentials; or a decaying sine and cosine)
+    assert system.damping is damping
+    sol = system.solve(x0=1, v0=0.5).rhs
+    assert not sol.has(sympy.nan, sympy.zoo, sympy.oo)
+    rates = {f.args[0].coeff(t) for f in sol.atoms(exp)}
+    if damping is Damping.OVERDAMPED:
+        assert len(rates) == 2
+        assert not sol.has(sin, cos)
+    else:
+        assert len(rates) == 1
+        assert sol.has(sin)
+        assert sol.has(cos)
+    # expected: scipy's solve_ivp; the float closed form next to critical damping divides
+    # by s1 - s2 ~ 6e-8 (or w_d), so it keeps only about 8 digits
     ivp = _ivp(system, Harmonic(0, 1), 1.0, 0.5, 10)
     times = np.linspace(0, 10, 21)
     np.testing.assert_allclose(sym.lambdify_solution(sol)(times), ivp.sol(times)[0], atol=1e-7)
