@@ -427,7 +427,7 @@ class Animation:
         label = html.escape(self.caption or "animation")
         b64 = base64.b64encode(data).decode("ascii")
         return (
-            f'<video controls loop muted playsinline preload="metadata" width="{w}" '
+            f'<video controls loop muted playsinline preload="auto" width="{w}" '
             f'height="{h}" aria-label="{label}" title="{label}">\n'
             f'<source type="video/mp4" src="data:video/mp4;base64,{b64}">\n'
             f"{label}\n</video>"
