@@ -60,6 +60,16 @@ def test_bad_force_fields_name_the_field(make, name, error):
         make()
 
 
+def test_scalar_time_gives_a_numpy_float():
+    """A scalar t gives a numpy.float64 (like response()), an array t its shape."""
+    value = Harmonic(2, 2)(0.0)
+    assert type(value) is np.float64
+    assert value == 2.0  # 2 cos(0)
+    assert type((Step(1) + Pulse(0, 1, 3))(0.5)) is np.float64
+    assert (Step(1) + Pulse(0, 1, 3))(0.5) == 3.0  # only the pulse, height 3 / 1
+    assert Step()(np.zeros((2, 3))).shape == (2, 3)
+
+
 def test_force_sum_checks_its_parts():
     with pytest.raises(TypeError, match="parts must"):
         ForceSum(())

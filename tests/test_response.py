@@ -289,16 +289,35 @@ def test_steady_state_plus_transient_is_the_response():
     assert np.allclose(ss.velocity(late), vl, rtol=0, atol=8e-12)
 
 
-def test_steady_state_expr_is_sympy():
-    """expr() is amplitude*cos(omega t + phase) in oscillation.symbolic.t."""
+def test_steady_state_expr_is_the_papers():
+    """expr() for m=1, r=1/4, k=4 under 2 cos(2t) is the paper's 4 cos(2t - pi/2), exactly."""
     sympy = pytest.importorskip("sympy")
     from oscillation.symbolic import t
 
-    ss = Oscillator(1, 0.5, 1).steady_state(Harmonic(1, 2))
-    expr = ss.expr()
-    assert expr.free_symbols == {t}
-    assert float(expr.subs(t, 0.3)) == pytest.approx(float(ss(0.3)), rel=1e-14)
+    ss = Oscillator(1, Fraction(1, 4), 4).steady_state(Harmonic(2, 2))
+    assert sympy.simplify(ss.expr() - 4 * sympy.cos(2 * t - sympy.pi / 2)) == 0
+    sine = Oscillator(1, Fraction(1, 4), 4).steady_state(Harmonic(2, 2, kind="sin"))
+    assert sympy.simplify(sine.expr() - 4 * sympy.sin(2 * t - sympy.pi / 2)) == 0
+
+
+@pytest.mark.parametrize(
+    ("params", "force"),
+    [
+        ((1, 0.5, 1), Harmonic(1, 2)),
+        ((2, Fraction(3, 10), 5), Harmonic(Fraction(3, 2), Fraction(7, 4), "sin")),
+        ((1, 0, 1), Harmonic(3, 2)),
+    ],
+)
+def test_steady_state_expr_is_symbolic_steady_state(params, force):
+    """expr() is oscillation.symbolic.steady_state of the same system and force."""
+    sympy = pytest.importorskip("sympy")
+    from oscillation import symbolic
+
+    expected = symbolic.steady_state(Oscillator(*params), force)
+    expr = Oscillator(*params).steady_state(force).expr()
     assert isinstance(expr, sympy.Expr)
+    assert expr.free_symbols == {symbolic.t}
+    assert sympy.simplify(expr - expected) == 0
 
 
 def test_steady_state_undamped_at_resonance_raises():

@@ -165,11 +165,45 @@ def test_bad_steady_state_times_and_initial_conditions():
         ss.transient([1.0], x0="a")
 
 
-def test_system_must_be_an_oscillator():
-    from oscillation.response import response
+def _layers():
+    from oscillation import frequency, lti, response, symbolic
 
+    return {
+        "response": lambda bad: response.response(bad, [0.0]),
+        "velocity": lambda bad: response.velocity(bad, [0.0]),
+        "steady_state": lambda bad: response.steady_state(bad, Harmonic(1, 1)),
+        "frequency_response": lambda bad: frequency.frequency_response(bad, [1.0]),
+        "peak_amplitude": lambda bad: frequency.peak_amplitude(bad),
+        "half_power_band": lambda bad: frequency.half_power_band(bad),
+        "half_power_bandwidth": lambda bad: frequency.half_power_bandwidth(bad),
+        "to_control": lambda bad: lti.to_control(bad),
+        "solve": lambda bad: symbolic.solve(bad),
+    }
+
+
+@pytest.mark.parametrize("name", list(_layers()))
+def test_system_must_be_an_oscillator(name):
+    """Every layer names ``system`` in one TypeError (not an AttributeError on a private)."""
     with pytest.raises(TypeError, match=r"^system must be an Oscillator, got \(1, 2, 3\)"):
-        response((1, 2, 3), [0.0])
+        _layers()[name]((1, 2, 3))
+
+
+@pytest.mark.parametrize(
+    ("t", "exc", "pattern"),
+    [
+        (-1.0, ValueError, r"^t must be non-negative, got -1\.0$"),
+        ([0.0, -0.5], ValueError, r"^t must be non-negative, got -0\.5$"),
+        ([0.0, math.nan], ValueError, r"^t must be finite, got nan$"),
+        ("1.0", TypeError, r"^t must be a real number or an array of them, got '1\.0'$"),
+        (["a"], TypeError, r"^t must be real numbers, got an array of dtype <U1$"),
+        (None, TypeError, r"^t must be a real number"),
+    ],
+)
+def test_force_values_check_t_like_response(t, exc, pattern):
+    """Force(t) names t, as response() does (DESIGN.md: bad input names the parameter)."""
+    for force in (Step(), Pulse(0, 1) + Harmonic(1, 2)):
+        with pytest.raises(exc, match=pattern):
+            force(t)
 
 
 def test_time_beyond_the_float_range_of_the_phase():

@@ -13,6 +13,8 @@ import sys
 from fractions import Fraction
 from typing import Any
 
+__all__ = ["Number", "as_array", "check_number", "exact", "is_exact", "sign", "to_sympy"]
+
 Number = Any  # int | float | Fraction | numpy scalar | sympy number
 
 
@@ -82,6 +84,78 @@ def check_number(
     if nonnegative and not as_float >= 0:
         raise ValueError(f"{name} must be non-negative, got {value!r}")
     return value
+
+
+def as_array(name: str, value: Any, *, nonnegative: bool = True) -> tuple[Any, bool]:
+    """``value`` (times or frequencies) as a float64 array, and whether it was a scalar.
+
+    A scalar is checked like any other number (:func:`check_number`); an array must hold
+    real numbers (object arrays are checked element by element), all finite, and with
+    ``nonnegative`` all ``>= 0``. Float64 arrays pass through without a copy.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, used in the error message (``"t"``, ``"omega"``).
+    value : float or array_like
+        What the user gave.
+    nonnegative : bool
+        Also require every value to be ``>= 0``.
+
+    Returns
+    -------
+    (numpy.ndarray, bool)
+        The float64 array (0-d for a scalar) and ``True`` when ``value`` was a scalar.
+
+    Raises
+    ------
+    TypeError
+        For bool, str, None, complex and arrays of anything but real numbers.
+    ValueError
+        For NaN, infinities and (with ``nonnegative``) negative values.
+
+    Examples
+    --------
+    >>> as_array("t", [0, 1.5])
+    (array([0. , 1.5]), False)
+    >>> as_array("t", 2)
+    (array(2.), True)
+    >>> as_array("t", [0.0, -0.5])
+    Traceback (most recent call last):
+    ...
+    ValueError: t must be non-negative, got -0.5
+    >>> as_array("omega", "2")
+    Traceback (most recent call last):
+    ...
+    TypeError: omega must be a real number or an array of them, got '2'
+    """
+    import numpy as np
+
+    if isinstance(value, np.ndarray) and value.dtype == np.float64:
+        arr = value
+    else:
+        if isinstance(value, (bool, np.bool_, str, bytes)) or value is None:
+            raise TypeError(f"{name} must be a real number or an array of them, got {value!r}")
+        if _is_sympy(value) or isinstance(value, numbers.Number):
+            check_number(name, value, nonnegative=nonnegative)
+            return np.asarray(float(value)), True
+        arr = np.asarray(value)
+        if arr.dtype.kind == "O":
+            for item in arr.flat:
+                check_number(name, item)
+            arr = np.array([float(v) for v in arr.flat], dtype=np.float64).reshape(arr.shape)
+        elif arr.dtype.kind not in "iuf":
+            raise TypeError(f"{name} must be real numbers, got an array of dtype {arr.dtype}")
+        else:
+            arr = arr.astype(np.float64, copy=False)
+    if arr.size:
+        lo, hi = arr.min(), arr.max()
+        if not (hi < math.inf and lo > -math.inf and (lo >= 0 or not nonnegative)):
+            finite = np.isfinite(arr)
+            if not finite.all():
+                raise ValueError(f"{name} must be finite, got {float(arr[~finite].flat[0])!r}")
+            raise ValueError(f"{name} must be non-negative, got {float(arr[arr < 0].flat[0])!r}")
+    return arr, arr.ndim == 0
 
 
 def is_exact(value: Number) -> bool:

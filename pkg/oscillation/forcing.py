@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from ._numbers import Number, check_number
+from ._numbers import Number, as_array, check_number
 
 if TYPE_CHECKING:
     import numpy as np
@@ -32,7 +32,13 @@ class Force:
 
     @property
     def terms(self) -> tuple[Force, ...]:
-        """The elementary forces this force is the sum of."""
+        """The elementary forces this force is the sum of: ``(self,)`` for one force.
+
+        Examples
+        --------
+        >>> Step(at=1).terms
+        (Step(at=1, amplitude=1),)
+        """
         return (self,)
 
     def __add__(self, other: object) -> ForceSum:
@@ -46,20 +52,29 @@ class Force:
         return NotImplemented
 
     def __call__(self, t: np.typing.ArrayLike) -> np.ndarray:
-        """The force's value at ``t`` (an impulse contributes 0: it has no point values).
+        """The force's value at times ``t >= 0`` (an impulse, having no point values, gives 0).
+
+        ``t`` is checked as in :func:`oscillation.response.response`; the result has its
+        shape, and a scalar ``t`` gives a ``numpy.float64``.
 
         Examples
         --------
         >>> Pulse(at=1, width=2, strength=4)([0.5, 1.5, 3.5])
         array([0., 2., 0.])
+        >>> Step(amplitude=3)(2.0)
+        np.float64(3.0)
+        >>> Step()(-1.0)
+        Traceback (most recent call last):
+        ...
+        ValueError: t must be non-negative, got -1.0
         """
         import numpy as np
 
-        t = np.asarray(t, dtype=float)
-        out = np.zeros_like(t)
+        arr, scalar = as_array("t", t)
+        out = np.zeros_like(arr)
         for term in self.terms:
-            out += term._values(t)
-        return out
+            out += term._values(arr)
+        return out[()] if scalar else out
 
     def _values(self, t: np.ndarray) -> np.ndarray:  # pragma: no cover - overridden
         raise NotImplementedError
@@ -133,7 +148,13 @@ class Pulse(Force):
 
     @property
     def height(self) -> float:
-        """``strength / width``, the force while the pulse lasts."""
+        """``strength / width``, the force while the pulse lasts.
+
+        Examples
+        --------
+        >>> Pulse(at=0, width=0.25, strength=3).height
+        12.0
+        """
         return float(self.strength) / float(self.width)
 
     def _values(self, t: np.ndarray) -> np.ndarray:
@@ -226,6 +247,13 @@ class ForceSum(Force):
 
     @property
     def terms(self) -> tuple[Force, ...]:
+        """The summed forces, in the order they were added (never a nested sum).
+
+        Examples
+        --------
+        >>> (Impulse(1) + (Step() + Impulse(2))).terms
+        (Impulse(at=1, strength=1), Step(at=0, amplitude=1), Impulse(at=2, strength=1))
+        """
         return self.parts
 
 

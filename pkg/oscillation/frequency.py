@@ -16,15 +16,11 @@ it keeps its digits.
 from __future__ import annotations
 
 import math
-import numbers
-from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ._numbers import Number, _is_sympy, check_number, to_sympy
-
-if TYPE_CHECKING:
-    from .model import Oscillator
+from ._numbers import Number, as_array, check_number
+from .model import Oscillator, _check_system
 
 __all__ = [
     "frequency_response",
@@ -32,34 +28,6 @@ __all__ = [
     "half_power_bandwidth",
     "peak_amplitude",
 ]
-
-
-def _as_omega(omega: Any) -> tuple[np.ndarray, bool]:
-    if isinstance(omega, np.ndarray) and omega.dtype == np.float64:
-        arr = omega
-    else:
-        if isinstance(omega, (bool, np.bool_, str, bytes)) or omega is None:
-            raise TypeError(f"omega must be a real number or an array of them, got {omega!r}")
-        if _is_sympy(omega) or isinstance(omega, numbers.Number):
-            check_number("omega", omega, nonnegative=True)
-            return np.asarray(float(omega)), True
-        arr = np.asarray(omega)
-        if arr.dtype.kind == "O":
-            for value in arr.flat:
-                check_number("omega", value)
-            arr = np.array([float(v) for v in arr.flat], dtype=np.float64).reshape(arr.shape)
-        elif arr.dtype.kind not in "iuf":
-            raise TypeError(f"omega must be real numbers, got an array of dtype {arr.dtype}")
-        else:
-            arr = arr.astype(np.float64, copy=False)
-    if arr.size:
-        lo, hi = arr.min(), arr.max()
-        if not (lo >= 0 and hi < math.inf):
-            bad = float(arr.flat[int(np.argmin(np.where(np.isfinite(arr) & (arr >= 0), 1, 0)))])
-            if math.isnan(bad) or math.isinf(bad):
-                raise ValueError(f"omega must be finite, got {bad!r}")
-            raise ValueError(f"omega must be non-negative, got {bad!r}")
-    return arr, arr.ndim == 0
 
 
 def frequency_response(
@@ -93,10 +61,10 @@ def frequency_response(
     >>> frequency_response(Oscillator(1, 0, 4), [1.0, 2.0, 3.0])[1] / np.pi
     array([ 0. , -0.5, -1. ])
     """
-    arr, scalar = _as_omega(omega)
+    m, r, _ = _check_system(system)._floats
+    arr, scalar = as_array("omega", omega)
     if scalar:
         arr = arr.reshape(1)
-    m, r, _ = system._floats
     w0 = system.natural_frequency
     top = float(arr.max()) if arr.size else 0.0
     if max(top, w0) > 1e75 or m * (w0 + top) ** 2 >= 1e150 or r * top >= 1e150:
@@ -150,13 +118,6 @@ def _huge_frequencies(
     return mag, phase
 
 
-def _exact_parts(system: Oscillator) -> tuple[Any, Any, Any]:
-    m, r, k = system._exact
-    if any(_is_sympy(v) for v in (m, r, k)):
-        m, r, k = (to_sympy(v) for v in (m, r, k))
-    return m, r, k
-
-
 def peak_amplitude(system: Oscillator, F0: Number = 1) -> float:
     """The largest steady-state amplitude ``max_w |F0| |H(i w)|``.
 
@@ -186,13 +147,12 @@ def peak_amplitude(system: Oscillator, F0: Number = 1) -> float:
     >>> peak_amplitude(Oscillator(1, 0, 1))
     inf
     """
+    _, rf, kf = _check_system(system)._floats
     f0 = abs(float(check_number("F0", F0)))
-    m, r, k = _exact_parts(system)
-    mf, rf, kf = system._floats
     if rf == 0.0:
         return math.inf if f0 != 0 else 0.0
-    if r * r < 2 * m * k:
-        return f0 / (rf * math.sqrt(float(4 * m * k - r * r)) / (2.0 * mf))
+    if system.resonance_frequency is not None:
+        return f0 / (rf * system.damped_frequency)
     return f0 / kf
 
 
@@ -228,18 +188,21 @@ def half_power_band(system: Oscillator) -> tuple[float, float]:
     >>> half_power_band(Oscillator(1, 2, 1))  # critical: no peak, [0, w_hi]
     (0.0, 0.6435942529055827)
     """
-    m, r, k = _exact_parts(system)
-    mf, rf, kf = system._floats
+    mf, rf, kf = _check_system(system)._floats
     if rf == 0.0:
         w0 = system.natural_frequency
         return w0, w0
-    margin = 2 * m * k - r * r
-    if margin > 0:
-        ur = float(margin) / (2.0 * mf * mf)  # w_r^2
-        half = rf * math.sqrt(float(4 * m * k - r * r)) / (2.0 * mf * mf)  # r w_d / m
+    margin = system._resonance_margin  # 2 m k - r^2, exact
+    wr = system.resonance_frequency
+    if wr is not None:
+        ur = wr * wr
+        half = rf * system.damped_frequency / mf  # r w_d / m
         hi = math.sqrt(ur + half)
-        numerator = (4 * m * m * k * k - 8 * m * k * r * r + 2 * r**4) / (4 * m**4)
-        if numerator > 0:  # lo^2 = (w_r^4 - (r w_d/m)^2) / (w_r^2 + r w_d/m)
+        # lo^2 = (w_r^4 - (r w_d/m)^2) / (w_r^2 + r w_d/m); the numerator, exactly, is
+        # ((2 m k - r^2)^2 + r^2 d) / (4 m^4)
+        m, r, _ = system._exact
+        numerator = (margin * margin + r * r * system._discriminant_exact) / (4 * m**4)
+        if numerator > 0:
             return math.sqrt(float(numerator) / (ur + half)), hi
         return 0.0, hi
     # peak at w = 0: m^2 u^2 + (r^2 - 2 m k) u - k^2 = 0, the root without cancellation
@@ -275,7 +238,6 @@ def half_power_bandwidth(system: Oscillator) -> float:
     lo, hi = half_power_band(system)
     if lo == 0.0 or lo == hi:
         return hi - lo
-    m, r, k = _exact_parts(system)
     mf, rf, _ = system._floats
-    span = rf * math.sqrt(float(4 * m * k - r * r)) / (mf * mf)  # hi^2 - lo^2 = 2 r w_d / m
+    span = 2.0 * rf * system.damped_frequency / mf  # hi^2 - lo^2 = 2 r w_d / m
     return span / (hi + lo)

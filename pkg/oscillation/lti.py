@@ -5,10 +5,9 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-if TYPE_CHECKING:
-    from .model import Oscillator
+from .model import Oscillator, _check_system
 
 __all__ = ["to_control"]
 
@@ -35,11 +34,7 @@ def to_control(system: Oscillator) -> Any:
     >>> float(abs(tf(2j)))  # |H(2i)| = 1 / (r w) at w0 = 2
     1.0
     """
+    m, r, k = _check_system(system)._floats
     import control
 
-    from .model import Oscillator
-
-    if not isinstance(system, Oscillator):
-        raise TypeError(f"system must be an Oscillator, got {system!r}")
-    m, r, k = system._floats
     return control.TransferFunction([1.0], [m, r, k])

@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from .forcing import Force, Harmonic
+    from .response import SteadyState
 
 __all__ = ["Damping", "Oscillator"]
 
@@ -201,11 +202,16 @@ class Oscillator:
         >>> Oscillator(1, 3, 4).resonance_frequency is None
         True
         """
-        m, r, k = self._exact
-        margin = 2 * m * k - r**2
+        margin = self._resonance_margin
         if not margin > 0:
             return None
         return math.sqrt(float(margin) / 2.0) / self._floats[0]
+
+    @cached_property
+    def _resonance_margin(self) -> Any:
+        """``2 m k - r^2`` (exact): positive exactly when ``|H(i w)|`` has a peak at ``w > 0``."""
+        m, r, k = self._exact
+        return 2 * m * k - r**2
 
     @property
     def quality_factor(self) -> float:
@@ -260,7 +266,7 @@ class Oscillator:
 
         return velocity(self, t, x0=x0, v0=v0, force=force)
 
-    def steady_state(self, force: Harmonic) -> Any:
+    def steady_state(self, force: Harmonic) -> SteadyState:
         """The periodic part of the response to a :class:`~oscillation.Harmonic` force.
 
         See :func:`oscillation.response.steady_state`.
@@ -373,3 +379,18 @@ class Oscillator:
         from .lti import to_control
 
         return to_control(self)
+
+
+def _check_system(system: Any) -> Oscillator:
+    """``system`` itself if it is an :class:`Oscillator`, else a TypeError naming ``system``.
+
+    Examples
+    --------
+    >>> _check_system((1, 2, 3))
+    Traceback (most recent call last):
+    ...
+    TypeError: system must be an Oscillator, got (1, 2, 3) (tuple)
+    """
+    if not isinstance(system, Oscillator):
+        raise TypeError(f"system must be an Oscillator, got {system!r} ({type(system).__name__})")
+    return system

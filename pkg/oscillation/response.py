@@ -33,56 +33,21 @@ An impulse acts at its instant: ``x'`` at ``t = at`` already includes the jump
 from __future__ import annotations
 
 import math
-import numbers
 from collections.abc import Callable
 from dataclasses import dataclass
-from fractions import Fraction
 from functools import lru_cache
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
-from ._numbers import Number, _is_sympy, check_number, exact
-from .forcing import Force, Harmonic, Impulse, Pulse, Step
-
-if TYPE_CHECKING:
-    from .model import Oscillator
+from ._numbers import Number, _is_sympy, as_array, check_number, exact
+from .forcing import ELEMENTARY, Force, Harmonic, Impulse, Pulse, Step
+from .model import Oscillator, _check_system
 
 __all__ = ["SteadyState", "response", "steady_state", "velocity"]
 
 
 # -- validation --------------------------------------------------------------------
-def _as_time(t: Any) -> tuple[np.ndarray, bool]:
-    """``t`` as a float array (and whether it was a scalar); raise on bad input."""
-    if isinstance(t, np.ndarray) and t.dtype.kind == "f":
-        arr = t if t.dtype == np.float64 else t.astype(np.float64)
-    else:
-        if isinstance(t, (bool, np.bool_, str, bytes)) or t is None:
-            raise TypeError(f"t must be a real number or an array of them, got {t!r}")
-        if _is_sympy(t) or isinstance(t, numbers.Number):
-            check_number("t", t, nonnegative=True)
-            return np.asarray(float(t)), True
-        arr = np.asarray(t)
-        if arr.dtype.kind in "iu":
-            arr = arr.astype(np.float64)
-        elif arr.dtype.kind == "O":
-            for value in arr.flat:
-                check_number("t", value)
-            arr = np.array([float(v) for v in arr.flat], dtype=np.float64).reshape(arr.shape)
-        elif arr.dtype.kind != "f":
-            raise TypeError(f"t must be real numbers, got an array of dtype {arr.dtype}")
-        elif arr.dtype != np.float64:
-            arr = arr.astype(np.float64)
-    if arr.size:
-        lo, hi = arr.min(), arr.max()
-        if not (lo >= 0 and hi < math.inf):
-            bad = float(arr.flat[int(np.argmin(np.where(np.isfinite(arr) & (arr >= 0), 1, 0)))])
-            if math.isnan(bad) or math.isinf(bad):
-                raise ValueError(f"t must be finite, got {bad!r}")
-            raise ValueError(f"t must be non-negative, got {bad!r}")
-    return arr, arr.ndim == 0
-
-
 def _finish(out: np.ndarray, scalar: bool) -> np.ndarray:
     return out[()] if scalar else out
 
@@ -92,7 +57,7 @@ def _check_force(force: Any, *, allow_callable: bool) -> Any:
         return None
     if isinstance(force, Force):
         for term in force.terms:
-            if not isinstance(term, (Impulse, Pulse, Step, Harmonic)):
+            if not isinstance(term, ELEMENTARY):
                 raise TypeError(f"force has a term of unknown type: {term!r}")
         return force
     if allow_callable and callable(force) and not _is_sympy(force) and not isinstance(force, type):
@@ -125,13 +90,12 @@ def _consts(system: Oscillator) -> _Consts:
     m, r, k = system._floats
     a = r / (2.0 * m)
     w0sq = k / m
-    sign = -1 if r == 0 else system._sign
     wd = g = 0.0
     s1 = s2 = -a
-    if sign < 0:
+    if system._sign < 0:  # also every undamped system: d = -4 m k
         wd = system.damped_frequency
         case = "ap" if wd >= a else "under"
-    elif sign == 0:
+    elif system._sign == 0:
         case = "crit"
     else:
         g = math.sqrt(float(system._discriminant_exact)) / (2.0 * m)
@@ -281,15 +245,15 @@ def _psi(c: _Consts, tau: np.ndarray) -> np.ndarray:
 
 # -- harmonic forcing --------------------------------------------------------------
 def _harmonic_numbers(system: Oscillator, force: Harmonic) -> tuple[float, float, float]:
-    """``(w, k - m w^2, w_d^2 - w^2)`` with the differences computed exactly."""
-    m, r, k = system._exact
-    w = exact(force.omega)
-    if _is_sympy(m) or _is_sympy(w):
-        from ._numbers import to_sympy
+    """``(w, k - m w^2, w_d^2 - w^2)`` with the differences computed exactly.
 
-        m, r, k, w = (to_sympy(v) for v in (m, r, k, w))
+    Fraction arithmetic on the exact parameters; when the user gave sympy numbers,
+    the same operators make sympy do it (a Fraction operand is converted by sympy).
+    """
+    m, _, k = system._exact
+    w = exact(force.omega)
     detune = k - m * w * w
-    wd2_minus_w2 = (4 * m * k - r * r) / (4 * m * m) - w * w
+    wd2_minus_w2 = -system._discriminant_exact / (4 * m * m) - w * w  # w_d^2 = -d / (4 m^2)
     return float(w), float(detune), float(wd2_minus_w2)
 
 
@@ -447,11 +411,8 @@ def _integrate(
 
 
 def _evaluate(system: Any, t: Any, x0: Any, v0: Any, force: Any, want: str) -> np.ndarray:
-    from .model import Oscillator
-
-    if not isinstance(system, Oscillator):
-        raise TypeError(f"system must be an Oscillator, got {system!r}")
-    arr, scalar = _as_time(t)
+    system = _check_system(system)
+    arr, scalar = as_array("t", t)
     x0f = float(check_number("x0", x0))
     v0f = float(check_number("v0", v0))
     force = _check_force(force, allow_callable=True)
@@ -590,7 +551,7 @@ class SteadyState:
     amplitude: float
     phase: float
     omega: float
-    system: Any
+    system: Oscillator
     force: Harmonic
 
     def __call__(self, t: np.typing.ArrayLike) -> np.ndarray:
@@ -603,7 +564,7 @@ class SteadyState:
         >>> ss([0.0]).round(12)
         array([-1.])
         """
-        arr, scalar = _as_time(t)
+        arr, scalar = as_array("t", t)
         _check_horizon(arr.reshape(-1), [self.omega])
         return _finish(self.amplitude * np.cos(self.omega * arr + self.phase), scalar)
 
@@ -617,7 +578,7 @@ class SteadyState:
         >>> ss.velocity([0.0]).round(12) + 0.0
         array([0.])
         """
-        arr, scalar = _as_time(t)
+        arr, scalar = as_array("t", t)
         w = self.omega
         _check_horizon(arr.reshape(-1), [w])
         return _finish(-w * self.amplitude * np.sin(w * arr + self.phase), scalar)
@@ -635,7 +596,7 @@ class SteadyState:
         >>> ss.transient([0.0], x0=0).round(12)  # cancels x_ss(0) = -1
         array([1.])
         """
-        arr, scalar = _as_time(t)
+        arr, scalar = as_array("t", t)
         xs = float(self(0.0))
         vs = float(self.velocity(0.0))
         x = float(check_number("x0", x0)) - xs
@@ -649,25 +610,22 @@ class SteadyState:
     def expr(self) -> Any:
         """The steady state as a sympy expression in :data:`oscillation.symbolic.t`.
 
+        It is :func:`oscillation.symbolic.steady_state` of the same system and force:
+        exact for exact inputs, with 15-digit floats when an input was a float.
+
         Examples
         --------
+        >>> from fractions import Fraction
         >>> from oscillation import Oscillator, Harmonic
         >>> Oscillator(1, 0, 1).steady_state(Harmonic(3, 2)).expr()
-        1.0*cos(2*t - 3.14159265358979)
+        -cos(2*t)
+        >>> ss = Oscillator(1, Fraction(1, 4), 4).steady_state(Harmonic(2, 2))
+        >>> ss.expr()  # the paper's 4 cos(2t - pi/2)
+        4*sin(2*t)
         """
-        import sympy
+        from .symbolic import steady_state as symbolic_steady_state
 
-        from .symbolic import t
-
-        omega = self.force.omega
-        if _is_sympy(omega):
-            w = omega
-        elif isinstance(omega, numbers.Rational):
-            frac = Fraction(int(omega.numerator), int(omega.denominator))
-            w = sympy.Rational(frac.numerator, frac.denominator)
-        else:
-            w = sympy.Float(float(omega))
-        return sympy.Float(self.amplitude) * sympy.cos(w * t + sympy.Float(self.phase))
+        return symbolic_steady_state(self.system, self.force)
 
 
 def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
@@ -703,6 +661,7 @@ def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
     """
     from .frequency import frequency_response
 
+    system = _check_system(system)
     if not isinstance(force, Harmonic):
         raise TypeError(f"force must be a Harmonic, got {force!r} ({type(force).__name__})")
     w = float(force.omega)
