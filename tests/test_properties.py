@@ -2,7 +2,9 @@
 
 The expected values are the equation itself (``m x'' + r x' + k x = f``, checked with
 central finite differences of ``response`` and ``velocity``), the initial conditions,
-linearity and time invariance; none comes from our own output at another point.
+linearity, and for forces that start late the 50-digit mpmath reference
+(tests/reference.py) at the shifted times; none comes from our own output at another
+point.
 """
 
 from __future__ import annotations
@@ -10,7 +12,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from hypothesis import assume, given
+import reference as ref
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from oscillation import Harmonic, Impulse, Oscillator, Pulse, Step
@@ -142,52 +145,69 @@ def test_superposition(data):
     )
 
 
+def _described(force):
+    """The reference's plain-tuple description of one of our forces (nothing of ours used)."""
+    out = []
+    for term in force.terms:
+        if isinstance(term, Impulse):
+            out.append(("impulse", float(term.at), float(term.strength)))
+        elif isinstance(term, Step):
+            out.append(("step", float(term.at), float(term.amplitude)))
+        elif isinstance(term, Pulse):
+            out.append(("pulse", float(term.at), float(term.width), float(term.strength)))
+        else:
+            out.append(("harmonic", float(term.amplitude), float(term.omega), term.kind))
+    return out
+
+
+def _matches_reference_late(system, force, at, taus):
+    """x and x' at t = at + tau against the 50-digit reference, within the bound of
+    test_response.py: (1e-12 + 1e-15 w t) * amplitude, the amplitude being the largest
+    reference value over the sampled times (two fixed ones among them, a slow time
+    scale apart, so that it is never the size of a near-zero sample alone)."""
+    fast, slow = _rates(system)
+    t = np.array(sorted({at + tau for tau in taus} | {at + 0.37 * slow, at + 1.3 * slow}))
+    xr, vr = ref.states(system._floats, t.tolist(), force=_described(force))
+    for fn, expected in ((system.response, np.array(xr)), (system.velocity, np.array(vr))):
+        got = fn(t, force=force)
+        bound = (1e-12 + 1e-15 * fast * t) * np.abs(expected).max()
+        assert np.all(np.abs(got - expected) <= bound), (fn.__name__, t, got, expected)
+
+
+@settings(max_examples=60)
 @given(data=st.data())
 def test_impulse_time_shift(data):
-    """An impulse at T: zero before T, and x(T + tau) = x_{impulse at 0}(tau) = phi1(tau) S/m."""
+    """An impulse at T: exactly zero before T, and after it the 50-digit reference at T + tau."""
     system = data.draw(systems())
     m = system._floats[0]
     fast, slow = _rates(system)
     at = data.draw(st.floats(0.0, 3.0)) * slow
     strength = data.draw(st.floats(0.1, 3.0)) * m * fast
-    tau = np.array(data.draw(st.lists(st.floats(0.0, 5.0), min_size=1, max_size=6))) * slow
+    taus = [tau * slow for tau in data.draw(st.lists(st.floats(0.0, 5.0), min_size=1, max_size=4))]
     shifted = Impulse(at, strength)
-    t = at + tau
-    tau = t - at  # the times the shifted force sees, exactly
-    w = fast
-    for fn in (system.response, system.velocity):
-        late = fn(t, force=shifted)
-        early = fn(tau, force=Impulse(0.0, strength))
-        free = fn(tau, 0.0, strength / m)  # an impulse at 0 is a velocity kick
-        scale = np.abs(fn(np.linspace(0, 5 * slow, 200), force=Impulse(0.0, strength))).max()
-        tol = (1e-12 + 1e-15 * w * t) * scale
-        assert np.all(np.abs(late - early) <= tol)
-        assert np.all(np.abs(early - free) <= tol)
+    _matches_reference_late(system, shifted, at, taus)
     before = np.linspace(0.0, at, 5)
     before = before[before < at]
     assert np.all(system.response(before, force=shifted) == 0.0)
     assert np.all(system.velocity(before, force=shifted) == 0.0)
 
 
+@settings(max_examples=60)
 @given(data=st.data())
 def test_pulse_and_step_time_shift(data):
-    """Steps and pulses starting at T are the same responses shifted by T."""
+    """Steps, pulses and blows starting at T: the 50-digit reference at T + tau, zero before T.
+
+    The sampled times include both edges of a pulse and points just after them."""
     system = data.draw(systems())
     force0 = data.draw(forces(system, allow_harmonic=False))
     _, slow = _rates(system)
     at = data.draw(st.floats(0.0, 3.0)) * slow
     shifted = type(force0)(**{**force0.__dict__, "at": at})
-    unshifted = type(force0)(**{**force0.__dict__, "at": 0.0})
-    tau = np.linspace(0.0, 6.0 * slow, 40)
-    t = at + tau
-    tau = t - at
-    for fn in (system.response, system.velocity):
-        late = fn(t, force=shifted)
-        early = fn(tau, force=unshifted)
-        scale = np.abs(early).max()
-        # a time shift of one rounding of at + tau: the fastest rate times eps * t
-        fast, _ = _rates(system)
-        tol = (1e-12 + 1e-15 * fast * t) * scale
-        if isinstance(force0, Pulse):  # the pulse edges: t - at may round across them
-            tol = np.where(np.abs(tau - float(force0.width)) < 1e-12 * t + 1e-300, np.inf, tol)
-        assert np.all(np.abs(late - early) <= tol)
+    taus = [tau * slow for tau in data.draw(st.lists(st.floats(0.0, 6.0), min_size=1, max_size=3))]
+    if isinstance(shifted, Pulse):
+        width = float(shifted.width)
+        taus += [width, 0.5 * width, width * (1 + 1e-9)]
+    _matches_reference_late(system, shifted, at, taus)
+    before = np.linspace(0.0, at, 4)
+    before = before[before < at]
+    assert np.all(system.response(before, force=shifted) == 0.0)
