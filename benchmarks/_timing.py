@@ -6,10 +6,18 @@ import time
 from collections.abc import Callable
 
 
-def best_time(fn: Callable[[], object], repeat: int = 5) -> float:
-    """The fastest of ``repeat`` calls of ``fn`` (seconds)."""
+def best_time(
+    fn: Callable[[], object], repeat: int = 5, setup: Callable[[], object] | None = None
+) -> float:
+    """The fastest of ``repeat`` calls of ``fn`` (seconds).
+
+    ``setup``, if given, is called before each timed call and is not timed (for example
+    to clear a cache, so that every call is a cold one).
+    """
     best = float("inf")
     for _ in range(repeat):
+        if setup is not None:
+            setup()
         start = time.perf_counter()
         fn()
         best = min(best, time.perf_counter() - start)

@@ -19,22 +19,32 @@ import numpy as np
 from _timing import best_time, report
 
 import oscillation as osc
+from oscillation.response import _consts
 
 HERE = Path(__file__).resolve().parent
+TESTS = str(HERE.parent / "tests")  # tests/reference.py, the 50-digit mpmath reference
+if TESTS not in sys.path:
+    sys.path.append(TESTS)
 N = 1_000_000
 
 
-def _paired(ours, theirs, rounds=5, repeat=3):
-    """Best times of two functions measured alternately (the machine's load drifts)."""
+# best_time's setup hook for our calls: forget the per-system constants before each one,
+# so that our time includes everything a first call does (the competitors cache nothing)
+COLD = _consts.cache_clear
+
+
+def _paired(ours, theirs, rounds=5, repeat=3, setup=None):
+    """Best times of two functions measured alternately (the machine's load drifts).
+
+    ``setup`` runs untimed before each call of ``ours``."""
     a = b = float("inf")
     for _ in range(rounds):
-        a = min(a, best_time(ours, repeat=repeat))
+        a = min(a, best_time(ours, repeat=repeat, setup=setup))
         b = min(b, best_time(theirs, repeat=repeat))
     return a, b
 
 
 def _reference(params, times, x0=0.0, v0=0.0, force=()):
-    sys.path.insert(0, str(HERE.parent / "tests"))
     import reference
 
     return np.array(reference.states(params, times, x0, v0, force)[0])
@@ -52,13 +62,14 @@ def _time_responses() -> None:
     sample = np.linspace(0, N - 1, 25).astype(int)
     ref = _reference(params, t[sample].tolist(), x0=1.0)
 
-    floor_t = best_time(lambda: np.exp(-a * t) * np.cos(wd * t), repeat=7)
     ours = system.response(t, x0=1.0)
     errors = {"ours": np.abs(ours[sample] - ref).max()}
 
     # (a) numpy floor: one exp and one cos per point (x0 = 1, v0 = -a makes it exact)
     ours_t, floor_t = _paired(
-        lambda: system.response(t, x0=1.0), lambda: np.exp(-a * t) * np.cos(wd * t)
+        lambda: system.response(t, x0=1.0),
+        lambda: np.exp(-a * t) * np.cos(wd * t),
+        setup=COLD,
     )
     floor = np.exp(-a * t) * np.cos(wd * t)
     ours_floor = system.response(t, x0=1.0, v0=-a)
@@ -83,7 +94,7 @@ def _time_responses() -> None:
     )
 
     step = osc.Step(0.0, 1.0)
-    ours_step_t = best_time(lambda: system.response(t, force=step), repeat=5)
+    ours_step_t = best_time(lambda: system.response(t, force=step), repeat=5, setup=COLD)
     ours_step = system.response(t, force=step)
     u = np.ones_like(t)
     ctrl_step_t = best_time(lambda: control.forced_response(plant, T=t, U=u), repeat=1)
@@ -129,7 +140,7 @@ def _time_responses() -> None:
         ("narrow pulse (width 1e-6)", osc.Pulse(3.0, 1e-6), system),
         ("undamped resonance t sin(wt)", osc.Harmonic(1, w0), osc.Oscillator(1, 0, 4)),
     ]:
-        elapsed = best_time(lambda s=sysm, f=force: s.response(t, force=f), repeat=3)
+        elapsed = best_time(lambda s=sysm, f=force: s.response(t, force=f), repeat=3, setup=COLD)
         print(f"  {label:<40s} {elapsed * 1e3:8.2f} ms for 1e6 points", flush=True)
 
 
