@@ -198,6 +198,20 @@ def test_exact_inputs_agree_with_floats():
         assert np.allclose(system.response(times, x0=Fraction(2)), xr, rtol=1e-14, atol=1e-15)
 
 
+def test_exact_and_sympy_harmonic_numbers():
+    """Sympy parameters or a sympy omega (pi) take the exact harmonic path (reference)."""
+    sympy = pytest.importorskip("sympy")
+    times = [0.5, 3.0, 17.0]
+    xr, vr = ref.states((1.0, 0.25, 4.0), times, force=[("harmonic", 2.0, math.pi, "cos")])
+    for system, force in (
+        (Oscillator(sympy.Integer(1), sympy.Rational(1, 4), 4), Harmonic(2, sympy.pi)),
+        (Oscillator(1, Fraction(1, 4), 4), Harmonic(2, sympy.pi)),
+        (Oscillator(1, Fraction(1, 4), sympy.Integer(4)), Harmonic(Fraction(2), math.pi)),
+    ):
+        assert np.allclose(system.response(times, force=force), xr, rtol=0, atol=1e-14)
+        assert np.allclose(system.velocity(times, force=force), vr, rtol=0, atol=1e-14)
+
+
 def test_scalar_and_shapes():
     """A scalar t gives a 0-d float; any array shape is kept; empty arrays work."""
     system = Oscillator(1, 0.5, 1)
