@@ -9,11 +9,10 @@ the median ratio at least 10x, and at least 30x on the rectangular pulse.
 from __future__ import annotations
 
 import statistics
-import time
 from collections.abc import Callable
 
 import sympy
-from _timing import report
+from _timing import best_time, report
 from sympy.core.cache import clear_cache
 
 from oscillation import Harmonic, Impulse, Oscillator, Pulse
@@ -70,14 +69,10 @@ PULSE = (
 
 
 def cold_time(fn: Callable[[], object], repeat: int) -> tuple[float, object]:
-    """Best of ``repeat`` calls, each after ``clear_cache()``; and the last result."""
-    best, result = float("inf"), None
-    for _ in range(repeat):
-        clear_cache()
-        start = time.perf_counter()
-        result = fn()
-        best = min(best, time.perf_counter() - start)
-    return best, result
+    """Best of ``repeat`` calls, each after ``clear_cache()`` (untimed); and the last result."""
+    results: list[object] = []
+    best = best_time(lambda: results.append(fn()), repeat, setup=clear_cache)
+    return best, results[-1]
 
 
 def _dsolve(system: Oscillator, x0: object, rhs: object) -> object:
