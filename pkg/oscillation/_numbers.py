@@ -186,6 +186,8 @@ def exact(value: Number) -> Fraction | Any:
     """
     if _is_sympy(value):
         sympy = sys.modules["sympy"]
+        if isinstance(value, sympy.Float) and value._prec <= 53:  # a float's digits
+            return Fraction(repr(float(value)))
         return sympy.nsimplify(value, rational=True) if value.has(sympy.Float) else value
     if isinstance(value, numbers.Rational):
         return Fraction(int(value.numerator), int(value.denominator))

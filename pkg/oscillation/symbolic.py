@@ -52,7 +52,7 @@ from sympy import (
 
 from ._numbers import _is_sympy, check_number, exact, is_exact, sign, to_sympy
 from .forcing import ELEMENTARY, Force, Harmonic, Impulse, Pulse, Step
-from .model import Damping, Oscillator
+from .model import Damping, Oscillator, _check_system
 
 if TYPE_CHECKING:
     import numpy as np
@@ -155,12 +155,6 @@ def _force_numbers(force: Force) -> tuple[Any, ...]:
     if isinstance(force, Harmonic):
         return (force.amplitude, force.omega)
     return ()
-
-
-def _check_system(system: Any) -> Oscillator:
-    if not isinstance(system, Oscillator):
-        raise TypeError(f"system must be an Oscillator, got {system!r} ({type(system).__name__})")
-    return system
 
 
 def _check_force(force: Any) -> Any:
