@@ -405,6 +405,8 @@ def test_classify():
     assert conditions[Damping.OVERDAMPED].subs(sym.d, 12) is sympy.true
     assert conditions[Damping.UNDERDAMPED].subs(sym.d, -1) is sympy.true
     assert conditions[Damping.CRITICAL].subs(sym.d, 0) is sympy.true
+    assert conditions[Damping.UNDAMPED].subs(sym.r, 0) is sympy.true
+    assert conditions[Damping.UNDAMPED].subs(sym.r, 1) is sympy.false
 
 
 # -- frequency response ----------------------------------------------------------------

@@ -55,8 +55,11 @@ class Oscillator:
     k : number
         Spring constant (N/m), ``k > 0``.
 
-    Each may be an int, float, ``fractions.Fraction``, numpy scalar or sympy number;
-    exact inputs keep :attr:`discriminant` and :meth:`solve` exact.
+    Notes
+    -----
+    Each parameter may be an int, float, ``fractions.Fraction``, numpy scalar or sympy
+    number; exact inputs keep :attr:`discriminant` and :meth:`solve` exact. A float is
+    read by its shortest decimal form (``0.1`` is ``1/10``).
 
     Examples
     --------

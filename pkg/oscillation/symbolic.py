@@ -934,9 +934,11 @@ def damping_conditions() -> dict[Damping, Any]:
     --------
     >>> damping_conditions()[Damping.OVERDAMPED]
     d > 0
+    >>> damping_conditions()[Damping.UNDAMPED]  # kept unevaluated: r is a positive symbol
+    Eq(r, 0)
     """
     return {
-        Damping.UNDAMPED: Eq(r, 0),
+        Damping.UNDAMPED: Eq(r, 0, evaluate=False),
         Damping.OVERDAMPED: sympy.Gt(d, 0),
         Damping.CRITICAL: Eq(d, 0),
         Damping.UNDERDAMPED: sympy.Lt(d, 0),
