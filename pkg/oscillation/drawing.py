@@ -33,6 +33,7 @@ import numpy as np
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
+    from matplotlib.patches import Polygon
 
 __all__ = ["PALETTE", "MassSpringDrawing", "arrow_polygon", "spring_path"]
 
@@ -148,6 +149,14 @@ def arrow_polygon(
     return pts
 
 
+def _arrow_patch(ax: Axes, color: str) -> Polygon:
+    """An empty arrow patch on ``ax``, reshaped frame by frame with :func:`arrow_polygon`."""
+    from matplotlib.patches import Polygon
+
+    patch = Polygon(arrow_polygon(0, 0, 0), closed=True, facecolor=color, edgecolor="none")
+    return ax.add_patch(patch)
+
+
 def _wall(ax: Axes, corner: tuple[float, float], width: float, height: float) -> None:
     """Add a fixed, hatched grey block (ground or wall) with lower-left ``corner``."""
     from matplotlib.patches import Rectangle
@@ -222,7 +231,7 @@ class MassSpringDrawing:
         zorder: float = 10.0,
     ) -> None:
         from matplotlib.lines import Line2D
-        from matplotlib.patches import Polygon, Rectangle
+        from matplotlib.patches import Rectangle
 
         self.ax = ax
         amax = float(max_displacement)
@@ -313,16 +322,7 @@ class MassSpringDrawing:
         )
         self.arrow = None
         if force_arrow:
-            self.arrow = moving(
-                ax.add_patch(
-                    Polygon(
-                        arrow_polygon(0, 0, 0),
-                        closed=True,
-                        facecolor=PALETTE["green"],
-                        edgecolor="none",
-                    )
-                )
-            )
+            self.arrow = moving(_arrow_patch(ax, PALETTE["green"]))
         self.flash = None
         if blow:
             star = Line2D(
@@ -336,16 +336,7 @@ class MassSpringDrawing:
             )
             self.flash = (
                 moving(ax.add_line(star)),
-                moving(
-                    ax.add_patch(
-                        Polygon(
-                            arrow_polygon(0, 0, 0),
-                            closed=True,
-                            facecolor=PALETTE["orange"],
-                            edgecolor="none",
-                        )
-                    )
-                ),
+                moving(_arrow_patch(ax, PALETTE["orange"])),
             )
         ax.set_xlim(-0.6, right_end + 0.6)
         ax.set_ylim(ground - 0.45, ground + h + 1.0)
