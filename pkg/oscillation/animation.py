@@ -1,16 +1,14 @@
-"""Animations of the oscillator: fast (blitted) frames, small embedded videos, file export.
+"""The package's animations: the mass on its spring, the pulse tending to the impulse, sweeps.
 
-Every builder here returns an :class:`Animation`: a matplotlib figure (never shown by
-pyplot, so a notebook shows no stray static image), the artists that move, and a
-function that puts them in the state of frame ``i``. Frames are rendered by drawing
-the static background once and then, per frame, restoring it and drawing only the
-moving artists (``copy_from_bbox`` / ``restore_region`` / ``draw_artist``). Each
-moving artist lies above everything static in its Axes, so the pixels are those of
-a full redraw of the same state (:meth:`Animation.redraw_frame`; the tests compare).
+Every builder here returns an :class:`~oscillation.player.Animation` (a subclass with
+handles on what it draws): a matplotlib figure (never shown by pyplot, so a notebook
+shows no stray static image), the artists that move, and a function that puts them in
+the state of frame ``i``. The player itself (blitted frames, embedded videos, file
+export) is :mod:`oscillation.player`; its names stay importable from here.
 
-In a notebook the animation shows itself as an H.264 video with play, pause and
-scrubbing (ffmpeg from the ``imageio-ffmpeg`` package), or, when no ffmpeg is found,
-as matplotlib's frame-by-frame ``to_jshtml`` player.
+:func:`mass_spring` is composed of panels: the mechanism, the ``x(t)`` curve, the
+``f(t)`` force and the energy bar. Each panel builder takes its Axes and the
+precomputed motion and returns its moving artists with their ``update(i)``.
 
 Examples
 --------
@@ -24,26 +22,24 @@ Examples
 
 from __future__ import annotations
 
-import base64
-import contextlib
-import html
 import math
-import os
-import subprocess
-import tempfile
-from collections.abc import Callable, Iterator, Sequence
-from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
 from ._format import describe_force, fmt, system_text
+from .convergence import PulseResponses, pulse_responses
 from .forcing import Force, Impulse
-from .plots import PAPER_R, _omega_grid, _phase_axis, _pulse_responses
+from .model import _check_system
+from .player import VIDEO_OPTIONS, Animation, find_ffmpeg
+from .style import PALETTE, PAPER_R, SWEEP_R, frame_count, new_figure, omega_grid, phase_axis
 
 if TYPE_CHECKING:
-    from matplotlib.animation import FuncAnimation
+    from matplotlib.axes import Axes
     from matplotlib.figure import Figure
+    from matplotlib.gridspec import GridSpec
     from matplotlib.lines import Line2D
     from matplotlib.patches import Rectangle
 
@@ -52,6 +48,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "SWEEP_R",
+    "VIDEO_OPTIONS",
     "Animation",
     "MassSpringAnimation",
     "PulseAnimation",
@@ -64,85 +61,35 @@ __all__ = [
     "resonance_sweep",
 ]
 
-#: Embedded videos are encoded with these ffmpeg settings (H.264, 4:2:0, web-friendly).
-VIDEO_OPTIONS = ("-c:v", "libx264", "-preset", "veryfast", "-crf", "30", "-pix_fmt", "yuv420p")
 
-#: The damping constants of the sweeps in Figs. 16 and 18: r = 0.05 i, i = 1..28 (N s/m).
-SWEEP_R = tuple(round(0.05 * i, 2) for i in range(1, 29))
-
-
-def find_ffmpeg() -> str | None:
-    """The path of an ffmpeg executable, or ``None`` when there is none.
-
-    ``OSCILLATION_FFMPEG`` overrides the search (an empty value means "none", which
-    is how the tests exercise the frame-by-frame fallback); otherwise the binary
-    shipped by the ``imageio-ffmpeg`` package is used.
-
-    Returns
-    -------
-    str or None
-        The executable to run, or ``None`` when ``OSCILLATION_FFMPEG`` is empty, or
-        unset and ``imageio-ffmpeg`` has no binary for this platform.
-
-    Examples
-    --------
-    >>> path = find_ffmpeg()
-    >>> path is None or Path(path).exists()
-    True
-    """
-    override = os.environ.get("OSCILLATION_FFMPEG")
-    if override is not None:
-        return override or None
-    try:
-        import imageio_ffmpeg
-    except ImportError:  # pragma: no cover - it is a dependency
-        return None
-    try:
-        return imageio_ffmpeg.get_ffmpeg_exe()
-    except RuntimeError:  # pragma: no cover - no binary for this platform
-        return None
-
-
-class Animation:
-    """A figure, its moving artists and a frame function: renders, embeds and saves.
-
-    The builders return subclasses with handles on what they draw:
-    :class:`MassSpringAnimation`, :class:`PulseAnimation` and :class:`SweepAnimation`.
+class MassSpringAnimation(Animation):
+    """What :func:`mass_spring` returns: an :class:`Animation` with handles on its parts.
 
     Parameters
     ----------
-    figure : matplotlib.figure.Figure
-        The figure, with an Agg canvas. Its moving artists must be marked animated.
-    update : callable
-        ``update(i)`` puts the moving artists in the state of frame ``i``.
-    moving : sequence of Artist
-        The artists ``update`` changes, in drawing order (increasing z-order, each
-        above every static artist of its Axes).
-    times : array_like
-        The time of each frame: simulated time for a mass-spring animation, play time
-        otherwise. Its length is the number of frames.
-    fps : float
-        Frames per second when played.
-    parameter : array_like, optional
-        What changes from frame to frame (time, pulse width, damping constant).
-    parameter_name : str
-        Its name (``"t"``, ``"eps"``, ``"r"``).
-    caption : str
-        Alternative text: what the animation shows.
+    figure, update, moving, times
+        As for :class:`Animation`.
+    system : Oscillator
+        The oscillator animated.
+    x : array_like
+        The displacement at each frame time.
+    marker : matplotlib.lines.Line2D
+        The square on the ``x(t)`` curve that moves with the mass.
+    drawing : MassSpringDrawing
+        The mechanism.
+    force_marker : matplotlib.lines.Line2D, optional
+        The dot on the ``f(t)`` curve (``None`` without a continuous force).
+    energy_bars : list of matplotlib.patches.Rectangle, optional
+        The kinetic, potential and dissipated parts of the energy bar (``None``
+        without ``energy=True``).
+    **options
+        ``fps``, ``parameter``, ``parameter_name``, ``caption``, ``number`` of
+        :class:`Animation`.
 
     Attributes
     ----------
-    number : int or None
-        The paper's figure number when :func:`oscillation.figures.figure` built it.
-
-    Examples
-    --------
-    >>> import oscillation as osc
-    >>> anim = resonance_sweep([0.25, 0.5, 1.0], dpi=30)
-    >>> anim.parameter_name, anim.parameter.tolist()
-    ('r', [0.25, 0.5, 1.0])
-    >>> bool(np.array_equal(anim.frame(1), anim.redraw_frame(1)))
-    True
+    system, x, marker, drawing, force_marker, energy_bars
+        The parameters of the same names.
     """
 
     def __init__(
@@ -152,476 +99,331 @@ class Animation:
         moving: Sequence[Any],
         times: np.typing.ArrayLike,
         *,
-        fps: float = 15.0,
-        parameter: np.typing.ArrayLike | None = None,
-        parameter_name: str = "t",
-        caption: str = "",
+        system: Oscillator,
+        x: np.typing.ArrayLike,
+        marker: Line2D,
+        drawing: MassSpringDrawing,
+        force_marker: Line2D | None = None,
+        energy_bars: list[Rectangle] | None = None,
+        **options: Any,
     ) -> None:
-        self.figure = figure
-        self._update = update
-        self.moving = list(moving)
-        self.times = np.asarray(times, dtype=float)
-        self.parameter = self.times if parameter is None else np.asarray(parameter, dtype=float)
-        self.parameter_name = parameter_name
-        self.fps = float(fps)
-        self.caption = caption
-        self.number: int | None = None
-        self._background: Any = None
-        self._frames: list[np.ndarray] | None = None
-        self._html: str | None = None
-        for artist in self.moving:
-            artist.set_animated(True)
-            artist.set_in_layout(False)
-
-    # -- basic facts ------------------------------------------------------------------
-    @property
-    def frame_count(self) -> int:
-        """The number of frames.
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> anim.frame_count
-        2
-        """
-        return len(self.times)
-
-    def __len__(self) -> int:
-        return self.frame_count
-
-    @property
-    def size(self) -> tuple[int, int]:
-        """``(width, height)`` of a frame in pixels.
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> anim.size  # 6.4 x 4 inches at 20 dpi
-        (128, 80)
-        """
-        w, h = self.figure.canvas.get_width_height()
-        return int(w), int(h)
-
-    def __repr__(self) -> str:
-        w, h = self.size
-        return f"<Animation: {self.frame_count} frames, {w}x{h} px, {self.fps:g} fps>"
-
-    # -- rendering ------------------------------------------------------------------------
-    def set_frame(self, i: int) -> None:
-        """Put the moving artists in the state of frame ``i`` (nothing is drawn).
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> anim.set_frame(1)
-        >>> anim.moving[2].get_text()
-        'r = 1.00 N s/m'
-        """
-        n = self.frame_count
-        if not -n <= i < n:
-            raise IndexError(f"frame index {i} out of range for {n} frames")
-        self._update(i % n)
-
-    def _draw_background(self) -> None:
-        canvas = self.figure.canvas
-        canvas.draw()  # animated (moving) artists are skipped
-        self._background = canvas.copy_from_bbox(self.figure.bbox)
-
-    def _blit(self, i: int) -> memoryview:
-        if self._background is None:
-            self._draw_background()
-        self.set_frame(i)
-        canvas = self.figure.canvas
-        canvas.restore_region(self._background)
-        for artist in self.moving:
-            self.figure.draw_artist(artist)
-        return canvas.buffer_rgba()
-
-    def frame(self, i: int) -> np.ndarray:
-        """Frame ``i`` as an ``(height, width, 3)`` uint8 RGB array, rendered by blitting.
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> anim.frame(-1).shape, anim.frame(0).dtype
-        ((80, 128, 3), dtype('uint8'))
-        """
-        if self._frames is not None:
-            return self._frames[i]
-        return np.asarray(self._blit(i))[..., :3].copy()
-
-    def iter_frames(self) -> Iterator[np.ndarray]:
-        """Every frame in order (RGB arrays), rendered by blitting.
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> sum(1 for _ in anim.iter_frames())
-        2
-        """
-        for i in range(self.frame_count):
-            yield self.frame(i)
-
-    @property
-    def frames(self) -> list[np.ndarray]:
-        """All frames as RGB arrays (rendered once, then kept).
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> len(anim.frames), anim.frames[0] is anim.frame(0)
-        (2, True)
-        """
-        if self._frames is None:
-            self._frames = list(self.iter_frames())
-        return self._frames
-
-    @contextlib.contextmanager
-    def full_redraw(self) -> Iterator[None]:
-        """Within this context the moving artists are ordinary: a full draw shows them.
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> with anim.full_redraw():
-        ...     anim.moving[0].get_animated()
-        False
-        >>> anim.moving[0].get_animated()
-        True
-        """
-        for artist in self.moving:
-            artist.set_animated(False)
-        try:
-            yield
-        finally:
-            for artist in self.moving:
-                artist.set_animated(True)
-
-    def redraw_frame(self, i: int) -> np.ndarray:
-        """Frame ``i`` rendered by matplotlib's full redraw (slow; for comparisons).
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> bool(np.array_equal(anim.redraw_frame(0), anim.frame(0)))
-        True
-        """
-        self.set_frame(i)
-        with self.full_redraw():
-            self.figure.canvas.draw()
-            out = np.asarray(self.figure.canvas.buffer_rgba())[..., :3].copy()
-        self._background = None  # the canvas now holds the moving artists
-        return out
-
-    def to_funcanimation(self) -> FuncAnimation:
-        """The same animation as a matplotlib ``FuncAnimation`` that redraws everything.
-
-        Save or render it inside :meth:`full_redraw` (otherwise the moving artists,
-        being animated, are left out of each full draw).
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> with anim.full_redraw():
-        ...     html = anim.to_funcanimation().to_jshtml()
-        >>> html.count("data:image/png;base64,")
-        2
-        """
-        from matplotlib.animation import FuncAnimation
-
-        self._background = None
-        return FuncAnimation(
-            self.figure,
-            self._update,
-            frames=self.frame_count,
-            interval=1000.0 / self.fps,
-            blit=False,
-            repeat=False,
-            cache_frame_data=False,
-        )
-
-    # -- encoding -----------------------------------------------------------------------
-    def _encode(self, path: Path, options: Sequence[str], fps: float) -> None:
-        ffmpeg = find_ffmpeg()
-        if ffmpeg is None:
-            raise RuntimeError(
-                "no ffmpeg found: install the imageio-ffmpeg package (or set "
-                "OSCILLATION_FFMPEG) to write videos, or save as .gif/.webp"
-            )
-        w, h = self.size
-        cached = self._frames is not None
-        cmd = [
-            ffmpeg,
-            "-y",
-            "-loglevel",
-            "error",
-            "-f",
-            "rawvideo",
-            "-pix_fmt",
-            "rgb24" if cached else "rgba",
-            "-s",
-            f"{w}x{h}",
-            "-r",
-            f"{fps:g}",
-            "-i",
-            "pipe:0",
-            "-vf",
-            "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
-            *options,
-            "-movflags",
-            "+faststart",
-            str(path),
-        ]
-        with subprocess.Popen(
-            cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
-        ) as proc:
-            assert proc.stdin is not None
-            assert proc.stderr is not None
-            try:
-                for i in range(self.frame_count):
-                    proc.stdin.write(self._frames[i] if cached else self._blit(i))
-            except BrokenPipeError:
-                pass
-            finally:
-                proc.stdin.close()
-            err = proc.stderr.read().decode(errors="replace")
-            code = proc.wait()
-        if code != 0:
-            raise RuntimeError(f"ffmpeg failed: {err.strip()}")
-
-    def to_mp4(self, fps: float | None = None) -> bytes:
-        """The animation as H.264 MP4 bytes (``VIDEO_OPTIONS``; needs ffmpeg).
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> find_ffmpeg() is None or anim.to_mp4()[4:8] == b"ftyp"
-        True
-        """
-        with tempfile.TemporaryDirectory() as tmp:
-            path = Path(tmp, "animation.mp4")
-            self._encode(path, VIDEO_OPTIONS, fps or self.fps)
-            return path.read_bytes()
-
-    def to_html5_video(self) -> str:
-        """A ``<video controls>`` element with the MP4 embedded as base64.
-
-        Raises ``ValueError`` when the video exceeds ``animation.embed_limit`` (MB).
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> find_ffmpeg() is None or anim.to_html5_video().startswith("<video controls")
-        True
-        """
-        import matplotlib as mpl
-
-        data = self.to_mp4()
-        limit = float(mpl.rcParams["animation.embed_limit"]) * 1024 * 1024
-        if len(data) > limit:
-            raise ValueError(
-                f"the video is {len(data)} bytes, more than animation.embed_limit "
-                f"({limit:.0f} bytes); raise that rcParam (in MB) to embed it"
-            )
-        w, h = self.size
-        label = html.escape(self.caption or "animation")
-        b64 = base64.b64encode(data).decode("ascii")
-        return (
-            f'<video controls loop muted playsinline preload="auto" width="{w}" '
-            f'height="{h}" aria-label="{label}" title="{label}">\n'
-            f'<source type="video/mp4" src="data:video/mp4;base64,{b64}">\n'
-            f"{label}\n</video>"
-        )
-
-    def to_jshtml(self) -> str:
-        """matplotlib's frame-by-frame HTML player (``FuncAnimation.to_jshtml``).
-
-        ``animation.embed_limit`` is raised explicitly, for this call only, to what the
-        frames need, and the result is checked to hold every frame: matplotlib would
-        otherwise drop the frames past the limit with only a log message.
-
-        Examples
-        --------
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> anim.to_jshtml().count("data:image/png;base64,")
-        2
-        """
-        import io
-
-        import matplotlib as mpl
-
-        self.set_frame(0)
-        with self.full_redraw():
-            buf = io.BytesIO()
-            self.figure.savefig(buf, format="png")
-        estimate = 1.5 * self.frame_count * len(base64.encodebytes(buf.getvalue())) / 2**20
-        found = 0
-        for _ in range(2):  # a second try sized from the first, should frames grow
-            limit = max(float(mpl.rcParams["animation.embed_limit"]), estimate + 1.0)
-            with mpl.rc_context({"animation.embed_limit": limit}), self.full_redraw():
-                html = self.to_funcanimation().to_jshtml(fps=self.fps, default_mode="once")
-            self._background = None
-            found = html.count("data:image/png;base64,")
-            if found == self.frame_count:
-                return html
-            estimate = 2.0 * limit * self.frame_count / max(found, 1)
-        raise RuntimeError(
-            f"the HTML player holds {found} of {self.frame_count} frames: "
-            "animation.embed_limit was exceeded"
-        )
-
-    def _repr_html_(self) -> str:
-        if self._html is None:
-            self._html = self.to_html5_video() if find_ffmpeg() else self.to_jshtml()
-        return self._html
-
-    def save(self, path: str | os.PathLike[str], fps: float | None = None) -> Path:
-        """Write the animation to ``path``: ``.mp4`` (H.264), ``.gif`` or ``.webp``.
-
-        Parameters
-        ----------
-        path : str or PathLike
-            Output file; the suffix chooses the format.
-        fps : float, optional
-            Playback rate (default :attr:`fps`).
-
-        Returns
-        -------
-        pathlib.Path
-            The path written.
-
-        Examples
-        --------
-        >>> import tempfile, oscillation as osc
-        >>> anim = mass_spring(osc.Oscillator(1, 0, 1), x0=2, frames=3, dpi=30)
-        >>> with tempfile.TemporaryDirectory() as tmp:
-        ...     anim.save(Path(tmp, "undamped.gif")).stat().st_size > 0
-        True
-        """
-        path = Path(path)
-        fps = float(fps or self.fps)
-        suffix = path.suffix.lower()
-        if suffix == ".mp4":
-            self._encode(path, VIDEO_OPTIONS, fps)
-        elif suffix in (".gif", ".webp"):
-            from PIL import Image
-
-            images = [Image.fromarray(f) for f in self.iter_frames()]
-            duration = round(1000.0 / fps)
-            if suffix == ".gif":
-                images = [im.convert("P", palette=Image.Palette.ADAPTIVE) for im in images]
-                extra: dict[str, Any] = {"optimize": False, "disposal": 1}
-            else:
-                extra = {"quality": 80, "method": 4}
-            images[0].save(
-                path, save_all=True, append_images=images[1:], duration=duration, loop=0, **extra
-            )
-        else:
-            raise ValueError(
-                f"unsupported animation format {path.suffix!r}: use .mp4, .gif or .webp"
-            )
-        return path
-
-
-class MassSpringAnimation(Animation):
-    """What :func:`mass_spring` returns: an :class:`Animation` with handles on its parts.
-
-    Attributes
-    ----------
-    system : Oscillator
-        The oscillator animated.
-    x : ndarray
-        The displacement at each frame time.
-    marker : matplotlib.lines.Line2D
-        The square on the ``x(t)`` curve that moves with the mass.
-    force_marker : matplotlib.lines.Line2D or None
-        The dot on the ``f(t)`` curve (``None`` without a continuous force).
-    drawing : MassSpringDrawing
-        The mechanism.
-    energy_bars : list of matplotlib.patches.Rectangle or None
-        The kinetic, potential and dissipated parts of the energy bar (``None``
-        without ``energy=True``).
-    """
-
-    system: Oscillator
-    x: np.ndarray
-    marker: Line2D
-    force_marker: Line2D | None
-    drawing: MassSpringDrawing
-    energy_bars: list[Rectangle] | None
+        super().__init__(figure, update, moving, times, **options)
+        self.system = system
+        self.x = np.asarray(x, dtype=float)
+        self.marker = marker
+        self.drawing = drawing
+        self.force_marker = force_marker
+        self.energy_bars = energy_bars
 
 
 class PulseAnimation(Animation):
     """What :func:`pulse_convergence` returns: an :class:`Animation` with its curves.
 
-    Attributes
+    Parameters
     ----------
-    t : ndarray
+    figure, update, moving, times
+        As for :class:`Animation`.
+    t : array_like
         The time grid of the curves.
     pulse_line : matplotlib.lines.Line2D
         The response to the pulse of the current width (the moving curve).
-    errors : ndarray
+    errors : array_like
         The largest difference from the impulse response, one per frame.
+    **options
+        ``fps``, ``parameter``, ``parameter_name``, ``caption``, ``number`` of
+        :class:`Animation`.
+
+    Attributes
+    ----------
+    t, pulse_line, errors
+        The parameters of the same names.
     """
 
-    t: np.ndarray
-    pulse_line: Line2D
-    errors: np.ndarray
+    def __init__(
+        self,
+        figure: Figure,
+        update: Callable[[int], None],
+        moving: Sequence[Any],
+        times: np.typing.ArrayLike,
+        *,
+        t: np.typing.ArrayLike,
+        pulse_line: Line2D,
+        errors: np.typing.ArrayLike,
+        **options: Any,
+    ) -> None:
+        super().__init__(figure, update, moving, times, **options)
+        self.t = np.asarray(t, dtype=float)
+        self.pulse_line = pulse_line
+        self.errors = np.asarray(errors, dtype=float)
 
 
 class SweepAnimation(Animation):
     """What :func:`resonance_sweep` and :func:`phase_sweep` return: an :class:`Animation`.
 
-    Attributes
+    Parameters
     ----------
-    omega : ndarray
+    figure, update, moving, times
+        As for :class:`Animation`.
+    omega : array_like
         The frequency grid.
     curves : list of ndarray
         The curve of each frame, on ``omega``.
     line : matplotlib.lines.Line2D
         The moving curve.
+    **options
+        ``fps``, ``parameter``, ``parameter_name``, ``caption``, ``number`` of
+        :class:`Animation`.
+
+    Attributes
+    ----------
+    omega, curves, line
+        The parameters of the same names.
     """
 
-    omega: np.ndarray
-    curves: list[np.ndarray]
-    line: Line2D
+    def __init__(
+        self,
+        figure: Figure,
+        update: Callable[[int], None],
+        moving: Sequence[Any],
+        times: np.typing.ArrayLike,
+        *,
+        omega: np.typing.ArrayLike,
+        curves: list[np.ndarray],
+        line: Line2D,
+        **options: Any,
+    ) -> None:
+        super().__init__(figure, update, moving, times, **options)
+        self.omega = np.asarray(omega, dtype=float)
+        self.curves = curves
+        self.line = line
 
 
-def _frame_count(frames: Any, name: str = "frames") -> int:
-    """``frames`` as an ``int >= 1``; the one check of a frame count, for every caller.
+class _Panel(NamedTuple):
+    """One panel of an animation: its moving artists (in drawing order) and their update."""
 
-    A non-integer (a bool or a float too) is a ``TypeError``, a count below 1 a
-    ``ValueError``; both messages name the parameter and the value.
-
-    Examples
-    --------
-    >>> _frame_count(np.int64(3))
-    3
-    >>> _frame_count(True)
-    Traceback (most recent call last):
-    ...
-    TypeError: frames must be a positive integer, got True
-    """
-    if isinstance(frames, bool) or not isinstance(frames, int | np.integer):
-        raise TypeError(f"{name} must be a positive integer, got {frames!r}")
-    if frames < 1:
-        raise ValueError(f"{name} must be a positive integer, got {frames!r}")
-    return int(frames)
+    moving: list[Any]
+    update: Callable[[int], None]
 
 
-def _new_figure(
-    figsize: tuple[float, float], dpi: float, figure_class: type[Figure] | None = None
-) -> Figure:
-    """A figure (of ``figure_class``, default ``Figure``) on an Agg canvas, outside pyplot."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+def _compose(panels: Sequence[_Panel]) -> _Panel:
+    """The panels as one: their moving artists in order, one update calling each."""
 
-    fig = (figure_class or Figure)(figsize=figsize, dpi=dpi)
-    FigureCanvasAgg(fig)
-    return fig
+    def update(i: int) -> None:
+        for panel in panels:
+            panel.update(i)
+
+    return _Panel([a for panel in panels for a in panel.moving], update)
 
 
 # -- the mass-spring animation ---------------------------------------------------------------
+@dataclass(frozen=True)
+class _Motion:
+    """What a mass-spring animation shows, computed once: the frames and the curves."""
+
+    duration: float
+    times: np.ndarray  # the frame times
+    t: np.ndarray  # the curves' grid; it holds every frame time
+    at_frames: np.ndarray  # the index in t of each frame time
+    x_curve: np.ndarray  # x on t
+    amax: float  # the largest |x|
+    impulses: list[Impulse]
+    f_curve: np.ndarray | None  # the continuous part of the force on t, if any
+    f_scale: float  # its largest |f|
+
+    @property
+    def x(self) -> np.ndarray:
+        return self.x_curve[self.at_frames]
+
+    @property
+    def f(self) -> np.ndarray | None:
+        return None if self.f_curve is None else self.f_curve[self.at_frames]
+
+
+def _motion(
+    system: Oscillator, x0: Any, v0: Any, force: Force | None, duration: Any, frames: Any
+) -> _Motion:
+    frames = frame_count(frames)
+    duration = float(duration)
+    if not (math.isfinite(duration) and duration > 0):
+        raise ValueError(f"duration must be positive, got {duration!r}")
+    times = np.linspace(0.0, duration, frames)
+    # The curve's grid holds every frame time: one evaluation, indexed at the frames.
+    t = np.union1d(np.linspace(0.0, duration, 801), times)
+    x_curve = np.asarray(system.response(t, x0=x0, v0=v0, force=force), dtype=float)
+    terms = force.terms if force is not None else ()
+    impulses = [f for f in terms if isinstance(f, Impulse)]
+    f_curve = force(t) if any(not isinstance(f, Impulse) for f in terms) else None
+    return _Motion(
+        duration=duration, times=times, t=t, at_frames=np.searchsorted(t, times),
+        x_curve=x_curve, amax=float(np.max(np.abs(x_curve))) if x_curve.size else 0.0,
+        impulses=impulses, f_curve=f_curve,
+        f_scale=float(np.max(np.abs(f_curve))) if f_curve is not None else 0.0,
+    )  # fmt: skip
+
+
+def _mass_spring_axes(
+    dpi: float, energy: bool, forced: bool
+) -> tuple[Figure, GridSpec, Axes, Axes | None, Axes]:
+    """The figure and its panels: mechanism, [energy bar], x(t) (and the grid for f(t))."""
+    ratios = [1.25] + ([0.35] if energy else []) + [2.0] + ([1.2] if forced else [])
+    height = (5.0 if forced else 4.0) + (0.8 if energy else 0.0)
+    fig = new_figure((6.4, height), dpi)
+    grid = fig.add_gridspec(
+        len(ratios), 1, height_ratios=ratios, left=0.11, right=0.97, top=1 - 0.48 / height,
+        bottom=0.4 / height, hspace=0.4 * 4.0 / height,
+    )  # fmt: skip
+    ax_m = fig.add_subplot(grid[0])
+    # Axes are drawn in the order they are added; each moving artist must lie above
+    # whatever later Axes draw, so the energy bar comes before the x(t) panel.
+    ax_e = fig.add_subplot(grid[1]) if energy else None
+    ax_x = fig.add_subplot(grid[2 if energy else 1])
+    return fig, grid, ax_m, ax_e, ax_x
+
+
+def _mechanism_panel(
+    ax: Axes, motion: _Motion, *, damped: bool
+) -> tuple[MassSpringDrawing, _Panel]:
+    """The mass on its spring; the force arrow and the blow's flash when there are any."""
+    from .drawing import MassSpringDrawing
+
+    drawing = MassSpringDrawing(
+        ax, damped=damped, max_displacement=motion.amax, force_arrow=motion.f_curve is not None,
+        blow=bool(motion.impulses), animated=True,
+    )  # fmt: skip
+    if drawing.scale != 1.0:
+        ax.text(
+            0.0, 1.0, f"displacement drawn ×{drawing.scale:.2g}", transform=ax.transAxes,
+            fontsize=7, color=PALETTE["grey"], va="bottom",
+        )  # fmt: skip
+    x, f, times = motion.x, motion.f, motion.times
+    dt = motion.duration / max(len(times) - 1, 1)
+    strikes = [float(b.at) for b in motion.impulses]
+    scale = motion.f_scale
+
+    def update(i: int) -> None:
+        blow = any(a <= times[i] < a + 2.5 * dt for a in strikes)
+        rel = float(f[i]) / scale if f is not None and scale > 0 else 0.0
+        drawing.update(x[i], force=rel, blow=blow)
+
+    return drawing, _Panel(list(drawing.moving), update)
+
+
+def _curve_panel(ax: Axes, motion: _Motion, *, xlabel: bool) -> _Panel:
+    """``x(t)`` over the whole span, the impulses marked; a square and a clock move."""
+    ax.plot(motion.t, motion.x_curve, color=PALETTE["blue"], linewidth=1.6)
+    ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    ax.set_xlim(0.0, motion.duration)
+    pad = 0.08 * (motion.amax or 1.0)
+    ax.set_ylim(float(np.min(motion.x_curve)) - pad, float(np.max(motion.x_curve)) + pad)
+    ax.set_ylabel("x(t) (m)")
+    for blow in motion.impulses:
+        ax.axvline(float(blow.at), color=PALETTE["orange"], linestyle="--", linewidth=1.2)
+        ax.annotate(
+            f"{describe_force(blow)}", (float(blow.at), 1.0),
+            xycoords=("data", "axes fraction"), xytext=(3, -3), textcoords="offset points",
+            ha="left", va="top", fontsize=8, color=PALETTE["vermillion"],
+        )  # fmt: skip
+    times, x = motion.times, motion.x
+    (marker,) = ax.plot(
+        [times[0]], [x[0]], marker="s", markersize=7, linestyle="none",
+        color=PALETTE["vermillion"], markeredgecolor="black", zorder=20,
+    )  # fmt: skip
+    clock = ax.text(
+        1.0, 1.02, "", transform=ax.transAxes, ha="right", va="bottom", fontsize=9, zorder=20.1
+    )
+    if xlabel:
+        ax.set_xlabel("t (s)")
+    else:
+        ax.tick_params(labelbottom=False)
+
+    def update(i: int) -> None:
+        marker.set_data([times[i]], [x[i]])
+        clock.set_text(f"t = {times[i]:.2f} s")
+
+    return _Panel([marker, clock], update)
+
+
+def _force_panel(ax: Axes, motion: _Motion) -> _Panel:
+    """``f(t)`` (dashed) with a dot at the current time."""
+    assert motion.f_curve is not None
+    f_curve, f, times = motion.f_curve, motion.f, motion.times
+    ax.plot(motion.t, f_curve, color=PALETTE["green"], linestyle="--", linewidth=1.4)
+    ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    ax.set_ylabel("f(t) (N)")
+    ax.set_xlabel("t (s)")
+    fpad = 0.1 * (motion.f_scale or 1.0)
+    ax.set_ylim(float(np.min(f_curve)) - fpad, float(np.max(f_curve)) + fpad)
+    (dot,) = ax.plot(
+        [times[0]], [f[0]], marker="o", markersize=6, linestyle="none",
+        color=PALETTE["green"], markeredgecolor="black", zorder=20,
+    )  # fmt: skip
+
+    def update(i: int) -> None:
+        dot.set_data([times[i]], [f[i]])
+
+    return _Panel([dot], update)
+
+
+def _energy_panel(ax: Axes, parts: Sequence[np.ndarray]) -> _Panel:
+    """A bar split into the kinetic, potential and dissipated energy at each frame."""
+    from matplotlib.patches import Rectangle
+
+    total = float(np.max(parts[0] + parts[1] + parts[2]))
+    ax.set_xlim(0.0, 1.02 * total if total > 0 else 1.0)
+    ax.set_ylim(0.0, 1.0)
+    ax.set_yticks([])
+    ax.tick_params(axis="x", labelsize=7, pad=1)
+    ax.set_ylabel("E (J)", fontsize=7, rotation=0, ha="right", va="center")
+    styles = [
+        ("kinetic", PALETTE["vermillion"], ""),
+        ("potential", PALETTE["sky"], "////"),
+        ("dissipated", "#bbbbbb", ".."),
+    ]
+    bars = []
+    for j, (name, colour, hatch) in enumerate(styles):
+        bar = Rectangle(
+            (0.0, 0.15), 0.0, 0.7, facecolor=colour, hatch=hatch, edgecolor="white",
+            linewidth=0.3, label=name, zorder=10 + 0.01 * j,
+        )  # fmt: skip
+        ax.add_patch(bar)
+        bars.append(bar)
+    ax.legend(
+        handles=bars, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, fontsize=7,
+        frameon=False, borderaxespad=0.1, handlelength=1.2,
+    )  # fmt: skip
+
+    def update(i: int) -> None:
+        left = 0.0
+        for bar, part in zip(bars, parts, strict=True):
+            bar.set_x(left)
+            bar.set_width(float(part[i]))
+            left += float(part[i])
+
+    return _Panel(bars, update)
+
+
+def _energy_parts(
+    system: Oscillator, motion: _Motion, x0: Any, v0: Any, force: Force | None
+) -> list[np.ndarray]:
+    """Kinetic, potential and dissipated energy at the frame times."""
+    from .energy import energies
+
+    e = energies(system, motion.t, x0=x0, v0=v0, force=force)
+    return [e[key][motion.at_frames] for key in ("kinetic", "potential", "dissipated")]
+
+
+def _mass_spring_caption(
+    system: Oscillator, x0: Any, v0: Any, force: Force | None, duration: float, damped: bool
+) -> str:
+    return (
+        f"Animation of a mass on a spring{' with a dashpot' if damped else ''} "
+        f"({system_text(system)}, x(0) = {fmt(x0)}, x'(0) = {fmt(v0)}"
+        f"{', f(t) = ' + describe_force(force) if force is not None else ''}) over "
+        f"0 ≤ t ≤ {duration:g} s; below it the displacement x(t) with a square that "
+        "moves with the mass."
+    )
+
+
 def mass_spring(
     system: Oscillator,
     x0: Any = 0,
@@ -635,6 +437,7 @@ def mass_spring(
     energy: bool = False,
     title: str | None = None,
     caption: str | None = None,
+    number: int | None = None,
 ) -> MassSpringAnimation:
     """The mass on its spring (with a dashpot when ``r > 0``) above its displacement curve.
 
@@ -662,9 +465,11 @@ def mass_spring(
         0.8 inch more with the energy bar).
     energy : bool
         Add a bar under the mechanism splitting the energy into kinetic, potential and
-        dissipated parts (see :func:`oscillation.plots.energies`).
+        dissipated parts (see :func:`oscillation.energy.energies`).
     title, caption : str, optional
         Figure title and alternative text (defaults describe the system).
+    number : int, optional
+        The paper's figure number, when this is one of its figures.
 
     Returns
     -------
@@ -680,192 +485,28 @@ def mass_spring(
     >>> bool(anim.marker.get_xdata()[0] == 14.0)
     True
     """
-    from .drawing import PALETTE, MassSpringDrawing
-
-    frames = _frame_count(frames)
-    duration = float(duration)
-    if not (math.isfinite(duration) and duration > 0):
-        raise ValueError(f"duration must be positive, got {duration!r}")
-    times = np.linspace(0.0, duration, frames)
-    # The curve's grid holds every frame time: one evaluation, indexed at the frames.
-    t_curve = np.union1d(np.linspace(0.0, duration, 801), times)
-    at_frames = np.searchsorted(t_curve, times)
-    x_curve = np.asarray(system.response(t_curve, x0=x0, v0=v0, force=force), dtype=float)
-    x = x_curve[at_frames]
-    terms = force.terms if force is not None else ()
-    impulses = [f for f in terms if isinstance(f, Impulse)]
-    continuous = [f for f in terms if not isinstance(f, Impulse)]
-    f_curve = force(t_curve) if continuous else None
-    f_frames = f_curve[at_frames] if f_curve is not None else None
-    f_scale = float(np.max(np.abs(f_curve))) if f_curve is not None else 0.0
-
-    ratios = [1.25] + ([0.35] if energy else []) + [2.0] + ([1.2] if continuous else [])
-    height = (5.0 if continuous else 4.0) + (0.8 if energy else 0.0)
-    fig = _new_figure((6.4, height), dpi)
-    grid = fig.add_gridspec(
-        len(ratios), 1, height_ratios=ratios, left=0.11, right=0.97, top=1 - 0.48 / height,
-        bottom=0.4 / height, hspace=0.4 * 4.0 / height,
-    )  # fmt: skip
-    ax_m = fig.add_subplot(grid[0])
-    # Axes are drawn in the order they are added; each moving artist must lie above
-    # whatever later Axes draw, so the energy bar comes before the x(t) panel.
-    ax_e = fig.add_subplot(grid[1]) if energy else None
-    ax_x = fig.add_subplot(grid[2 if energy else 1])
-    amax = float(np.max(np.abs(x_curve))) if x_curve.size else 0.0
-    drawing = MassSpringDrawing(
-        ax_m,
-        damped=float(system.r) > 0,
-        max_displacement=amax,
-        force_arrow=bool(continuous),
-        blow=bool(impulses),
-        animated=True,
-    )
-    forced = f" under f(t) = {describe_force(force)}" if force is not None else ""
-    fig.suptitle(title or f"{system_text(system)}{forced}", fontsize=10)
-    if drawing.scale != 1.0:
-        ax_m.text(
-            0.0,
-            1.0,
-            f"displacement drawn ×{drawing.scale:.2g}",
-            transform=ax_m.transAxes,
-            fontsize=7,
-            color=PALETTE["grey"],
-            va="bottom",
-        )
-
-    ax_x.plot(t_curve, x_curve, color=PALETTE["blue"], linewidth=1.6)
-    ax_x.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
-    ax_x.set_xlim(0.0, duration)
-    pad = 0.08 * (amax or 1.0)
-    ax_x.set_ylim(float(np.min(x_curve)) - pad, float(np.max(x_curve)) + pad)
-    ax_x.set_ylabel("x(t) (m)")
-    for blow in impulses:
-        ax_x.axvline(float(blow.at), color=PALETTE["orange"], linestyle="--", linewidth=1.2)
-        ax_x.annotate(
-            f"{describe_force(blow)}",
-            (float(blow.at), 1.0),
-            xycoords=("data", "axes fraction"),
-            xytext=(3, -3),
-            textcoords="offset points",
-            ha="left",
-            va="top",
-            fontsize=8,
-            color=PALETTE["vermillion"],
-        )
-    marker = ax_x.plot(
-        [times[0]],
-        [x[0]],
-        marker="s",
-        markersize=7,
-        linestyle="none",
-        color=PALETTE["vermillion"],
-        markeredgecolor="black",
-        zorder=20,
-    )[0]
-    clock = ax_x.text(
-        1.0,
-        1.02,
-        "",
-        transform=ax_x.transAxes,
-        ha="right",
-        va="bottom",
-        fontsize=9,
-        zorder=20.1,
-    )
-    moving = [*drawing.moving, marker, clock]
-    f_marker = None
-    if continuous:
-        ax_f = fig.add_subplot(grid[-1], sharex=ax_x)
-        ax_f.plot(t_curve, f_curve, color=PALETTE["green"], linestyle="--", linewidth=1.4)
-        ax_f.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
-        ax_f.set_ylabel("f(t) (N)")
-        ax_f.set_xlabel("t (s)")
-        fpad = 0.1 * (f_scale or 1.0)
-        ax_f.set_ylim(float(np.min(f_curve)) - fpad, float(np.max(f_curve)) + fpad)
-        f_marker = ax_f.plot(
-            [times[0]],
-            [f_frames[0]],
-            marker="o",
-            markersize=6,
-            linestyle="none",
-            color=PALETTE["green"],
-            markeredgecolor="black",
-            zorder=20,
-        )[0]
-        moving.append(f_marker)
-        ax_x.tick_params(labelbottom=False)
-    else:
-        ax_x.set_xlabel("t (s)")
-    bars = None
+    system = _check_system(system)
+    motion = _motion(system, x0, v0, force, duration, frames)
+    forced = motion.f_curve is not None
+    fig, grid, ax_m, ax_e, ax_x = _mass_spring_axes(dpi, energy, forced)
+    drawing, mechanism = _mechanism_panel(ax_m, motion, damped=float(system.r) > 0)
+    under = f" under f(t) = {describe_force(force)}" if force is not None else ""
+    fig.suptitle(title or f"{system_text(system)}{under}", fontsize=10)
+    curve = _curve_panel(ax_x, motion, xlabel=not forced)
+    f_panel = _force_panel(fig.add_subplot(grid[-1], sharex=ax_x), motion) if forced else None
+    e_panel = None
     if ax_e is not None:
-        from .plots import energies
-
-        e = energies(system, t_curve, x0=x0, v0=v0, force=force)
-        parts = [e[key][at_frames] for key in ("kinetic", "potential", "dissipated")]
-        total = float(np.max(parts[0] + parts[1] + parts[2]))
-        ax_e.set_xlim(0.0, 1.02 * total if total > 0 else 1.0)
-        ax_e.set_ylim(0.0, 1.0)
-        ax_e.set_yticks([])
-        ax_e.tick_params(axis="x", labelsize=7, pad=1)
-        ax_e.set_ylabel("E (J)", fontsize=7, rotation=0, ha="right", va="center")
-        from matplotlib.patches import Rectangle
-
-        styles = [
-            ("kinetic", PALETTE["vermillion"], ""),
-            ("potential", PALETTE["sky"], "////"),
-            ("dissipated", "#bbbbbb", ".."),
-        ]
-        bars = []
-        for j, (name, colour, hatch) in enumerate(styles):
-            bar = Rectangle(
-                (0.0, 0.15), 0.0, 0.7, facecolor=colour, hatch=hatch, edgecolor="white",
-                linewidth=0.3, label=name, zorder=10 + 0.01 * j,
-            )  # fmt: skip
-            ax_e.add_patch(bar)
-            bars.append(bar)
-        ax_e.legend(
-            handles=bars, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, fontsize=7,
-            frameon=False, borderaxespad=0.1, handlelength=1.2,
-        )  # fmt: skip
-        moving.extend(bars)
-    dt = duration / max(len(times) - 1, 1)
-    strikes = [float(b.at) for b in impulses]
-
-    def update(i: int) -> None:
-        t = times[i]
-        blow = any(a <= t < a + 2.5 * dt for a in strikes)
-        rel = float(f_frames[i]) / f_scale if f_frames is not None and f_scale > 0 else 0.0
-        drawing.update(x[i], force=rel, blow=blow)
-        marker.set_data([t], [x[i]])
-        clock.set_text(f"t = {t:.2f} s")
-        if f_marker is not None:
-            f_marker.set_data([t], [f_frames[i]])
-        if bars is not None:
-            left = 0.0
-            for bar, part in zip(bars, parts, strict=True):
-                bar.set_x(left)
-                bar.set_width(float(part[i]))
-                left += float(part[i])
-
-    update(0)
+        e_panel = _energy_panel(ax_e, _energy_parts(system, motion, x0, v0, force))
+    whole = _compose([p for p in (mechanism, curve, f_panel, e_panel) if p is not None])
+    whole.update(0)
     if caption is None:
-        caption = (
-            f"Animation of a mass on a spring{' with a dashpot' if drawing.damped else ''} "
-            f"({system_text(system)}, x(0) = {fmt(x0)}, x'(0) = {fmt(v0)}"
-            f"{', f(t) = ' + describe_force(force) if force is not None else ''}) over "
-            f"0 ≤ t ≤ {duration:g} s; below it the displacement x(t) with a square that "
-            "moves with the mass."
-        )
-    anim = MassSpringAnimation(
-        fig, update, moving, times, fps=fps, parameter_name="t", caption=caption
-    )
-    anim.marker = marker
-    anim.force_marker = f_marker
-    anim.drawing = drawing
-    anim.x = x
-    anim.system = system
-    anim.energy_bars = bars
-    return anim
+        caption = _mass_spring_caption(system, x0, v0, force, motion.duration, drawing.damped)
+    return MassSpringAnimation(
+        fig, whole.update, whole.moving, motion.times, fps=fps, parameter_name="t",
+        caption=caption, number=number, system=system, x=motion.x, marker=curve.moving[0],
+        drawing=drawing, force_marker=f_panel.moving[0] if f_panel is not None else None,
+        energy_bars=e_panel.moving if e_panel is not None else None,
+    )  # fmt: skip
 
 
 # -- the pulse converging to an impulse (paper Fig. 11) ---------------------------------------
@@ -880,6 +521,7 @@ def pulse_convergence(
     dpi: float = 100,
     title: str | None = None,
     caption: str | None = None,
+    number: int | None = None,
 ) -> PulseAnimation:
     """The response to ``strength * delta_eps(t - at)`` as ``eps`` runs through ``widths``.
 
@@ -906,6 +548,8 @@ def pulse_convergence(
         Figure title (default: the force and the system).
     caption : str, optional
         Alternative text.
+    number : int, optional
+        The paper's figure number, when this is one of its figures.
 
     Returns
     -------
@@ -920,14 +564,11 @@ def pulse_convergence(
     >>> anim.parameter.tolist(), bool(anim.errors[0] > anim.errors[-1])
     ([3.0, 1.0, 0.1], True)
     """
-    from .drawing import PALETTE
-
+    system = _check_system(system)
     widths = np.asarray(widths, dtype=float)
     at = float(at)
-    t, x_delta, x_pulses, errors = _pulse_responses(system, at, widths, strength, t_max, 1201)
-    t_max = float(t[-1])
-
-    fig = _new_figure((6.4, 4.0), dpi)
+    data = pulse_responses(system, at, widths, strength, t_max, 1201)
+    fig = new_figure((6.4, 4.0), dpi)
     grid = fig.add_gridspec(
         2, 1, height_ratios=[2.2, 1.0], left=0.12, right=0.97, top=0.9, bottom=0.12, hspace=0.12
     )
@@ -938,58 +579,9 @@ def pulse_convergence(
         or f"Response to {fmt(strength)} δ_ε(t − {fmt(at)}) as ε → 0 ({system_text(system)})",
         fontsize=10,
     )
-    ax.plot(
-        t,
-        x_delta,
-        color=PALETTE["blue"],
-        linewidth=2.0,
-        label=f"{fmt(strength)} δ(t − {fmt(at)})",
-    )
-    lo = min(float(np.min(x_delta)), min(float(np.min(xp)) for xp in x_pulses))
-    hi = max(float(np.max(x_delta)), max(float(np.max(xp)) for xp in x_pulses))
-    pad = 0.08 * (hi - lo or 1.0)
-    ax.set_ylim(lo - pad, hi + pad)
-    ax.set_xlim(0.0, t_max)
-    ax.set_ylabel("x(t)")
-    ax.tick_params(labelbottom=False)
-    (line,) = ax.plot(
-        t,
-        x_pulses[0],
-        color=PALETTE["vermillion"],
-        linestyle="--",
-        linewidth=2.0,
-        label=f"{fmt(strength)} δ_ε(t − {fmt(at)})",
-        zorder=10,
-    )
-    ax.legend(loc="upper right", fontsize=8)
-    label = ax.text(
-        0.98, 0.6, "", transform=ax.transAxes, ha="right", va="top", fontsize=10, zorder=10.1
-    )
-    heights = strength / widths
-    floor = 0.5 * float(np.min(heights))
-    ax_p.set_yscale("log")
-    ax_p.set_ylim(floor, 2.0 * float(np.max(heights)))
-    ax_p.set_ylabel("height")
-    ax_p.set_xlabel("t")
-    from matplotlib.patches import Polygon
-
-    shape = Polygon(
-        np.full((4, 2), floor),
-        closed=True,
-        facecolor=PALETTE["orange"],
-        edgecolor="black",
-        alpha=0.8,
-        zorder=10,
-    )
-    ax_p.add_patch(shape)
-
-    def update(i: int) -> None:
-        w, hgt = widths[i], heights[i]
-        line.set_ydata(x_pulses[i])
-        label.set_text(f"ε = {w:.3g}\nmax |difference| = {errors[i]:.3g}")
-        shape.set_xy([[at, floor], [at, hgt], [at + w, hgt], [at + w, floor]])
-
-    update(0)
+    curves = _pulse_curves_panel(ax, data, widths, at, strength)
+    whole = _compose([curves, _pulse_shape_panel(ax_p, widths, at, strength)])
+    whole.update(0)
     if caption is None:
         caption = (
             f"Animation: the response of {system_text(system)}, initially at rest, to a "
@@ -997,51 +589,91 @@ def pulse_convergence(
             f"width ε shrinks from {widths[0]:g} to {widths[-1]:g}, approaching the response "
             f"to {fmt(strength)} δ(t − {fmt(at)}); the pulse is drawn below."
         )
-    times = np.arange(len(widths)) / fps
-    anim = PulseAnimation(
-        fig,
-        update,
-        [line, label, shape],
-        times,
-        fps=fps,
-        parameter=widths,
-        parameter_name="eps",
-        caption=caption,
+    return PulseAnimation(
+        fig, whole.update, whole.moving, np.arange(len(widths)) / fps, fps=fps,
+        parameter=widths, parameter_name="eps", caption=caption, number=number,
+        t=data.t, pulse_line=curves.moving[0], errors=data.errors,
+    )  # fmt: skip
+
+
+def _pulse_curves_panel(
+    ax: Axes, data: PulseResponses, widths: np.ndarray, at: float, strength: float
+) -> _Panel:
+    """The impulse's response (fixed) and the current pulse's (moving), with ε and the error."""
+    t, x_pulses, errors = data.t, data.pulses, data.errors
+    ax.plot(
+        t, data.impulse, color=PALETTE["blue"], linewidth=2.0,
+        label=f"{fmt(strength)} δ(t − {fmt(at)})",
+    )  # fmt: skip
+    lo = min(float(np.min(data.impulse)), min(float(np.min(xp)) for xp in x_pulses))
+    hi = max(float(np.max(data.impulse)), max(float(np.max(xp)) for xp in x_pulses))
+    pad = 0.08 * (hi - lo or 1.0)
+    ax.set_ylim(lo - pad, hi + pad)
+    ax.set_xlim(0.0, float(t[-1]))
+    ax.set_ylabel("x(t)")
+    ax.tick_params(labelbottom=False)
+    (line,) = ax.plot(
+        t, x_pulses[0], color=PALETTE["vermillion"], linestyle="--", linewidth=2.0,
+        label=f"{fmt(strength)} δ_ε(t − {fmt(at)})", zorder=10,
+    )  # fmt: skip
+    ax.legend(loc="upper right", fontsize=8)
+    label = ax.text(
+        0.98, 0.6, "", transform=ax.transAxes, ha="right", va="top", fontsize=10, zorder=10.1
     )
-    anim.pulse_line = line
-    anim.errors = errors
-    anim.t = t
-    return anim
+
+    def update(i: int) -> None:
+        line.set_ydata(x_pulses[i])
+        label.set_text(f"ε = {widths[i]:.3g}\nmax |difference| = {errors[i]:.3g}")
+
+    return _Panel([line, label], update)
+
+
+def _pulse_shape_panel(ax: Axes, widths: np.ndarray, at: float, strength: float) -> _Panel:
+    """The pulse itself, of height ``strength / eps``, on a log scale."""
+    from matplotlib.patches import Polygon
+
+    heights = strength / widths
+    floor = 0.5 * float(np.min(heights))
+    ax.set_yscale("log")
+    ax.set_ylim(floor, 2.0 * float(np.max(heights)))
+    ax.set_ylabel("height")
+    ax.set_xlabel("t")
+    shape = Polygon(
+        np.full((4, 2), floor), closed=True, facecolor=PALETTE["orange"], edgecolor="black",
+        alpha=0.8, zorder=10,
+    )  # fmt: skip
+    ax.add_patch(shape)
+
+    def update(i: int) -> None:
+        w, hgt = widths[i], heights[i]
+        shape.set_xy([[at, floor], [at, hgt], [at + w, hgt], [at + w, floor]])
+
+    return _Panel([shape], update)
 
 
 # -- frequency response sweeps (paper Figs. 16 and 18) ----------------------------------------
-def _sweep(
+class _SweepCurves(NamedTuple):
+    omega: np.ndarray
+    curves: list[np.ndarray]  # one per damping constant
+    dots: list[tuple[list[float], list[float]]]  # where each frame's dot goes
+
+
+def _sweep_curves(
     kind: str,
-    r_values: Sequence[float],
+    r_values: np.ndarray,
     m: float,
     k: float,
     amplitude: float,
     omega_range: tuple[float, float],
-    fps: float,
-    dpi: float,
-    title: str | None,
-    caption: str | None,
-) -> SweepAnimation:
-    from .drawing import PALETTE
+) -> _SweepCurves:
+    """The amplitude (or phase) curve of each damping constant, and its dot."""
     from .model import Oscillator
 
-    r_values = np.asarray(r_values, dtype=float)
-    if r_values.ndim != 1 or r_values.size == 0 or not np.all(r_values >= 0):
-        raise ValueError(f"r_values must be a non-empty sequence of numbers >= 0, got {r_values}")
-    w = _omega_grid(omega_range, 601, m, k)
+    w = omega_grid(omega_range, 601, m, k)
     w0 = math.sqrt(float(k) / float(m))
 
-    def curve(system: Oscillator) -> np.ndarray:
-        mag, phase = system.frequency_response(w)
-        return amplitude * mag if kind == "amplitude" else phase
-
     def peak(system: Oscillator) -> tuple[list[float], list[float]]:
-        """Where the frame's dot goes: the resonance peak, or -π/2 at w0 for the phase."""
+        """The resonance peak, or -π/2 at w0 for the phase."""
         if kind != "amplitude":
             return [w0], [-math.pi / 2]
         wr = system.resonance_frequency
@@ -1050,67 +682,93 @@ def _sweep(
         return [wr], [system.peak_amplitude(amplitude)]
 
     systems = [Oscillator(m, float(r), k) for r in r_values]
-    curves = [curve(system) for system in systems]
-    dots = [peak(system) for system in systems]
-    labels = [f"r = {r:.2f} N s/m" for r in r_values]
+    curves = [_sweep_curve(kind, s, w, amplitude) for s in systems]
+    return _SweepCurves(w, curves, [peak(s) for s in systems])
 
-    fig = _new_figure((6.4, 4.0), dpi)
-    ax = fig.add_axes((0.12, 0.13, 0.84, 0.75))
+
+def _sweep_curve(kind: str, system: Oscillator, w: np.ndarray, amplitude: float) -> np.ndarray:
+    mag, phase = system.frequency_response(w)
+    return amplitude * mag if kind == "amplitude" else phase
+
+
+def _sweep_axes(
+    kind: str, ax: Axes, data: _SweepCurves, m: float, k: float, amplitude: float
+) -> str:
+    """The static part: the paper's six curves in grey, the axes; returns the default title."""
+    from .model import Oscillator
+
+    w = data.omega
     for r in PAPER_R:
-        ax.plot(w, curve(Oscillator(m, r, k)), color="#c8c8c8", linewidth=1.0, zorder=1)
+        ax.plot(w, _sweep_curve(kind, Oscillator(m, r, k), w, amplitude), color="#c8c8c8",
+                linewidth=1.0, zorder=1)  # fmt: skip
     ax.set_xlim(w[0], w[-1])
     ax.set_xlabel("ω (rad/s)")
     if kind == "amplitude":
-        top = max(float(np.max(c[np.isfinite(c)])) for c in curves)
+        top = max(float(np.max(c[np.isfinite(c)])) for c in data.curves)
         ax.set_ylim(0.0, 1.05 * top)
         ax.set_ylabel(f"A = {fmt(amplitude)} |H(iω)| (m)")
         default = f"Displacement resonance: A(ω) as r varies (m = {fmt(m)}, k = {fmt(k)})"
     else:
-        _phase_axis(ax)
+        phase_axis(ax)
         default = f"Phase shift φ(ω) as r varies (m = {fmt(m)}, k = {fmt(k)})"
+    w0 = math.sqrt(float(k) / float(m))
     ax.axvline(w0, color=PALETTE["grey"], linestyle=":", linewidth=1.0)
-    ax.set_title(title or default, fontsize=10)
-    (line,) = ax.plot(w, curves[0], color=PALETTE["blue"], linewidth=2.2, zorder=10)
+    return default
+
+
+def _sweep_panel(ax: Axes, data: _SweepCurves, r_values: np.ndarray) -> _Panel:
+    """The current curve, its dot and the current r."""
+    (line,) = ax.plot(data.omega, data.curves[0], color=PALETTE["blue"], linewidth=2.2, zorder=10)
     (dot,) = ax.plot(
-        [],
-        [],
-        marker="o",
-        linestyle="none",
-        color=PALETTE["vermillion"],
-        markeredgecolor="black",
-        zorder=10.1,
-    )
+        [], [], marker="o", linestyle="none", color=PALETTE["vermillion"],
+        markeredgecolor="black", zorder=10.1,
+    )  # fmt: skip
     label = ax.text(
         0.97, 0.95, "", transform=ax.transAxes, ha="right", va="top", fontsize=11, zorder=10.2
     )
+    labels = [f"r = {r:.2f} N s/m" for r in r_values]
 
     def update(i: int) -> None:
-        line.set_ydata(curves[i])
-        dot.set_data(*dots[i])
+        line.set_ydata(data.curves[i])
+        dot.set_data(*data.dots[i])
         label.set_text(labels[i])
 
-    update(0)
+    return _Panel([line, dot, label], update)
+
+
+def _sweep(
+    kind: str,
+    r_values: Sequence[float],
+    m: float,
+    k: float,
+    amplitude: float,
+    omega_range: tuple[float, float],
+    options: dict[str, Any],
+) -> SweepAnimation:
+    r_values = np.asarray(r_values, dtype=float)
+    if r_values.ndim != 1 or r_values.size == 0 or not np.all(r_values >= 0):
+        raise ValueError(f"r_values must be a non-empty sequence of numbers >= 0, got {r_values}")
+    data = _sweep_curves(kind, r_values, m, k, amplitude, omega_range)
+    fps, title, caption = options["fps"], options.pop("title"), options.pop("caption")
+    fig = new_figure((6.4, 4.0), options.pop("dpi"))
+    ax = fig.add_axes((0.12, 0.13, 0.84, 0.75))
+    default = _sweep_axes(kind, ax, data, m, k, amplitude)
+    ax.set_title(title or default, fontsize=10)
+    panel = _sweep_panel(ax, data, r_values)
+    panel.update(0)
     what = "amplitude A = F0 |H(iω)|" if kind == "amplitude" else "phase shift arg H(iω)"
     if caption is None:
+        w = data.omega
         caption = (
             f"Animation of the {what} against ω from {w[0]:g} to {w[-1]:g} rad/s for "
             f"m = {fmt(m)}, k = {fmt(k)}, as the damping constant r runs from "
             f"{r_values[0]:g} to {r_values[-1]:g} N s/m; the paper's six curves stay in grey."
         )
-    anim = SweepAnimation(
-        fig,
-        update,
-        [line, dot, label],
-        np.arange(len(r_values)) / fps,
-        fps=fps,
-        parameter=r_values,
-        parameter_name="r",
-        caption=caption,
-    )
-    anim.line = line
-    anim.omega = w
-    anim.curves = curves
-    return anim
+    return SweepAnimation(
+        fig, panel.update, panel.moving, np.arange(len(r_values)) / fps, parameter=r_values,
+        parameter_name="r", caption=caption, omega=data.omega, curves=data.curves,
+        line=panel.moving[0], **options,
+    )  # fmt: skip
 
 
 def resonance_sweep(
@@ -1124,6 +782,7 @@ def resonance_sweep(
     dpi: float = 100,
     title: str | None = None,
     caption: str | None = None,
+    number: int | None = None,
 ) -> SweepAnimation:
     """The amplitude ``A(ω) = amplitude * |H(iω)|`` as the damping constant r varies.
 
@@ -1147,6 +806,8 @@ def resonance_sweep(
         Axes title (default: what is swept, with m and k).
     caption : str, optional
         Alternative text.
+    number : int, optional
+        The paper's figure number, when this is one of its figures.
 
     Returns
     -------
@@ -1160,7 +821,8 @@ def resonance_sweep(
     >>> round(float(anim.line.get_ydata().max()), 2)  # F0 / (r sqrt(k/m - r^2/4))
     10.01
     """
-    return _sweep("amplitude", r_values, m, k, amplitude, omega_range, fps, dpi, title, caption)
+    options = {"fps": fps, "dpi": dpi, "title": title, "caption": caption, "number": number}
+    return _sweep("amplitude", r_values, m, k, amplitude, omega_range, options)
 
 
 def phase_sweep(
@@ -1173,6 +835,7 @@ def phase_sweep(
     dpi: float = 100,
     title: str | None = None,
     caption: str | None = None,
+    number: int | None = None,
 ) -> SweepAnimation:
     """The phase shift ``arg H(iω)`` as the damping constant runs through ``r_values``.
 
@@ -1194,6 +857,8 @@ def phase_sweep(
         Axes title (default: what is swept, with m and k).
     caption : str, optional
         Alternative text.
+    number : int, optional
+        The paper's figure number, when this is one of its figures.
 
     Returns
     -------
@@ -1208,4 +873,5 @@ def phase_sweep(
     >>> round(float(anim.line.get_ydata()[i]), 6)
     -1.570796
     """
-    return _sweep("phase", r_values, m, k, 1.0, omega_range, fps, dpi, title, caption)
+    options = {"fps": fps, "dpi": dpi, "title": title, "caption": caption, "number": number}
+    return _sweep("phase", r_values, m, k, 1.0, omega_range, options)

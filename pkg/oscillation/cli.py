@@ -80,11 +80,11 @@ def parse_number(text: str) -> int | float | Fraction:
 
 
 def _frames(text: str) -> int:
-    """``--frames``: a number, checked as every frame count is (animation._frame_count)."""
-    from .animation import _frame_count
+    """``--frames``: a number, checked as every frame count is (style.frame_count)."""
+    from .style import frame_count
 
     try:
-        return _frame_count(parse_number(text))
+        return frame_count(parse_number(text))
     except (TypeError, ValueError) as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
 
@@ -124,7 +124,7 @@ def parse_figure_list(text: str) -> list[int]:
     ...
     argparse.ArgumentTypeError: the paper has figures 1 to 20, got 21
     """
-    from .figures import _lookup
+    from .figures import figure_info
 
     out: list[int] = []
     for part in text.split(","):
@@ -135,7 +135,7 @@ def parse_figure_list(text: str) -> list[int]:
         numbers = range(int(lo), int(hi) + 1) if sep else [int(lo)]
         for n in numbers:
             try:
-                _lookup(n)
+                figure_info(n)
             except ValueError as exc:
                 raise argparse.ArgumentTypeError(str(exc)) from None
             if n not in out:
@@ -224,8 +224,8 @@ def _contact_sheet(anim: object, path: Path) -> None:
 def _figures(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     from tqdm import tqdm
 
-    from .animation import find_ffmpeg
     from .figures import FIGURES, figure
+    from .player import find_ffmpeg
 
     if args.format == "mp4" and find_ffmpeg() is None:
         parser.error("no ffmpeg found for --format mp4: use --format gif, webp or png")
@@ -248,9 +248,10 @@ def _figures(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
 
 
 def _animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
-    from .animation import find_ffmpeg, mass_spring
+    from .animation import mass_spring
     from .forcing import Harmonic, Impulse
     from .model import Oscillator
+    from .player import find_ffmpeg
 
     suffix = args.out.suffix.lower()
     if suffix not in (".mp4", ".gif", ".webp"):

@@ -31,24 +31,16 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from . import style as _style
+
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.patches import Polygon
 
 __all__ = ["PALETTE", "MassSpringDrawing", "arrow_polygon", "spring_path"]
 
-#: Okabe-Ito colours: distinguishable for the common colour-vision deficiencies.
-PALETTE = {
-    "black": "#000000",
-    "orange": "#E69F00",
-    "sky": "#56B4E9",
-    "green": "#009E73",
-    "yellow": "#F0E442",
-    "blue": "#0072B2",
-    "vermillion": "#D55E00",
-    "purple": "#CC79A7",
-    "grey": "#7F7F7F",
-}
+#: The palette of :mod:`oscillation.style`, where it is defined (kept here as an alias).
+PALETTE = _style.PALETTE
 
 
 def spring_path(
@@ -230,35 +222,56 @@ class MassSpringDrawing:
         animated: bool = False,
         zorder: float = 10.0,
     ) -> None:
-        from matplotlib.lines import Line2D
-        from matplotlib.patches import Rectangle
-
         self.ax = ax
         amax = float(max_displacement)
         self.scale = 1.0 if amax <= self.reach else self.reach / amax
         self.damped = bool(damped)
-        L, w, h, A = self.rest_length, self.mass_width, self.mass_height, self.reach
-        ground = -h / 2
-        self._ground = ground
+        self._ground = -self.mass_height / 2
         self.moving: list[Any] = []
-        order = iter(zorder + 0.01 * i for i in range(100))
+        self._animated = bool(animated)
+        self._order = iter(zorder + 0.01 * i for i in range(100))
+        # Static parts first, then the moving ones in drawing order.
+        right_end = self._add_frame()
+        self.dashpot = None
+        self.spring = self._moving(self._spring_line())
+        if self.damped:
+            self.rod, self.piston = self._add_dashpot_moving()
+            self.dashpot = (self.rod, self.piston)
+        self.mass = self._moving(self._mass_block())
+        self.arrow = self._moving(_arrow_patch(ax, PALETTE["green"])) if force_arrow else None
+        self.flash = self._add_flash() if blow else None
+        ax.set_xlim(-0.6, right_end + 0.6)
+        ax.set_ylim(self._ground - 0.45, self._ground + self.mass_height + 1.0)
+        ax.set_aspect("equal")
+        ax.set_axis_off()
+        self.update(0.0)
 
-        def moving(artist: Any) -> Any:
-            artist.set_zorder(next(order))
-            artist.set_animated(animated)
-            self.moving.append(artist)
-            return artist
+    # -- builders (called once, in this order, by __init__) ---------------------------
+    def _moving(self, artist: Any) -> Any:
+        """Register ``artist`` as moving: the next z-order, the animated flag."""
+        artist.set_zorder(next(self._order))
+        artist.set_animated(self._animated)
+        self.moving.append(artist)
+        return artist
 
-        # -- static parts: ground, left wall, equilibrium mark -------------------
+    def _add_frame(self) -> float:
+        """Ground, left wall, equilibrium mark and (damped) the cylinder and right wall.
+
+        Returns the x of the right end of the picture (the right wall's inner face).
+        """
+        from matplotlib.lines import Line2D
+
+        L, w, h, A = self.rest_length, self.mass_width, self.mass_height, self.reach
+        ground = self._ground
         right_end = L + w + A + 0.6
         if self.damped:
             self._rod = 2 * A + 0.8
             cyl0 = L + w + A + 0.3
             cyl1 = cyl0 + 2 * A + 1.2
             right_end = cyl1 + 0.35
-        _wall(ax, (-0.45, ground - 0.35), right_end + 0.9, 0.35)  # the ground
-        _wall(ax, (-0.45, ground), 0.45, h + 0.6)  # the left wall
-        ax.add_line(
+        _wall(self.ax, (-0.45, ground - 0.35), right_end + 0.9, 0.35)  # the ground
+        _wall(self.ax, (-0.45, ground), 0.45, h + 0.6)  # the left wall
+        self.ax.add_line(
             Line2D(
                 [L + w / 2] * 2,
                 [ground - 0.35, ground + h + 0.5],
@@ -268,81 +281,67 @@ class MassSpringDrawing:
                 zorder=1.5,
             )
         )
-        self.dashpot = None
         if self.damped:
-            # The cylinder (fixed to the right wall) and the oil in it.
-            half = 0.45
-            ax.add_patch(
-                Rectangle(
-                    (cyl0, -half),
-                    cyl1 - cyl0,
-                    2 * half,
-                    facecolor="#cfe8f7",
-                    edgecolor="none",
-                    zorder=2,
-                )
+            self._add_cylinder(cyl0, cyl1, right_end)
+        return right_end
+
+    def _add_cylinder(self, cyl0: float, cyl1: float, right_end: float) -> None:
+        """The dashpot's cylinder (fixed to the right wall), the oil in it, the wall."""
+        from matplotlib.lines import Line2D
+        from matplotlib.patches import Rectangle
+
+        half = 0.45
+        self.ax.add_patch(
+            Rectangle(
+                (cyl0, -half), cyl1 - cyl0, 2 * half, facecolor="#cfe8f7", edgecolor="none",
+                zorder=2,
             )
-            ax.add_line(
-                Line2D(
-                    [cyl0, cyl1, cyl1, cyl0],
-                    [half, half, -half, -half],
-                    color="#333333",
-                    linewidth=2.0,
-                    solid_joinstyle="miter",
-                    zorder=2.1,
-                )
+        )  # fmt: skip
+        self.ax.add_line(
+            Line2D(
+                [cyl0, cyl1, cyl1, cyl0], [half, half, -half, -half], color="#333333",
+                linewidth=2.0, solid_joinstyle="miter", zorder=2.1,
             )
-            ax.add_line(Line2D([cyl1, right_end], [0, 0], color="#333333", linewidth=2.0))
-            _wall(ax, (right_end, ground), 0.45, h + 0.6)  # the right wall
-        # -- moving parts --------------------------------------------------------
-        self.spring = moving(
-            ax.add_line(
-                Line2D([], [], color=PALETTE["blue"], linewidth=2.0, solid_joinstyle="miter")
-            )
+        )  # fmt: skip
+        self.ax.add_line(Line2D([cyl1, right_end], [0, 0], color="#333333", linewidth=2.0))
+        _wall(self.ax, (right_end, self._ground), 0.45, self.mass_height + 0.6)  # right wall
+
+    def _spring_line(self) -> Any:
+        from matplotlib.lines import Line2D
+
+        line = Line2D([], [], color=PALETTE["blue"], linewidth=2.0, solid_joinstyle="miter")
+        return self.ax.add_line(line)
+
+    def _add_dashpot_moving(self) -> tuple[Any, Any]:
+        """The rod and the piston, which move with the mass."""
+        from matplotlib.lines import Line2D
+        from matplotlib.patches import Rectangle
+
+        rod = self._moving(self.ax.add_line(Line2D([], [], color="#555555", linewidth=2.5)))
+        piston = Rectangle((0, -0.42), 0.25, 0.84, facecolor="#555555", edgecolor="#222222")
+        return rod, self._moving(self.ax.add_patch(piston))
+
+    def _mass_block(self) -> Any:
+        from matplotlib.patches import Rectangle
+
+        block = Rectangle(
+            (self.rest_length, self._ground), self.mass_width, self.mass_height,
+            facecolor=PALETTE["vermillion"], edgecolor="#222222", linewidth=1.2,
+        )  # fmt: skip
+        return self.ax.add_patch(block)
+
+    def _add_flash(self) -> tuple[Any, Any]:
+        """The hammer blow: a star on the mass's left face and an arrow towards it."""
+        from matplotlib.lines import Line2D
+
+        star = Line2D(
+            [], [], marker="*", markersize=22, color=PALETTE["yellow"],
+            markeredgecolor=PALETTE["orange"], linestyle="none",
+        )  # fmt: skip
+        return (
+            self._moving(self.ax.add_line(star)),
+            self._moving(_arrow_patch(self.ax, PALETTE["orange"])),
         )
-        if self.damped:
-            self.rod = moving(ax.add_line(Line2D([], [], color="#555555", linewidth=2.5)))
-            self.piston = moving(
-                ax.add_patch(
-                    Rectangle((0, -0.42), 0.25, 0.84, facecolor="#555555", edgecolor="#222222")
-                )
-            )
-            self.dashpot = (self.rod, self.piston)
-        self.mass = moving(
-            ax.add_patch(
-                Rectangle(
-                    (L, ground),
-                    w,
-                    h,
-                    facecolor=PALETTE["vermillion"],
-                    edgecolor="#222222",
-                    linewidth=1.2,
-                )
-            )
-        )
-        self.arrow = None
-        if force_arrow:
-            self.arrow = moving(_arrow_patch(ax, PALETTE["green"]))
-        self.flash = None
-        if blow:
-            star = Line2D(
-                [],
-                [],
-                marker="*",
-                markersize=22,
-                color=PALETTE["yellow"],
-                markeredgecolor=PALETTE["orange"],
-                linestyle="none",
-            )
-            self.flash = (
-                moving(ax.add_line(star)),
-                moving(_arrow_patch(ax, PALETTE["orange"])),
-            )
-        ax.set_xlim(-0.6, right_end + 0.6)
-        ax.set_ylim(ground - 0.45, ground + h + 1.0)
-        ax.set_aspect("equal")
-        ax.set_axis_off()
-        self.update(0.0)
 
     def mass_left(self, x: float) -> float:
         """The drawn position of the mass's left face for displacement ``x``.

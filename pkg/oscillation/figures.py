@@ -34,16 +34,24 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from . import animation, plots
-from .animation import SWEEP_R, Animation, _frame_count, _new_figure
 from .forcing import Harmonic, Impulse, Pulse
 from .model import Oscillator
-from .plots import PAPER_R
+from .player import Animation
+from .style import PAPER_R, SWEEP_R, frame_count, new_figure
 
-__all__ = ["ANIMATED", "FIGURES", "STATIC", "FigureInfo", "PaperFigure", "caption", "figure"]
+__all__ = [
+    "ANIMATED",
+    "FIGURES",
+    "STATIC",
+    "FigureInfo",
+    "PaperFigure",
+    "caption",
+    "figure",
+    "figure_info",
+]
 
-# The paper's damping constants are defined once, where they are first needed:
-# PAPER_R (Figs. 15 and 17) in oscillation.plots, SWEEP_R (Figs. 16 and 18) in
-# oscillation.animation; both stay importable from here.
+# The paper's damping constants are defined once, in oscillation.style: PAPER_R
+# (Figs. 15 and 17) and SWEEP_R (Figs. 16 and 18); both stay importable from here.
 
 
 @dataclass(frozen=True)
@@ -210,11 +218,35 @@ def caption(n: int) -> str:
     >>> caption(10).startswith("The rectangular pulse")
     True
     """
-    return _lookup(n).caption
+    return figure_info(n).caption
 
 
-def _lookup(n: Any) -> FigureInfo:
-    """The :class:`FigureInfo` of figure ``n``; a ``ValueError`` for any other value."""
+def figure_info(n: Any) -> FigureInfo:
+    """The :class:`FigureInfo` of figure ``n``; a ``ValueError`` for any other value.
+
+    Parameters
+    ----------
+    n : int
+        The figure number, 1 to 20.
+
+    Returns
+    -------
+    FigureInfo
+
+    Raises
+    ------
+    ValueError
+        When the paper has no figure ``n`` (a bool or a float is not a figure number).
+
+    Examples
+    --------
+    >>> figure_info(16).title
+    'Animation of the displacement resonance'
+    >>> figure_info(2.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: the paper has figures 1 to 20, got 2.0
+    """
     if isinstance(n, bool) or not isinstance(n, int | np.integer) or int(n) not in FIGURES:
         raise ValueError(f"the paper has figures {min(FIGURES)} to {max(FIGURES)}, got {n!r}")
     return FIGURES[int(n)]
@@ -251,7 +283,7 @@ class PaperFigure(Figure):
 
 
 def _new_static(n: int, dpi: float) -> PaperFigure:
-    fig = cast("PaperFigure", _new_figure((6.4, 4.0), dpi, PaperFigure))
+    fig = cast("PaperFigure", new_figure((6.4, 4.0), dpi, PaperFigure))
     fig.caption = FIGURES[n].caption
     fig.number = n
     return fig
@@ -292,7 +324,7 @@ def _static(n: int, dpi: float) -> PaperFigure:
 def _animated(n: int, frames: int | None, dpi: float) -> Animation:
     info = FIGURES[n]
     title = f"Fig. {n}. {info.title}"
-    common = {"dpi": dpi, "caption": info.caption}
+    common = {"dpi": dpi, "caption": info.caption, "number": n}
     nf = 150 if frames is None else frames
     if n in (2, 4, 6, 8):
         r = {2: 0, 4: 4, 6: 2, 8: Fraction(1, 5)}[n]
@@ -321,7 +353,6 @@ def _animated(n: int, frames: int | None, dpi: float) -> Animation:
             Oscillator(1, r, 4), force=Harmonic(2, 2, kind="sin"), duration=duration,
             frames=nf, title=title + f"\nm = 1, r = {r}, k = 4, f(t) = 2 sin 2t", **common,
         )  # fmt: skip
-    anim.number = n
     return anim
 
 
@@ -359,9 +390,9 @@ def figure(n: int, *, frames: int | None = None, dpi: float = 100) -> Any:
     ...
     ValueError: the paper has figures 1 to 20, got 21
     """
-    info = _lookup(n)
+    info = figure_info(n)
     if frames is not None:
-        frames = _frame_count(frames)
+        frames = frame_count(frames)
     if info.animated:
         return _animated(info.number, frames, dpi)
     return _static(info.number, dpi)

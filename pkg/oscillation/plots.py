@@ -1,7 +1,7 @@
 """Static plots: each ``plot_*(..., ax=None)`` draws on ``ax`` (or a new one) and returns it.
 
 Curves are told apart by line style as well as by colour (the Okabe-Ito palette of
-:data:`oscillation.drawing.PALETTE`), so they stay distinct in greyscale and for
+:data:`oscillation.style.PALETTE`), so they stay distinct in greyscale and for
 colour-blind readers, and each carries a label (``"r = 4"``) for its legend.
 Nothing here calls ``plt.show()``.
 
@@ -22,9 +22,20 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ._format import fmt, system_text
-from .drawing import PALETTE
-from .forcing import Force, Harmonic, Impulse, Pulse
-from .model import Oscillator
+from .convergence import pulse_errors
+from .energy import energies
+from .forcing import Force, Harmonic, Pulse
+from .model import Oscillator, _check_system
+from .style import (
+    PALETTE,
+    PAPER_R,
+    STYLES,
+    axes_or_new,
+    line_style,
+    omega_grid,
+    phase_axis,
+    time_grid,
+)
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -32,7 +43,6 @@ if TYPE_CHECKING:
 __all__ = [
     "PAPER_R",
     "STYLES",
-    "energies",
     "plot_amplitude",
     "plot_comparison",
     "plot_displacement",
@@ -43,64 +53,23 @@ __all__ = [
     "plot_pulse",
     "plot_pulse_error",
     "plot_steady_state",
-    "pulse_errors",
 ]
 
-#: The paper's damping constants in Figs. 15 and 17 (N s/m), with m = 1, k = 4.
-PAPER_R = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41)
-
-#: (colour, line style) pairs, distinguishable without colour.
-STYLES = [
-    (PALETTE["blue"], "-"),
-    (PALETTE["vermillion"], "--"),
-    (PALETTE["green"], "-."),
-    (PALETTE["purple"], ":"),
-    (PALETTE["orange"], (0, (5, 1.5, 1, 1.5, 1, 1.5))),
-    (PALETTE["black"], (0, (8, 2))),
-    (PALETTE["sky"], (0, (1, 1))),
-]
+# energies and pulse_errors moved to the numeric layer (oscillation.energy and
+# oscillation.convergence); they stay importable from here, where the book finds them.
+# PAPER_R and STYLES live in oscillation.style and stay importable from here too.
 
 
-def _axes(ax: Axes | None) -> Axes:
-    if ax is not None:
-        return ax
-    import matplotlib.pyplot as plt
-
-    return plt.figure().add_subplot()
-
-
-def _style(i: int) -> dict[str, Any]:
-    color, dash = STYLES[i % len(STYLES)]
-    return {"color": color, "linestyle": dash}
-
-
-def _grid(t: tuple[float, float] | np.typing.ArrayLike, num: int) -> np.ndarray:
-    arr = np.asarray(t, dtype=float)
-    if arr.shape == (2,):
-        return np.linspace(arr[0], arr[1], num)
-    return arr
-
-
-def _omega_grid(omega: tuple[float, float], num: int, m: Any, k: Any) -> np.ndarray:
-    """``num`` frequencies over ``omega``, plus ``sqrt(k/m)`` when it lies inside.
-
-    With the natural frequency on the grid, a phase curve passes exactly through
-    ``-π/2`` there and an amplitude curve of light damping keeps its peak.
-    """
-    w = np.linspace(float(omega[0]), float(omega[1]), num)
-    w0 = math.sqrt(float(k) / float(m))
-    if w[0] < w0 < w[-1]:
-        w = np.union1d(w, [w0])
-    return w
-
-
-def _phase_axis(ax: Axes) -> None:
-    """The phase axis ``[-π, 0]``: ticks in quarters of π, a dotted line at ``-π/2``."""
-    ax.axhline(-math.pi / 2, color=PALETTE["grey"], linestyle=":", linewidth=0.8, zorder=0.5)
-    ax.set_ylim(-math.pi * 1.02, 0.05)
-    ax.set_yticks([-math.pi, -3 * math.pi / 4, -math.pi / 2, -math.pi / 4, 0.0])
-    ax.set_yticklabels(["−π", "−3π/4", "−π/2", "−π/4", "0"])
-    ax.set_ylabel("φ = arg H(iω) (rad)")
+def _systems(systems: Any) -> list[Oscillator]:
+    """One Oscillator or a sequence of them, as a list; a TypeError naming ``systems``."""
+    if isinstance(systems, Oscillator):
+        return [systems]
+    items = list(systems) if isinstance(systems, Sequence) and not isinstance(systems, str) else []
+    if not items or not all(isinstance(s, Oscillator) for s in items):
+        raise TypeError(
+            f"systems must be an Oscillator or a non-empty sequence of them, got {systems!r}"
+        )
+    return items
 
 
 def plot_displacement(
@@ -147,14 +116,13 @@ def plot_displacement(
     >>> float(ax.get_lines()[0].get_ydata()[0])
     2.0
     """
-    ax = _axes(ax)
-    if isinstance(systems, Oscillator):
-        systems = [systems]
-    tt = _grid(t, num)
+    systems = _systems(systems)
+    ax = axes_or_new(ax)
+    tt = time_grid(t, num)
     for i, system in enumerate(systems):
         label = labels[i] if labels is not None else f"r = {fmt(system.r)}"
         x = system.response(tt, x0=x0, v0=v0, force=force)
-        ax.plot(tt, x, linewidth=1.8, label=label, **_style(i))
+        ax.plot(tt, x, linewidth=1.8, label=label, **line_style(i))
         if label_at is not None:
             xa = float(system.response([label_at], x0=x0, v0=v0, force=force)[0])
             ax.annotate(
@@ -163,7 +131,7 @@ def plot_displacement(
                 xytext=(4, 4),
                 textcoords="offset points",
                 fontsize=9,
-                color=_style(i)["color"],
+                color=line_style(i)["color"],
             )
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlim(tt[0], tt[-1])
@@ -243,7 +211,7 @@ def plot_pulse(
     >>> round(float(max(ax.get_lines()[0].get_ydata())), 6)
     0.333333
     """
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     a, w, height = float(pulse.at), float(pulse.width), pulse.height
     t0, t1 = float(t[0]), float(t[1])
     xs = [t0, a, a, a + w, a + w, t1]
@@ -316,12 +284,13 @@ def plot_forced_response(
     >>> ax.get_lines()[0].get_label()
     'x(t)'
     """
-    ax = _axes(ax)
-    tt = _grid(t, num)
-    ax.plot(tt, system.response(tt, x0=x0, v0=v0, force=force), label="x(t)", **_style(0))
+    system = _check_system(system)
+    ax = axes_or_new(ax)
+    tt = time_grid(t, num)
+    ax.plot(tt, system.response(tt, x0=x0, v0=v0, force=force), label="x(t)", **line_style(0))
     if steady:
         ss = system.steady_state(force)
-        ax.plot(tt, ss(tt), linewidth=1.4, label="steady state", **_style(1))
+        ax.plot(tt, ss(tt), linewidth=1.4, label="steady state", **line_style(1))
         ax.legend(fontsize=9, loc="lower right")
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlim(tt[0], tt[-1])
@@ -364,11 +333,12 @@ def plot_steady_state(
     >>> [line.get_label() for line in ax.get_lines()[:2]]
     ['input f(t)', 'steady-state response']
     """
-    ax = _axes(ax)
-    tt = _grid(t, num)
+    system = _check_system(system)
+    ax = axes_or_new(ax)
+    tt = time_grid(t, num)
     ss = system.steady_state(force)
-    ax.plot(tt, force(tt), linewidth=1.2, label="input f(t)", **_style(2))
-    ax.plot(tt, ss(tt), linewidth=2.4, label="steady-state response", **_style(0))
+    ax.plot(tt, force(tt), linewidth=1.2, label="input f(t)", **line_style(2))
+    ax.plot(tt, ss(tt), linewidth=2.4, label="steady-state response", **line_style(0))
     # Mark the lag: from a crest of the input to the next crest of the response.
     w = float(force.omega)
     offset = 0.0 if force.kind == "cos" else math.pi / 2
@@ -434,11 +404,11 @@ def plot_amplitude(
     >>> round(float(a[abs(w - 2).argmin()]), 6)  # 2 / (r w) at w = 2
     1.0
     """
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     w = np.linspace(float(omega[0]), float(omega[1]), num)
     for i, r in enumerate(r_values):
         mag, _ = Oscillator(m, r, k).frequency_response(w)
-        ax.plot(w, amplitude * mag, linewidth=1.8, label=f"r = {fmt(r)}", **_style(i))
+        ax.plot(w, amplitude * mag, linewidth=1.8, label=f"r = {fmt(r)}", **line_style(i))
     ax.set_xlim(w[0], w[-1])
     ax.set_ylim(bottom=0.0)
     ax.set_xlabel("ω (rad/s)")
@@ -482,97 +452,16 @@ def plot_phase(
     >>> round(float(phi[abs(w - 2).argmin()]), 6)  # -π/2 at the natural frequency
     -1.570796
     """
-    ax = _axes(ax)
-    w = _omega_grid(omega, num, m, k)
+    ax = axes_or_new(ax)
+    w = omega_grid(omega, num, m, k)
     for i, r in enumerate(r_values):
         _, phase = Oscillator(m, r, k).frequency_response(w)
-        ax.plot(w, phase, linewidth=1.8, label=f"r = {fmt(r)}", **_style(i))
-    _phase_axis(ax)
+        ax.plot(w, phase, linewidth=1.8, label=f"r = {fmt(r)}", **line_style(i))
+    phase_axis(ax)
     ax.set_xlim(w[0], w[-1])
     ax.set_xlabel("ω (rad/s)")
     ax.legend(fontsize=9, title="N s/m", title_fontsize=8)
     return ax
-
-
-def energies(
-    system: Oscillator,
-    t: np.typing.ArrayLike,
-    x0: Any = 0,
-    v0: Any = 0,
-    force: Force | None = None,
-) -> dict[str, np.ndarray]:
-    """Kinetic, potential and dissipated energy, and the work done by the force, on ``t``.
-
-    ``kinetic = m v²/2``, ``potential = k x²/2``; ``dissipated = ∫ r v² dt`` and
-    ``work = ∫ f v dt`` are integrated by the trapezoidal rule on ``t`` (increasing,
-    from 0; use a fine grid), with the velocity jump of each impulse kept out of the
-    trapezoids; an impulse ``J δ(t - a)`` adds ``J`` times the mean of the velocities
-    just before and after it to the work.
-
-    Parameters
-    ----------
-    system : Oscillator
-        The oscillator.
-    t : array_like
-        Increasing times from 0.
-    x0, v0 : number
-        Initial state.
-    force : Force, optional
-        The driving force.
-
-    Returns
-    -------
-    dict of ndarray
-        Keys ``"kinetic"``, ``"potential"``, ``"dissipated"``, ``"work"``.
-
-    Examples
-    --------
-    >>> import oscillation as osc
-    >>> t = np.linspace(0, 10, 20001)
-    >>> e = energies(osc.Oscillator(1, 0.2, 1), t, x0=2)
-    >>> total = e["kinetic"] + e["potential"] + e["dissipated"]
-    >>> bool(np.allclose(total, 2.0, atol=1e-6))  # k x0^2 / 2 is conserved overall
-    True
-    """
-    t = np.asarray(t, dtype=float)
-    m, r, k = system._floats
-    x = system.response(t, x0=x0, v0=v0, force=force)
-    v = system.velocity(t, x0=x0, v0=v0, force=force)
-    # Each blow as (time, strength, velocity just after it), in time order.
-    terms = force.terms if force is not None else ()
-    blows = sorted((float(f.at), float(f.strength)) for f in terms if isinstance(f, Impulse))
-    after = system.velocity([at for at, _ in blows], x0=x0, v0=v0, force=force) if blows else []
-    blows_after = [(at, j, float(va)) for (at, j), va in zip(blows, after, strict=True)]
-    # Integrate on t plus, at each blow, the velocity just before it: a zero-width
-    # step there carries the jump, so no trapezoid straddles it.
-    ta, va, keep = t, v, np.arange(t.size)
-    for at, j, v_after in blows_after:
-        if not t[0] < at <= t[-1]:
-            continue
-        i = int(np.searchsorted(ta, at, side="left"))
-        insert_t, insert_v = [at, at], [v_after - j / m, v_after]
-        if ta[i] == at:
-            insert_t, insert_v = insert_t[:1], insert_v[:1]
-        ta = np.insert(ta, i, insert_t)
-        va = np.insert(va, i, insert_v)
-        keep = np.where(keep >= i, keep + len(insert_t), keep)
-
-    def cumulative(values: np.ndarray) -> np.ndarray:
-        steps = 0.5 * np.diff(ta) * (values[1:] + values[:-1])
-        return np.concatenate(([0.0], np.cumsum(steps)))[keep]
-
-    dissipated = cumulative(r * va**2)
-    work = np.zeros_like(t)
-    if force is not None:
-        work = cumulative(force(ta) * va)
-        for at, j, v_after in blows_after:
-            work = work + np.where(t >= at, j * (v_after - 0.5 * j / m), 0.0)
-    return {
-        "kinetic": 0.5 * m * v**2,
-        "potential": 0.5 * k * x**2,
-        "dissipated": dissipated,
-        "work": work,
-    }
 
 
 def plot_energy(
@@ -616,7 +505,8 @@ def plot_energy(
     >>> [c.get_label() for c in ax.collections]
     ['kinetic m v²/2', 'potential k x²/2', 'dissipated ∫ r v² dt']
     """
-    ax = _axes(ax)
+    system = _check_system(system)
+    ax = axes_or_new(ax)
     tt = np.linspace(float(t[0]), float(t[1]), num)
     e = energies(system, tt, x0=x0, v0=v0, force=force)
     ax.stackplot(
@@ -625,7 +515,7 @@ def plot_energy(
         colors=[PALETTE["vermillion"], PALETTE["sky"], "#bbbbbb"],
         hatch=["", "//", ".."], edgecolor="white", linewidth=0.3,
     )  # fmt: skip
-    m, _, k = system._floats
+    m, k = float(system.m), float(system.k)
     e0 = 0.5 * m * float(v0) ** 2 + 0.5 * k * float(x0) ** 2
     ax.plot(tt, e0 + e["work"], color=PALETTE["black"], linestyle="--", label="initial + work")
     ax.set_xlim(tt[0], tt[-1])
@@ -678,15 +568,14 @@ def plot_phase_portrait(
     >>> bool(np.allclose(x**2 + v**2, 4.0))  # a circle of radius 2
     True
     """
-    ax = _axes(ax)
-    if isinstance(systems, Oscillator):
-        systems = [systems]
-    tt = _grid(t, num)
+    systems = _systems(systems)
+    ax = axes_or_new(ax)
+    tt = time_grid(t, num)
     for i, system in enumerate(systems):
         label = labels[i] if labels is not None else f"r = {fmt(system.r)}"
         x = system.response(tt, x0=x0, v0=v0, force=force)
         v = system.velocity(tt, x0=x0, v0=v0, force=force)
-        ax.plot(x, v, linewidth=1.5, label=label, **_style(i))
+        ax.plot(x, v, linewidth=1.5, label=label, **line_style(i))
     ax.plot([float(x0)], [float(v0)], marker="o", color=PALETTE["black"], linestyle="none")
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.axvline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
@@ -694,75 +583,6 @@ def plot_phase_portrait(
     ax.set_ylabel("v = x' (m/s)")
     ax.legend(fontsize=9)
     return ax
-
-
-def pulse_errors(
-    system: Oscillator,
-    at: float,
-    widths: np.typing.ArrayLike,
-    strength: float = 1.0,
-    t_max: float | None = None,
-    num: int = 4001,
-) -> np.ndarray:
-    """``max_t |x_pulse(t) - x_impulse(t)|`` for each pulse width ``eps``.
-
-    Both responses come from :meth:`Oscillator.response` (system at rest), on a grid
-    of ``num`` points over ``[0, t_max]`` (default ``5 at``, or 15 when ``at == 0``).
-
-    Parameters
-    ----------
-    system : Oscillator
-        The oscillator.
-    at : float
-        Start of the pulse, time of the impulse.
-    widths : array_like
-        Pulse widths.
-    strength : float
-        Area of the pulse, strength of the impulse.
-    t_max : float, optional
-        End of the time span.
-    num : int
-        Grid points.
-
-    Returns
-    -------
-    ndarray
-        One error per width.
-
-    Examples
-    --------
-    >>> import math, oscillation as osc
-    >>> err = pulse_errors(osc.Oscillator(1, 3, 1), math.pi, [0.1, 0.01], 5)
-    >>> bool(7 < err[0] / err[1] < 11)  # first order: ten times narrower, ~ten times closer
-    True
-    """
-    return _pulse_responses(system, at, widths, strength, t_max, num)[3]
-
-
-def _pulse_responses(
-    system: Oscillator,
-    at: float,
-    widths: np.typing.ArrayLike,
-    strength: float,
-    t_max: float | None,
-    num: int,
-) -> tuple[np.ndarray, np.ndarray, list[np.ndarray], np.ndarray]:
-    """The pulses' responses against the impulse's, for :func:`pulse_errors` and Fig. 11.
-
-    Returns the grid ``t`` (``num`` points over ``[0, t_max]``, default ``5 at`` or 15
-    when ``at == 0``), the response to ``strength * delta(t - at)``, the response to
-    each pulse ``strength * delta_eps(t - at)`` and the largest difference of each.
-    """
-    widths = np.asarray(widths, dtype=float)
-    if widths.ndim != 1 or widths.size == 0 or not np.all(widths > 0):
-        raise ValueError(f"widths must be a non-empty sequence of positive numbers, got {widths}")
-    at = float(at)
-    t_max = float(t_max) if t_max is not None else (5 * at if at > 0 else 15.0)
-    t = np.linspace(0.0, t_max, num)
-    x_impulse = system.response(t, force=Impulse(at, strength))
-    x_pulses = [system.response(t, force=Pulse(at, w, strength)) for w in widths]
-    errors = np.array([float(np.max(np.abs(xp - x_impulse))) for xp in x_pulses])
-    return t, x_impulse, x_pulses, errors
 
 
 def plot_pulse_error(
@@ -806,15 +626,16 @@ def plot_pulse_error(
     >>> ax.get_xscale(), ax.get_yscale()
     ('log', 'log')
     """
-    ax = _axes(ax)
+    system = _check_system(system)
+    ax = axes_or_new(ax)
     if widths is None:
         widths = np.logspace(-3, math.log10(3), 20)
     widths = np.asarray(widths, dtype=float)
     err = pulse_errors(system, at, widths, strength, t_max)
-    ax.loglog(widths, err, marker="o", label="max |x_ε − x_δ|", **_style(0))
+    ax.loglog(widths, err, marker="o", label="max |x_ε − x_δ|", **line_style(0))
     i = int(np.argmin(widths))
     ax.loglog(
-        widths, err[i] * widths / widths[i], label="slope 1 (∝ ε)", linewidth=1.0, **_style(1)
+        widths, err[i] * widths / widths[i], label="slope 1 (∝ ε)", linewidth=1.0, **line_style(1)
     )
     ax.set_xlabel("pulse width ε")
     ax.set_ylabel("largest difference (m)")

@@ -1,0 +1,516 @@
+"""The animation player: a figure, its moving artists and a frame function, blitted.
+
+:class:`Animation` is the engine under every animation of the package (the concrete
+ones are in :mod:`oscillation.animation`). Frames are rendered by drawing the static
+background once and then, per frame, restoring it and drawing only the moving
+artists (``copy_from_bbox`` / ``restore_region`` / ``draw_artist``). Each moving
+artist lies above everything static in its Axes, so the pixels are those of a full
+redraw of the same state (:meth:`Animation.redraw_frame`; the tests compare).
+
+In a notebook an animation shows itself as an H.264 video with play, pause and
+scrubbing (ffmpeg from the ``imageio-ffmpeg`` package, see :func:`find_ffmpeg`), or,
+when no ffmpeg is found, as matplotlib's frame-by-frame ``to_jshtml`` player.
+:meth:`Animation.save` writes ``.mp4``, ``.gif`` or ``.webp`` files.
+
+Examples
+--------
+>>> from oscillation.style import new_figure
+>>> fig = new_figure((2.0, 1.0), dpi=20)
+>>> ax = fig.add_axes((0, 0, 1, 1), xlim=(0, 2), ylim=(0, 2))
+>>> (dot,) = ax.plot([0], [0], "o", zorder=10)
+>>> anim = Animation(fig, lambda i: dot.set_data([i], [i]), [dot], times=[0.0, 0.5, 1.0])
+>>> anim
+<Animation: 3 frames, 40x20 px, 15 fps>
+>>> bool(np.array_equal(anim.frame(2), anim.redraw_frame(2)))
+True
+"""
+
+from __future__ import annotations
+
+import base64
+import contextlib
+import html
+import os
+import subprocess
+import tempfile
+from collections.abc import Callable, Iterator, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.animation import FuncAnimation
+    from matplotlib.figure import Figure
+
+__all__ = ["VIDEO_OPTIONS", "Animation", "find_ffmpeg"]
+
+#: Embedded videos are encoded with these ffmpeg settings (H.264, 4:2:0, web-friendly).
+VIDEO_OPTIONS = ("-c:v", "libx264", "-preset", "veryfast", "-crf", "30", "-pix_fmt", "yuv420p")
+
+
+def find_ffmpeg() -> str | None:
+    """The path of an ffmpeg executable, or ``None`` when there is none.
+
+    ``OSCILLATION_FFMPEG`` overrides the search (an empty value means "none", which
+    is how the tests exercise the frame-by-frame fallback); otherwise the binary
+    shipped by the ``imageio-ffmpeg`` package is used.
+
+    Returns
+    -------
+    str or None
+        The executable to run, or ``None`` when ``OSCILLATION_FFMPEG`` is empty, or
+        unset and ``imageio-ffmpeg`` has no binary for this platform.
+
+    Examples
+    --------
+    >>> path = find_ffmpeg()
+    >>> path is None or Path(path).exists()
+    True
+    """
+    override = os.environ.get("OSCILLATION_FFMPEG")
+    if override is not None:
+        return override or None
+    try:
+        import imageio_ffmpeg
+    except ImportError:  # pragma: no cover - it is a dependency
+        return None
+    try:
+        return imageio_ffmpeg.get_ffmpeg_exe()
+    except RuntimeError:  # pragma: no cover - no binary for this platform
+        return None
+
+
+class Animation:
+    """A figure, its moving artists and a frame function: renders, embeds and saves.
+
+    Everything it needs comes through the constructor. The builders of
+    :mod:`oscillation.animation` return subclasses that take, in the same way, handles
+    on what they draw: :class:`~oscillation.animation.MassSpringAnimation`,
+    :class:`~oscillation.animation.PulseAnimation` and
+    :class:`~oscillation.animation.SweepAnimation`.
+
+    Parameters
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure, with an Agg canvas (e.g. :func:`oscillation.style.new_figure`).
+    update : callable
+        ``update(i)`` puts the moving artists in the state of frame ``i``.
+    moving : sequence of Artist
+        The artists ``update`` changes, in drawing order (increasing z-order, each
+        above every static artist of its Axes); they are marked animated here.
+    times : array_like
+        The time of each frame: simulated time for a mass-spring animation, play time
+        otherwise. Its length is the number of frames.
+    fps : float
+        Frames per second when played.
+    parameter : array_like, optional
+        What changes from frame to frame (time, pulse width, damping constant).
+    parameter_name : str
+        Its name (``"t"``, ``"eps"``, ``"r"``).
+    caption : str
+        Alternative text: what the animation shows.
+    number : int, optional
+        The paper's figure number, when the animation is one of the paper's figures
+        (:func:`oscillation.figures.figure` passes it).
+
+    Examples
+    --------
+    >>> from oscillation.animation import resonance_sweep
+    >>> anim = resonance_sweep([0.25, 0.5, 1.0], dpi=30)
+    >>> anim.parameter_name, anim.parameter.tolist()
+    ('r', [0.25, 0.5, 1.0])
+    >>> bool(np.array_equal(anim.frame(1), anim.redraw_frame(1)))
+    True
+    """
+
+    def __init__(
+        self,
+        figure: Figure,
+        update: Callable[[int], None],
+        moving: Sequence[Any],
+        times: np.typing.ArrayLike,
+        *,
+        fps: float = 15.0,
+        parameter: np.typing.ArrayLike | None = None,
+        parameter_name: str = "t",
+        caption: str = "",
+        number: int | None = None,
+    ) -> None:
+        self.figure = figure
+        self._update = update
+        self.moving = list(moving)
+        self.times = np.asarray(times, dtype=float)
+        self.parameter = self.times if parameter is None else np.asarray(parameter, dtype=float)
+        self.parameter_name = parameter_name
+        self.fps = float(fps)
+        self.caption = caption
+        self.number = number
+        self._background: Any = None
+        self._frames: list[np.ndarray] | None = None
+        self._html: str | None = None
+        for artist in self.moving:
+            artist.set_animated(True)
+            artist.set_in_layout(False)
+
+    # -- basic facts ------------------------------------------------------------------
+    @property
+    def frame_count(self) -> int:
+        """The number of frames.
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> anim.frame_count
+        2
+        """
+        return len(self.times)
+
+    def __len__(self) -> int:
+        return self.frame_count
+
+    @property
+    def size(self) -> tuple[int, int]:
+        """``(width, height)`` of a frame in pixels.
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> anim.size  # 6.4 x 4 inches at 20 dpi
+        (128, 80)
+        """
+        w, h = self.figure.canvas.get_width_height()
+        return int(w), int(h)
+
+    def __repr__(self) -> str:
+        w, h = self.size
+        return f"<Animation: {self.frame_count} frames, {w}x{h} px, {self.fps:g} fps>"
+
+    # -- rendering ------------------------------------------------------------------------
+    def set_frame(self, i: int) -> None:
+        """Put the moving artists in the state of frame ``i`` (nothing is drawn).
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> anim.set_frame(1)
+        >>> anim.moving[2].get_text()
+        'r = 1.00 N s/m'
+        """
+        n = self.frame_count
+        if not -n <= i < n:
+            raise IndexError(f"frame index {i} out of range for {n} frames")
+        self._update(i % n)
+
+    def _draw_background(self) -> None:
+        canvas = self.figure.canvas
+        canvas.draw()  # animated (moving) artists are skipped
+        self._background = canvas.copy_from_bbox(self.figure.bbox)
+
+    def _blit(self, i: int) -> memoryview:
+        if self._background is None:
+            self._draw_background()
+        self.set_frame(i)
+        canvas = self.figure.canvas
+        canvas.restore_region(self._background)
+        for artist in self.moving:
+            self.figure.draw_artist(artist)
+        return canvas.buffer_rgba()
+
+    def frame(self, i: int) -> np.ndarray:
+        """Frame ``i`` as an ``(height, width, 3)`` uint8 RGB array, rendered by blitting.
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> anim.frame(-1).shape, anim.frame(0).dtype
+        ((80, 128, 3), dtype('uint8'))
+        """
+        if self._frames is not None:
+            return self._frames[i]
+        return np.asarray(self._blit(i))[..., :3].copy()
+
+    def iter_frames(self) -> Iterator[np.ndarray]:
+        """Every frame in order (RGB arrays), rendered by blitting.
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> sum(1 for _ in anim.iter_frames())
+        2
+        """
+        for i in range(self.frame_count):
+            yield self.frame(i)
+
+    @property
+    def frames(self) -> list[np.ndarray]:
+        """All frames as RGB arrays (rendered once, then kept).
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> len(anim.frames), anim.frames[0] is anim.frame(0)
+        (2, True)
+        """
+        if self._frames is None:
+            self._frames = list(self.iter_frames())
+        return self._frames
+
+    @contextlib.contextmanager
+    def full_redraw(self) -> Iterator[None]:
+        """Within this context the moving artists are ordinary: a full draw shows them.
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> with anim.full_redraw():
+        ...     anim.moving[0].get_animated()
+        False
+        >>> anim.moving[0].get_animated()
+        True
+        """
+        for artist in self.moving:
+            artist.set_animated(False)
+        try:
+            yield
+        finally:
+            for artist in self.moving:
+                artist.set_animated(True)
+
+    def redraw_frame(self, i: int) -> np.ndarray:
+        """Frame ``i`` rendered by matplotlib's full redraw (slow; for comparisons).
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> bool(np.array_equal(anim.redraw_frame(0), anim.frame(0)))
+        True
+        """
+        self.set_frame(i)
+        with self.full_redraw():
+            self.figure.canvas.draw()
+            out = np.asarray(self.figure.canvas.buffer_rgba())[..., :3].copy()
+        self._background = None  # the canvas now holds the moving artists
+        return out
+
+    def to_funcanimation(self) -> FuncAnimation:
+        """The same animation as a matplotlib ``FuncAnimation`` that redraws everything.
+
+        Save or render it inside :meth:`full_redraw` (otherwise the moving artists,
+        being animated, are left out of each full draw).
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> with anim.full_redraw():
+        ...     html = anim.to_funcanimation().to_jshtml()
+        >>> html.count("data:image/png;base64,")
+        2
+        """
+        from matplotlib.animation import FuncAnimation
+
+        self._background = None
+        return FuncAnimation(
+            self.figure,
+            self._update,
+            frames=self.frame_count,
+            interval=1000.0 / self.fps,
+            blit=False,
+            repeat=False,
+            cache_frame_data=False,
+        )
+
+    # -- encoding -----------------------------------------------------------------------
+    def _encode(self, path: Path, options: Sequence[str], fps: float) -> None:
+        ffmpeg = find_ffmpeg()
+        if ffmpeg is None:
+            raise RuntimeError(
+                "no ffmpeg found: install the imageio-ffmpeg package (or set "
+                "OSCILLATION_FFMPEG) to write videos, or save as .gif/.webp"
+            )
+        w, h = self.size
+        cached = self._frames is not None
+        cmd = [
+            ffmpeg,
+            "-y",
+            "-loglevel",
+            "error",
+            "-f",
+            "rawvideo",
+            "-pix_fmt",
+            "rgb24" if cached else "rgba",
+            "-s",
+            f"{w}x{h}",
+            "-r",
+            f"{fps:g}",
+            "-i",
+            "pipe:0",
+            "-vf",
+            "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
+            *options,
+            "-movflags",
+            "+faststart",
+            str(path),
+        ]
+        with subprocess.Popen(
+            cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
+        ) as proc:
+            assert proc.stdin is not None
+            assert proc.stderr is not None
+            try:
+                for i in range(self.frame_count):
+                    proc.stdin.write(self._frames[i] if cached else self._blit(i))
+            except BrokenPipeError:
+                pass
+            finally:
+                proc.stdin.close()
+            err = proc.stderr.read().decode(errors="replace")
+            code = proc.wait()
+        if code != 0:
+            raise RuntimeError(f"ffmpeg failed: {err.strip()}")
+
+    def to_mp4(self, fps: float | None = None) -> bytes:
+        """The animation as H.264 MP4 bytes (``VIDEO_OPTIONS``; needs ffmpeg).
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> find_ffmpeg() is None or anim.to_mp4()[4:8] == b"ftyp"
+        True
+        """
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp, "animation.mp4")
+            self._encode(path, VIDEO_OPTIONS, fps or self.fps)
+            return path.read_bytes()
+
+    def to_html5_video(self) -> str:
+        """A ``<video controls>`` element with the MP4 embedded as base64.
+
+        Raises ``ValueError`` when the video exceeds ``animation.embed_limit`` (MB).
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> find_ffmpeg() is None or anim.to_html5_video().startswith("<video controls")
+        True
+        """
+        import matplotlib as mpl
+
+        data = self.to_mp4()
+        limit = float(mpl.rcParams["animation.embed_limit"]) * 1024 * 1024
+        if len(data) > limit:
+            raise ValueError(
+                f"the video is {len(data)} bytes, more than animation.embed_limit "
+                f"({limit:.0f} bytes); raise that rcParam (in MB) to embed it"
+            )
+        w, h = self.size
+        label = html.escape(self.caption or "animation")
+        b64 = base64.b64encode(data).decode("ascii")
+        return (
+            f'<video controls loop muted playsinline preload="auto" width="{w}" '
+            f'height="{h}" aria-label="{label}" title="{label}">\n'
+            f'<source type="video/mp4" src="data:video/mp4;base64,{b64}">\n'
+            f"{label}\n</video>"
+        )
+
+    def to_jshtml(self) -> str:
+        """matplotlib's frame-by-frame HTML player (``FuncAnimation.to_jshtml``).
+
+        ``animation.embed_limit`` is raised explicitly, for this call only, to what the
+        frames need, and the result is checked to hold every frame: matplotlib would
+        otherwise drop the frames past the limit with only a log message.
+
+        Examples
+        --------
+        >>> from oscillation.animation import resonance_sweep
+        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> anim.to_jshtml().count("data:image/png;base64,")
+        2
+        """
+        import io
+
+        import matplotlib as mpl
+
+        self.set_frame(0)
+        with self.full_redraw():
+            buf = io.BytesIO()
+            self.figure.savefig(buf, format="png")
+        estimate = 1.5 * self.frame_count * len(base64.encodebytes(buf.getvalue())) / 2**20
+        found = 0
+        for _ in range(2):  # a second try sized from the first, should frames grow
+            limit = max(float(mpl.rcParams["animation.embed_limit"]), estimate + 1.0)
+            with mpl.rc_context({"animation.embed_limit": limit}), self.full_redraw():
+                html = self.to_funcanimation().to_jshtml(fps=self.fps, default_mode="once")
+            self._background = None
+            found = html.count("data:image/png;base64,")
+            if found == self.frame_count:
+                return html
+            estimate = 2.0 * limit * self.frame_count / max(found, 1)
+        raise RuntimeError(
+            f"the HTML player holds {found} of {self.frame_count} frames: "
+            "animation.embed_limit was exceeded"
+        )
+
+    def _repr_html_(self) -> str:
+        if self._html is None:
+            self._html = self.to_html5_video() if find_ffmpeg() else self.to_jshtml()
+        return self._html
+
+    def save(self, path: str | os.PathLike[str], fps: float | None = None) -> Path:
+        """Write the animation to ``path``: ``.mp4`` (H.264), ``.gif`` or ``.webp``.
+
+        Parameters
+        ----------
+        path : str or PathLike
+            Output file; the suffix chooses the format.
+        fps : float, optional
+            Playback rate (default :attr:`fps`).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+
+        Examples
+        --------
+        >>> import tempfile, oscillation as osc
+        >>> from oscillation.animation import mass_spring
+        >>> anim = mass_spring(osc.Oscillator(1, 0, 1), x0=2, frames=3, dpi=30)
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     anim.save(Path(tmp, "undamped.gif")).stat().st_size > 0
+        True
+        """
+        path = Path(path)
+        fps = float(fps or self.fps)
+        suffix = path.suffix.lower()
+        if suffix == ".mp4":
+            self._encode(path, VIDEO_OPTIONS, fps)
+        elif suffix in (".gif", ".webp"):
+            from PIL import Image
+
+            images = [Image.fromarray(f) for f in self.iter_frames()]
+            duration = round(1000.0 / fps)
+            if suffix == ".gif":
+                images = [im.convert("P", palette=Image.Palette.ADAPTIVE) for im in images]
+                extra: dict[str, Any] = {"optimize": False, "disposal": 1}
+            else:
+                extra = {"quality": 80, "method": 4}
+            images[0].save(
+                path, save_all=True, append_images=images[1:], duration=duration, loop=0, **extra
+            )
+        else:
+            raise ValueError(
+                f"unsupported animation format {path.suffix!r}: use .mp4, .gif or .webp"
+            )
+        return path

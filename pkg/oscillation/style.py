@@ -1,0 +1,189 @@
+"""Shared picture conventions: colours, line styles, grids, axes and figures, frame counts.
+
+One place for what every picture module (:mod:`~oscillation.plots`,
+:mod:`~oscillation.drawing`, :mod:`~oscillation.animation`, :mod:`~oscillation.figures`)
+draws the same way, as python-control's ``ctrlplot`` module does for its plots. The
+module is meant for those modules; it loads matplotlib only inside the functions that
+make figures or axes.
+
+Examples
+--------
+>>> PALETTE["blue"], line_style(1)
+('#0072B2', {'color': '#D55E00', 'linestyle': '--'})
+>>> omega_grid((1.0, 3.0), 3, m=1, k=4).tolist()  # sqrt(k/m) = 2 is on the grid already
+[1.0, 2.0, 3.0]
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+__all__ = [
+    "PALETTE",
+    "PAPER_R",
+    "STYLES",
+    "SWEEP_R",
+    "axes_or_new",
+    "frame_count",
+    "line_style",
+    "new_figure",
+    "omega_grid",
+    "phase_axis",
+    "time_grid",
+]
+
+#: Okabe-Ito colours: distinguishable for the common colour-vision deficiencies.
+PALETTE = {
+    "black": "#000000",
+    "orange": "#E69F00",
+    "sky": "#56B4E9",
+    "green": "#009E73",
+    "yellow": "#F0E442",
+    "blue": "#0072B2",
+    "vermillion": "#D55E00",
+    "purple": "#CC79A7",
+    "grey": "#7F7F7F",
+}
+
+#: (colour, line style) pairs, distinguishable without colour.
+STYLES = [
+    (PALETTE["blue"], "-"),
+    (PALETTE["vermillion"], "--"),
+    (PALETTE["green"], "-."),
+    (PALETTE["purple"], ":"),
+    (PALETTE["orange"], (0, (5, 1.5, 1, 1.5, 1, 1.5))),
+    (PALETTE["black"], (0, (8, 2))),
+    (PALETTE["sky"], (0, (1, 1))),
+]
+
+#: The paper's damping constants in Figs. 15 and 17 (N s/m), with m = 1, k = 4.
+PAPER_R = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41)
+
+#: The damping constants of the sweeps in Figs. 16 and 18: r = 0.05 i, i = 1..28 (N s/m).
+SWEEP_R = tuple(round(0.05 * i, 2) for i in range(1, 29))
+
+
+def line_style(i: int) -> dict[str, Any]:
+    """The colour and line style of curve ``i`` (cycling through :data:`STYLES`).
+
+    Examples
+    --------
+    >>> line_style(0) == line_style(len(STYLES))
+    True
+    """
+    color, dash = STYLES[i % len(STYLES)]
+    return {"color": color, "linestyle": dash}
+
+
+def time_grid(t: tuple[float, float] | np.typing.ArrayLike, num: int) -> np.ndarray:
+    """``num`` times over the span ``t = (start, stop)``, or the times ``t`` themselves.
+
+    Examples
+    --------
+    >>> time_grid((0, 1), 3).tolist(), time_grid([0.0, 0.5, 2.0], 3).tolist()
+    ([0.0, 0.5, 1.0], [0.0, 0.5, 2.0])
+    """
+    arr = np.asarray(t, dtype=float)
+    if arr.shape == (2,):
+        return np.linspace(arr[0], arr[1], num)
+    return arr
+
+
+def omega_grid(omega: tuple[float, float], num: int, m: Any, k: Any) -> np.ndarray:
+    """``num`` frequencies over ``omega``, plus ``sqrt(k/m)`` when it lies inside.
+
+    With the natural frequency on the grid, a phase curve passes exactly through
+    ``-π/2`` there and an amplitude curve of light damping keeps its peak.
+
+    Examples
+    --------
+    >>> omega_grid((1.0, 3.0), 2, m=1, k=4).tolist()
+    [1.0, 2.0, 3.0]
+    """
+    w = np.linspace(float(omega[0]), float(omega[1]), num)
+    w0 = math.sqrt(float(k) / float(m))
+    if w[0] < w0 < w[-1]:
+        w = np.union1d(w, [w0])
+    return w
+
+
+def phase_axis(ax: Axes) -> None:
+    """The phase axis ``[-π, 0]``: ticks in quarters of π, a dotted line at ``-π/2``.
+
+    Examples
+    --------
+    >>> ax = new_figure((2, 2), 20).add_subplot()
+    >>> phase_axis(ax)
+    >>> ax.get_ylabel()
+    'φ = arg H(iω) (rad)'
+    """
+    ax.axhline(-math.pi / 2, color=PALETTE["grey"], linestyle=":", linewidth=0.8, zorder=0.5)
+    ax.set_ylim(-math.pi * 1.02, 0.05)
+    ax.set_yticks([-math.pi, -3 * math.pi / 4, -math.pi / 2, -math.pi / 4, 0.0])
+    ax.set_yticklabels(["−π", "−3π/4", "−π/2", "−π/4", "0"])
+    ax.set_ylabel("φ = arg H(iω) (rad)")
+
+
+def new_figure(
+    figsize: tuple[float, float], dpi: float, figure_class: type[Figure] | None = None
+) -> Figure:
+    """A figure (of ``figure_class``, default ``Figure``) on an Agg canvas, outside pyplot.
+
+    Pyplot never sees it, so a notebook shows no stray static image of it.
+
+    Examples
+    --------
+    >>> new_figure((6.4, 4.0), 10).canvas.get_width_height()
+    (64, 40)
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = (figure_class or Figure)(figsize=figsize, dpi=dpi)
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def axes_or_new(ax: Axes | None) -> Axes:
+    """``ax`` itself, or the Axes of a new pyplot figure (which a notebook shows).
+
+    Examples
+    --------
+    >>> ax = axes_or_new(None)
+    >>> axes_or_new(ax) is ax
+    True
+    """
+    if ax is not None:
+        return ax
+    import matplotlib.pyplot as plt
+
+    return plt.figure().add_subplot()
+
+
+def frame_count(frames: Any, name: str = "frames") -> int:
+    """``frames`` as an ``int >= 1``; the one check of a frame count, for every caller.
+
+    A non-integer (a bool or a float too) is a ``TypeError``, a count below 1 a
+    ``ValueError``; both messages name the parameter and the value.
+
+    Examples
+    --------
+    >>> frame_count(np.int64(3))
+    3
+    >>> frame_count(True)
+    Traceback (most recent call last):
+    ...
+    TypeError: frames must be a positive integer, got True
+    """
+    if isinstance(frames, bool) or not isinstance(frames, int | np.integer):
+        raise TypeError(f"{name} must be a positive integer, got {frames!r}")
+    if frames < 1:
+        raise ValueError(f"{name} must be a positive integer, got {frames!r}")
+    return int(frames)
