@@ -316,3 +316,43 @@ def test_phase_dot_marks_minus_half_pi_at_the_natural_frequency():
         assert list(anim.moving[1].get_ydata()) == [-math.pi / 2]
         i0 = int(np.flatnonzero(anim.omega == 2.0)[0])  # w0 = 2 lies on the grid
         assert anim.line.get_ydata()[i0] == pytest.approx(-math.pi / 2, abs=1e-15)
+
+
+def test_not_a_system_is_a_type_error():
+    for build in (
+        lambda: mass_spring((1, 2, 3)),
+        lambda: pulse_convergence((1, 2, 3), 1.0, [0.5]),
+    ):
+        with pytest.raises(TypeError, match=r"system must be an Oscillator, got \(1, 2, 3\)"):
+            build()
+
+
+def test_the_player_names_stay_importable_from_animation():
+    from oscillation import animation, player
+
+    for name in ("Animation", "find_ffmpeg", "VIDEO_OPTIONS"):
+        assert getattr(animation, name) is getattr(player, name)
+        assert name in animation.__all__
+    assert all(hasattr(animation, name) for name in animation.__all__)
+    assert "matplotlib" not in player.__dict__  # the engine imports matplotlib on use only
+
+
+def test_handles_come_through_the_constructor():
+    from oscillation.style import new_figure
+
+    fig = new_figure((2.0, 1.0), dpi=20)
+    ax = fig.add_axes((0, 0, 1, 1), xlim=(0, 3), ylim=(0, 3))
+    (line,) = ax.plot([0, 1], [0, 0], zorder=10)
+    curves = [np.array([0.0, 1.0]), np.array([2.0, 3.0])]
+    anim = SweepAnimation(
+        fig, lambda i: line.set_ydata(curves[i]), [line], [0.0, 0.5], fps=2, number=16,
+        omega=[0.0, 1.0], curves=curves, line=line, parameter=[0.1, 0.2], parameter_name="r",
+    )  # fmt: skip
+    assert anim.number == 16
+    assert anim.line is line
+    assert anim.omega.tolist() == [0.0, 1.0]
+    assert line.get_animated()
+    anim.set_frame(1)
+    assert line.get_ydata().tolist() == [2.0, 3.0]
+    assert np.array_equal(anim.frame(1), anim.redraw_frame(1))
+    assert mass_spring(osc.Oscillator(1, 1, 1), frames=2, dpi=DPI, number=4).number == 4

@@ -9,6 +9,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
+from _plot_helpers import curves
 from matplotlib.figure import Figure
 
 from oscillation.animation import Animation
@@ -18,12 +19,8 @@ SMALL = {"frames": 6, "dpi": 30}
 EMBED_LIMIT = 400 * 1024  # bytes per embedded animation
 
 
-def _curves(ax):
-    return [line for line in ax.get_lines() if not line.get_label().startswith("_")]
-
-
 def _labels(fig):
-    return [line.get_label() for line in _curves(fig.axes[0])]
+    return [line.get_label() for line in curves(fig.axes[0])]
 
 
 def test_the_paper_numbering():
@@ -63,7 +60,7 @@ def test_animated_figure_builds_with_requested_frames(n):
 def test_fig1_undamped_cosine():
     # The caption says x(0) = 2 m; the paper's plotting command passes x0 = 1
     # (book/_data/misprints.md). The figure follows the caption: 2 cos t.
-    (line,) = _curves(figure(1).axes[0])
+    (line,) = curves(figure(1).axes[0])
     t, x = line.get_data()
     assert (t[0], t[-1]) == (0.0, 19.0)
     assert np.allclose(x, 2 * np.cos(t), atol=1e-12)
@@ -72,7 +69,7 @@ def test_fig1_undamped_cosine():
 def test_fig3_overdamped_r_4_7_10():
     fig = figure(3)
     assert _labels(fig) == ["r = 4", "r = 7", "r = 10"]
-    for r, line in zip((4, 7, 10), _curves(fig.axes[0]), strict=True):
+    for r, line in zip((4, 7, 10), curves(fig.axes[0]), strict=True):
         t, x = line.get_data()
         g = math.sqrt(r * r - 4)
         s1, s2 = (-r + g) / 2, (-r - g) / 2
@@ -83,14 +80,14 @@ def test_fig3_overdamped_r_4_7_10():
 def test_fig5_critical():
     fig = figure(5)
     assert _labels(fig) == ["r = 2"]
-    t, x = _curves(fig.axes[0])[0].get_data()
+    t, x = curves(fig.axes[0])[0].get_data()
     assert np.allclose(x, 2 * np.exp(-t) + 2 * np.exp(-t) * t, atol=1e-12)
 
 
 def test_fig7_underdamped_r_half_and_fifth():
     fig = figure(7)
     assert _labels(fig) == ["r = 1/2", "r = 1/5"]
-    t, x = _curves(fig.axes[0])[1].get_data()
+    t, x = curves(fig.axes[0])[1].get_data()
     # The paper's x(t) for r = 1/5.
     w = 3 * math.sqrt(11) / 10
     paper = 2 * np.exp(-t / 10) * np.cos(w * t) + 2 / 33 * math.sqrt(11) * np.exp(
@@ -109,21 +106,21 @@ def test_fig9_compares_the_three_cases():
 
 
 def test_fig10_pulse_a_pi_eps_3():
-    t, y = _curves(figure(10).axes[0])[0].get_data()
+    t, y = curves(figure(10).axes[0])[0].get_data()
     assert t[2] == pytest.approx(math.pi)
     assert t[3] == pytest.approx(math.pi + 3)
     assert max(y) == pytest.approx(1 / 3)
 
 
 def test_fig13_forced_response_is_the_papers_solution():
-    t, x = _curves(figure(13).axes[0])[0].get_data()
+    t, x = curves(figure(13).axes[0])[0].get_data()
     assert (t[0], t[-1]) == (0.0, 40.0)
     paper = 4 * np.sin(2 * t) - 4.007835463 * np.exp(-0.125 * t) * np.sin(1.996089928 * t)
     assert np.allclose(x, paper, atol=2e-8)
 
 
 def test_fig14_input_and_steady_state():
-    lines = _curves(figure(14).axes[0])
+    lines = curves(figure(14).axes[0])
     (t, f), (_, xs) = lines[0].get_data(), lines[1].get_data()
     assert (t[0], t[-1]) == (30.0, 39.0)
     assert np.allclose(f, 2 * np.cos(2 * t))
@@ -136,7 +133,7 @@ def test_fig15_amplitude_for_the_papers_r():
     fig = figure(15)
     rs = (0.1, 0.25, 0.5, 0.75, 1, 1.41)
     assert _labels(fig) == [f"r = {r:g}" for r in rs]
-    for r, line in zip(rs, _curves(fig.axes[0]), strict=True):
+    for r, line in zip(rs, curves(fig.axes[0]), strict=True):
         w, a = line.get_data()
         assert (w[0], w[-1]) == (1.0, 3.0)
         assert np.allclose(a, 2 / np.sqrt(w**4 - 8 * w**2 + 16 + r**2 * w**2))
@@ -146,7 +143,7 @@ def test_fig17_phase_for_the_papers_r():
     fig = figure(17)
     rs = (0.1, 0.25, 0.5, 0.75, 1, 1.41)
     assert _labels(fig) == [f"r = {r:g}" for r in rs]
-    for r, line in zip(rs, _curves(fig.axes[0]), strict=True):
+    for r, line in zip(rs, curves(fig.axes[0]), strict=True):
         w, phi = line.get_data()
         assert np.allclose(phi, np.arctan2(-r * w, -(w**2) + 4), atol=1e-12)
 

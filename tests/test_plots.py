@@ -8,14 +8,10 @@ from fractions import Fraction
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from _plot_helpers import curves
 
 import oscillation as osc
 from oscillation import plots
-
-
-def _curves(ax):
-    """The data lines of an Axes (leaving out reference lines such as x = 0)."""
-    return [line for line in ax.get_lines() if not line.get_label().startswith("_")]
 
 
 def overdamped(r, t, x0=2.0):
@@ -32,7 +28,7 @@ def underdamped(r, t, x0=2.0):
 
 def test_displacement_curves_are_the_closed_forms():
     ax = plots.plot_displacement([osc.Oscillator(1, r, 1) for r in (4, 7, 10)], x0=2)
-    lines = _curves(ax)
+    lines = curves(ax)
     assert [line.get_label() for line in lines] == ["r = 4", "r = 7", "r = 10"]
     for r, line in zip((4, 7, 10), lines, strict=True):
         t, x = line.get_data()
@@ -46,8 +42,8 @@ def test_displacement_curves_are_the_closed_forms():
 def test_fractions_are_labelled_as_fractions():
     systems = [osc.Oscillator(1, Fraction(1, 2), 1), osc.Oscillator(1, Fraction(1, 5), 1)]
     ax = plots.plot_displacement(systems, x0=2, label_at=6.5)
-    assert [line.get_label() for line in _curves(ax)] == ["r = 1/2", "r = 1/5"]
-    for r, line in zip((0.5, 0.2), _curves(ax), strict=True):
+    assert [line.get_label() for line in curves(ax)] == ["r = 1/2", "r = 1/5"]
+    for r, line in zip((0.5, 0.2), curves(ax), strict=True):
         t, x = line.get_data()
         assert np.allclose(x, underdamped(r, t), atol=1e-12)
     assert {text.get_text() for text in ax.texts} == {"r = 1/2", "r = 1/5"}
@@ -62,13 +58,13 @@ def test_plot_uses_the_given_axes_and_opens_no_other_figure():
 
 def test_comparison_names_the_damping_cases():
     ax = plots.plot_comparison((7, 2, Fraction(1, 2), Fraction(1, 5)))
-    assert [line.get_label() for line in _curves(ax)] == [
+    assert [line.get_label() for line in curves(ax)] == [
         "r = 7 (overdamped)",
         "r = 2 (critically damped)",
         "r = 1/2 (underdamped)",
         "r = 1/5 (underdamped)",
     ]
-    t, x = _curves(ax)[1].get_data()
+    t, x = curves(ax)[1].get_data()
     assert np.allclose(x, 2 * (1 + t) * np.exp(-t), atol=1e-12)
 
 
@@ -82,7 +78,7 @@ def test_comparison_names_the_damping_cases():
     ],
 )
 def test_curves_differ_by_line_style_not_only_colour(make):
-    lines = _curves(make())
+    lines = curves(make())
     dashes = [(line.get_linestyle(), str(line._dash_pattern)) for line in lines]
     assert len(set(dashes)) == len(lines)
     assert len({line.get_color() for line in lines}) == len(lines)
@@ -91,8 +87,8 @@ def test_curves_differ_by_line_style_not_only_colour(make):
 def test_amplitude_is_the_papers_formula():
     rs = (0.1, 0.25, 0.5, 0.75, 1, 1.41)
     ax = plots.plot_amplitude(rs, m=1, k=4, amplitude=2)
-    assert [line.get_label() for line in _curves(ax)] == [f"r = {r:g}" for r in rs]
-    for r, line in zip(rs, _curves(ax), strict=True):
+    assert [line.get_label() for line in curves(ax)] == [f"r = {r:g}" for r in rs]
+    for r, line in zip(rs, curves(ax), strict=True):
         w, a = line.get_data()
         assert np.allclose(a, 2 / np.sqrt(w**4 - 8 * w**2 + 16 + r**2 * w**2), rtol=1e-12)
 
@@ -100,7 +96,7 @@ def test_amplitude_is_the_papers_formula():
 def test_phase_is_the_papers_formula():
     rs = (0.1, 0.25, 0.5, 0.75, 1, 1.41)
     ax = plots.plot_phase(rs)
-    for r, line in zip(rs, _curves(ax), strict=True):
+    for r, line in zip(rs, curves(ax), strict=True):
         w, phi = line.get_data()
         assert np.allclose(phi, np.arctan2(-r * w, 4 - w**2), atol=1e-12)
         assert np.all((phi <= 0) & (phi >= -math.pi))
@@ -108,7 +104,7 @@ def test_phase_is_the_papers_formula():
 
 def test_pulse_has_unit_area_and_the_papers_height():
     ax = plots.plot_pulse(osc.Pulse(at=math.pi, width=3), t=(0, 10))
-    t, y = _curves(ax)[0].get_data()
+    t, y = curves(ax)[0].get_data()
     area = sum((t[i + 1] - t[i]) * y[i] for i in range(len(t) - 1) if y[i] == y[i + 1])
     assert area == pytest.approx(1.0)
     assert max(y) == pytest.approx(1 / 3)
@@ -119,56 +115,50 @@ def test_pulse_has_unit_area_and_the_papers_height():
 def test_forced_response_and_steady_state():
     system, force = osc.Oscillator(1, 0.25, 4), osc.Harmonic(2, 2)
     ax = plots.plot_forced_response(system, force, steady=True)
-    t, x = _curves(ax)[0].get_data()
+    t, x = curves(ax)[0].get_data()
     # The paper's solution: 4 sin 2t - 4.007835463 e^{-t/8} sin(1.996089928 t).
     paper = 4 * np.sin(2 * t) - 4.007835463 * np.exp(-0.125 * t) * np.sin(1.996089928 * t)
     assert np.allclose(x, paper, atol=2e-8)
-    _, xs = _curves(ax)[1].get_data()
+    _, xs = curves(ax)[1].get_data()
     assert np.allclose(xs, 4 * np.sin(2 * t), atol=1e-12)
 
     ax = plots.plot_steady_state(system, force, t=(30, 39))
-    (t, f), (_, xs) = (line.get_data() for line in _curves(ax)[:2])
+    (t, f), (_, xs) = (line.get_data() for line in curves(ax)[:2])
     assert np.allclose(f, 2 * np.cos(2 * t))
     assert np.allclose(xs, 4 * np.cos(2 * t - math.pi / 2), atol=1e-12)
     assert any("φ = -1.57" in text.get_text() for text in ax.texts)
 
 
-def test_energy_balance_with_and_without_force():
-    t = np.linspace(0, 20, 40001)
-    e = plots.energies(osc.Oscillator(1, 0.5, 1), t, x0=2)
-    assert np.allclose(e["kinetic"] + e["potential"] + e["dissipated"], 2.0, atol=1e-6)
-    assert np.all(e["work"] == 0)
-    force = osc.Harmonic(2, 2)
-    e = plots.energies(osc.Oscillator(1, 0.25, 4), t, force=force)
-    total = e["kinetic"] + e["potential"] + e["dissipated"]
-    assert np.allclose(total, e["work"], atol=1e-5)
-    # A blow 5 delta(t - pi) on a mass at rest gives it m v^2 / 2 = 12.5 J at once.
-    blow = osc.Impulse(math.pi, 5)
-    e = plots.energies(osc.Oscillator(1, 3, 1), t, force=blow)
-    after = t >= math.pi
-    assert np.allclose(e["work"][after], 12.5)
-    total = e["kinetic"] + e["potential"] + e["dissipated"]
-    assert np.allclose(total, e["work"], atol=1e-3)
+def test_energy_plot_stacks_the_energies():
+    # the numbers themselves are tested in test_energy.py
     ax = plots.plot_energy(osc.Oscillator(1, 0.2, 1), x0=2)
     assert len(ax.collections) == 3
+    _, total = ax.get_lines()[0].get_data()
+    assert np.all(total == 2.0)  # k x0^2 / 2 and no work without a force
+    with pytest.raises(ValueError, match="t must start at 0"):
+        plots.plot_energy(osc.Oscillator(1, 0.2, 1), x0=2, t=(1.0, 5.0))
 
 
-def test_energy_of_two_blows():
-    # m = k = 1, r = 0, at rest, blows of 1 at t = 1 and t = 2: x = sin(t - 1) + sin(t - 2)
-    # after both. The first blow does work 1/2; the second meets v = cos 1 and leaves
-    # cos 1 + 1, so it does 1 * (cos 1 + (cos 1 + 1)) / 2; in all 1 + cos 1 = (x^2 + v^2)/2.
-    t = np.linspace(0, 4, 4001)
-    force = osc.Impulse(2, 1) + osc.Impulse(1, 1)  # out of time order on purpose
-    e = plots.energies(osc.Oscillator(1, 0, 1), t, force=force)
-    assert np.all(e["work"][t < 1] == 0)
-    assert np.allclose(e["work"][(t >= 1) & (t < 2)], 0.5)
-    assert np.allclose(e["work"][t >= 2], 1 + math.cos(1))
-    late = t > 2
-    x = np.sin(t[late] - 1) + np.sin(t[late] - 2)
-    v = np.cos(t[late] - 1) + np.cos(t[late] - 2)
-    assert np.allclose(e["kinetic"][late] + e["potential"][late], (x**2 + v**2) / 2)
-    assert np.allclose(e["kinetic"] + e["potential"], e["work"], atol=1e-9)
-    assert np.all(e["dissipated"] == 0)
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: plots.plot_forced_response((1, 2, 3), osc.Harmonic(1, 1)),
+        lambda: plots.plot_steady_state((1, 2, 3), osc.Harmonic(1, 1)),
+        lambda: plots.plot_energy((1, 2, 3)),
+        lambda: plots.plot_pulse_error((1, 2, 3), 1.0, [0.1]),
+    ],
+)
+def test_not_a_system_is_a_type_error(make):
+    with pytest.raises(TypeError, match=r"system must be an Oscillator, got \(1, 2, 3\)"):
+        make()
+    assert plt.get_fignums() == []  # checked before any figure is opened
+
+
+@pytest.mark.parametrize("bad", [(1, 2, 3), [], "r = 1", [osc.Oscillator(1, 1, 1), 3]])
+def test_systems_must_be_oscillators(bad):
+    for plot in (plots.plot_displacement, plots.plot_phase_portrait):
+        with pytest.raises(TypeError, match="systems must be an Oscillator or a non-empty"):
+            plot(bad)
 
 
 def test_phase_axis_is_shared_by_plot_and_sweep():
@@ -181,7 +171,7 @@ def test_phase_axis_is_shared_by_plot_and_sweep():
         assert [t.get_text() for t in a.get_yticklabels()] == ["−π", "−3π/4", "−π/2", "−π/4", "0"]
         assert a.get_ylabel() == "φ = arg H(iω) (rad)"
     # 10 points from 1 to 3 miss w0 = 2: it is added, and the curve passes through -π/2 there
-    w, phi = _curves(plots.plot_phase([0.5], num=10))[0].get_data()
+    w, phi = curves(plots.plot_phase([0.5], num=10))[0].get_data()
     assert len(w) == 11
     assert np.all(np.diff(w) > 0)
     assert phi[w == 2.0].tolist() == [pytest.approx(-math.pi / 2, abs=1e-15)]
@@ -191,9 +181,9 @@ def test_phase_portrait_is_a_circle_when_undamped():
     ax = plots.plot_phase_portrait(
         [osc.Oscillator(1, 0, 1), osc.Oscillator(1, 0.2, 1)], x0=2, t=(0, 20)
     )
-    x, v = _curves(ax)[0].get_data()
+    x, v = curves(ax)[0].get_data()
     assert np.allclose(x**2 + v**2, 4.0)
-    x, v = _curves(ax)[1].get_data()
+    x, v = curves(ax)[1].get_data()
     assert (x[-1] ** 2 + v[-1] ** 2) < 4 * math.exp(-0.2 * 20) * 1.3  # spirals inwards
 
 

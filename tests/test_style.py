@@ -1,0 +1,52 @@
+"""The shared picture conventions: one definition each, found under the old names too."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from oscillation import animation, drawing, figures, plots, style
+
+
+def test_old_names_are_the_style_objects():
+    assert drawing.PALETTE is style.PALETTE
+    assert plots.PAPER_R is style.PAPER_R is figures.PAPER_R
+    assert animation.SWEEP_R is style.SWEEP_R is figures.SWEEP_R
+    assert plots.STYLES is style.STYLES
+
+
+def test_line_styles_differ_without_colour():
+    dashes = [str(style.line_style(i)["linestyle"]) for i in range(len(style.STYLES))]
+    assert len(set(dashes)) == len(style.STYLES)
+    assert style.line_style(len(style.STYLES)) == style.line_style(0)
+
+
+def test_omega_grid_holds_the_natural_frequency():
+    w = style.omega_grid((1.0, 3.0), 10, m=1, k=4)
+    assert len(w) == 11
+    assert 2.0 in w
+    assert np.all(np.diff(w) > 0)
+    assert len(style.omega_grid((2.5, 3.0), 10, m=1, k=4)) == 10  # sqrt(k/m) = 2 lies outside
+
+
+def test_phase_axis():
+    ax = style.new_figure((2, 2), 20).add_subplot()
+    style.phase_axis(ax)
+    assert ax.get_ylim() == pytest.approx((-1.02 * math.pi, 0.05))
+
+
+@pytest.mark.parametrize(("bad", "error"), [(0, ValueError), (-2, ValueError), (True, TypeError),
+                                            (2.0, TypeError), ("3", TypeError)])  # fmt: skip
+def test_frame_count_names_its_parameter(bad, error):
+    with pytest.raises(error, match=f"steps must be a positive integer, got {bad!r}"):
+        style.frame_count(bad, "steps")
+
+
+def test_new_figure_is_outside_pyplot():
+    import matplotlib.pyplot as plt
+
+    fig = style.new_figure((6.4, 4.0), 10)
+    assert fig.canvas.get_width_height() == (64, 40)
+    assert plt.get_fignums() == []
