@@ -33,7 +33,7 @@ from ._format import describe_force, fmt, system_text
 from .convergence import PulseResponses, pulse_responses
 from .forcing import Force, Impulse
 from .model import _check_system
-from .player import VIDEO_OPTIONS, Animation, find_ffmpeg
+from .player import VIDEO_OPTIONS, Animation, Panel, compose, find_ffmpeg
 from .style import PALETTE, PAPER_R, SWEEP_R, frame_count, new_figure, omega_grid, phase_axis
 
 if TYPE_CHECKING:
@@ -83,13 +83,9 @@ class MassSpringAnimation(Animation):
         The kinetic, potential and dissipated parts of the energy bar (``None``
         without ``energy=True``).
     **options
-        ``fps``, ``parameter``, ``parameter_name``, ``caption``, ``number`` of
-        :class:`Animation`.
+        The keywords of :class:`Animation` (``fps``, ``caption``, ``number``, ...).
 
-    Attributes
-    ----------
-    system, x, marker, drawing, force_marker, energy_bars
-        The parameters of the same names.
+    Each keyword parameter is kept as the attribute of the same name.
     """
 
     def __init__(
@@ -130,13 +126,9 @@ class PulseAnimation(Animation):
     errors : array_like
         The largest difference from the impulse response, one per frame.
     **options
-        ``fps``, ``parameter``, ``parameter_name``, ``caption``, ``number`` of
-        :class:`Animation`.
+        The keywords of :class:`Animation` (``fps``, ``caption``, ``number``, ...).
 
-    Attributes
-    ----------
-    t, pulse_line, errors
-        The parameters of the same names.
+    Each keyword parameter is kept as the attribute of the same name.
     """
 
     def __init__(
@@ -171,13 +163,9 @@ class SweepAnimation(Animation):
     line : matplotlib.lines.Line2D
         The moving curve.
     **options
-        ``fps``, ``parameter``, ``parameter_name``, ``caption``, ``number`` of
-        :class:`Animation`.
+        The keywords of :class:`Animation` (``fps``, ``caption``, ``number``, ...).
 
-    Attributes
-    ----------
-    omega, curves, line
-        The parameters of the same names.
+    Each keyword parameter is kept as the attribute of the same name.
     """
 
     def __init__(
@@ -196,23 +184,6 @@ class SweepAnimation(Animation):
         self.omega = np.asarray(omega, dtype=float)
         self.curves = curves
         self.line = line
-
-
-class _Panel(NamedTuple):
-    """One panel of an animation: its moving artists (in drawing order) and their update."""
-
-    moving: list[Any]
-    update: Callable[[int], None]
-
-
-def _compose(panels: Sequence[_Panel]) -> _Panel:
-    """The panels as one: their moving artists in order, one update calling each."""
-
-    def update(i: int) -> None:
-        for panel in panels:
-            panel.update(i)
-
-    return _Panel([a for panel in panels for a in panel.moving], update)
 
 
 # -- the mass-spring animation ---------------------------------------------------------------
@@ -282,7 +253,7 @@ def _mass_spring_axes(
 
 def _mechanism_panel(
     ax: Axes, motion: _Motion, *, damped: bool
-) -> tuple[MassSpringDrawing, _Panel]:
+) -> tuple[MassSpringDrawing, Panel]:
     """The mass on its spring; the force arrow and the blow's flash when there are any."""
     from .drawing import MassSpringDrawing
 
@@ -305,10 +276,10 @@ def _mechanism_panel(
         rel = float(f[i]) / scale if f is not None and scale > 0 else 0.0
         drawing.update(x[i], force=rel, blow=blow)
 
-    return drawing, _Panel(list(drawing.moving), update)
+    return drawing, Panel(list(drawing.moving), update)
 
 
-def _curve_panel(ax: Axes, motion: _Motion, *, xlabel: bool) -> _Panel:
+def _curve_panel(ax: Axes, motion: _Motion, *, xlabel: bool) -> Panel:
     """``x(t)`` over the whole span, the impulses marked; a square and a clock move."""
     ax.plot(motion.t, motion.x_curve, color=PALETTE["blue"], linewidth=1.6)
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
@@ -340,10 +311,10 @@ def _curve_panel(ax: Axes, motion: _Motion, *, xlabel: bool) -> _Panel:
         marker.set_data([times[i]], [x[i]])
         clock.set_text(f"t = {times[i]:.2f} s")
 
-    return _Panel([marker, clock], update)
+    return Panel([marker, clock], update)
 
 
-def _force_panel(ax: Axes, motion: _Motion) -> _Panel:
+def _force_panel(ax: Axes, motion: _Motion) -> Panel:
     """``f(t)`` (dashed) with a dot at the current time."""
     assert motion.f_curve is not None
     f_curve, f, times = motion.f_curve, motion.f, motion.times
@@ -361,10 +332,10 @@ def _force_panel(ax: Axes, motion: _Motion) -> _Panel:
     def update(i: int) -> None:
         dot.set_data([times[i]], [f[i]])
 
-    return _Panel([dot], update)
+    return Panel([dot], update)
 
 
-def _energy_panel(ax: Axes, parts: Sequence[np.ndarray]) -> _Panel:
+def _energy_panel(ax: Axes, parts: Sequence[np.ndarray]) -> Panel:
     """A bar split into the kinetic, potential and dissipated energy at each frame."""
     from matplotlib.patches import Rectangle
 
@@ -399,7 +370,7 @@ def _energy_panel(ax: Axes, parts: Sequence[np.ndarray]) -> _Panel:
             bar.set_width(float(part[i]))
             left += float(part[i])
 
-    return _Panel(bars, update)
+    return Panel(bars, update)
 
 
 def _energy_parts(
@@ -497,7 +468,7 @@ def mass_spring(
     e_panel = None
     if ax_e is not None:
         e_panel = _energy_panel(ax_e, _energy_parts(system, motion, x0, v0, force))
-    whole = _compose([p for p in (mechanism, curve, f_panel, e_panel) if p is not None])
+    whole = compose([p for p in (mechanism, curve, f_panel, e_panel) if p is not None])
     whole.update(0)
     if caption is None:
         caption = _mass_spring_caption(system, x0, v0, force, motion.duration, drawing.damped)
@@ -580,15 +551,10 @@ def pulse_convergence(
         fontsize=10,
     )
     curves = _pulse_curves_panel(ax, data, widths, at, strength)
-    whole = _compose([curves, _pulse_shape_panel(ax_p, widths, at, strength)])
+    whole = compose([curves, _pulse_shape_panel(ax_p, widths, at, strength)])
     whole.update(0)
     if caption is None:
-        caption = (
-            f"Animation: the response of {system_text(system)}, initially at rest, to a "
-            f"rectangular pulse of area {fmt(strength)} starting at t = {fmt(at)}, as its "
-            f"width ε shrinks from {widths[0]:g} to {widths[-1]:g}, approaching the response "
-            f"to {fmt(strength)} δ(t − {fmt(at)}); the pulse is drawn below."
-        )
+        caption = _pulse_caption(system, at, widths, strength)
     return PulseAnimation(
         fig, whole.update, whole.moving, np.arange(len(widths)) / fps, fps=fps,
         parameter=widths, parameter_name="eps", caption=caption, number=number,
@@ -596,9 +562,18 @@ def pulse_convergence(
     )  # fmt: skip
 
 
+def _pulse_caption(system: Oscillator, at: float, widths: np.ndarray, strength: float) -> str:
+    return (
+        f"Animation: the response of {system_text(system)}, initially at rest, to a "
+        f"rectangular pulse of area {fmt(strength)} starting at t = {fmt(at)}, as its "
+        f"width ε shrinks from {widths[0]:g} to {widths[-1]:g}, approaching the response "
+        f"to {fmt(strength)} δ(t − {fmt(at)}); the pulse is drawn below."
+    )
+
+
 def _pulse_curves_panel(
     ax: Axes, data: PulseResponses, widths: np.ndarray, at: float, strength: float
-) -> _Panel:
+) -> Panel:
     """The impulse's response (fixed) and the current pulse's (moving), with ε and the error."""
     t, x_pulses, errors = data.t, data.pulses, data.errors
     ax.plot(
@@ -625,10 +600,10 @@ def _pulse_curves_panel(
         line.set_ydata(x_pulses[i])
         label.set_text(f"ε = {widths[i]:.3g}\nmax |difference| = {errors[i]:.3g}")
 
-    return _Panel([line, label], update)
+    return Panel([line, label], update)
 
 
-def _pulse_shape_panel(ax: Axes, widths: np.ndarray, at: float, strength: float) -> _Panel:
+def _pulse_shape_panel(ax: Axes, widths: np.ndarray, at: float, strength: float) -> Panel:
     """The pulse itself, of height ``strength / eps``, on a log scale."""
     from matplotlib.patches import Polygon
 
@@ -648,7 +623,7 @@ def _pulse_shape_panel(ax: Axes, widths: np.ndarray, at: float, strength: float)
         w, hgt = widths[i], heights[i]
         shape.set_xy([[at, floor], [at, hgt], [at + w, hgt], [at + w, floor]])
 
-    return _Panel([shape], update)
+    return Panel([shape], update)
 
 
 # -- frequency response sweeps (paper Figs. 16 and 18) ----------------------------------------
@@ -716,7 +691,7 @@ def _sweep_axes(
     return default
 
 
-def _sweep_panel(ax: Axes, data: _SweepCurves, r_values: np.ndarray) -> _Panel:
+def _sweep_panel(ax: Axes, data: _SweepCurves, r_values: np.ndarray) -> Panel:
     """The current curve, its dot and the current r."""
     (line,) = ax.plot(data.omega, data.curves[0], color=PALETTE["blue"], linewidth=2.2, zorder=10)
     (dot,) = ax.plot(
@@ -733,7 +708,7 @@ def _sweep_panel(ax: Axes, data: _SweepCurves, r_values: np.ndarray) -> _Panel:
         dot.set_data(*data.dots[i])
         label.set_text(labels[i])
 
-    return _Panel([line, dot, label], update)
+    return Panel([line, dot, label], update)
 
 
 def _sweep(
@@ -845,20 +820,8 @@ def phase_sweep(
 
     Parameters
     ----------
-    r_values : sequence of float
-        One damping constant per frame.
-    m, k : float
-        Mass and spring constant.
-    omega_range : (float, float)
-        The ω axis.
-    fps, dpi : float
-        Playback rate and resolution.
-    title : str, optional
-        Axes title (default: what is swept, with m and k).
-    caption : str, optional
-        Alternative text.
-    number : int, optional
-        The paper's figure number, when this is one of its figures.
+    r_values, m, k, omega_range, fps, dpi, title, caption, number
+        As for :func:`resonance_sweep`.
 
     Returns
     -------

@@ -60,6 +60,28 @@ def _blows(
     return [(at, j, float(va)) for (at, j), va in zip(blows, after, strict=True)]
 
 
+def _split_at_blows(
+    t: np.ndarray, v: np.ndarray, blows: list[tuple[float, float, float]], m: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The grid to integrate on: ``t`` plus, at each blow, the velocity just before it.
+
+    A zero-width step there carries the jump, so no trapezoid straddles it. Returns
+    the times, the velocities and the index in them of each point of ``t``.
+    """
+    ta, va, keep = t, v, np.arange(t.size)
+    for at, j, v_after in blows:
+        if not t[0] < at <= t[-1]:
+            continue
+        i = int(np.searchsorted(ta, at, side="left"))
+        insert_t, insert_v = [at, at], [v_after - j / m, v_after]
+        if ta[i] == at:
+            insert_t, insert_v = insert_t[:1], insert_v[:1]
+        ta = np.insert(ta, i, insert_t)
+        va = np.insert(va, i, insert_v)
+        keep = np.where(keep >= i, keep + len(insert_t), keep)
+    return ta, va, keep
+
+
 def energies(
     system: Oscillator,
     t: np.typing.ArrayLike,
@@ -118,19 +140,7 @@ def energies(
     x = system.response(t, x0=x0, v0=v0, force=force)
     v = system.velocity(t, x0=x0, v0=v0, force=force)
     blows = _blows(system, x0, v0, force)
-    # Integrate on t plus, at each blow, the velocity just before it: a zero-width
-    # step there carries the jump, so no trapezoid straddles it.
-    ta, va, keep = t, v, np.arange(t.size)
-    for at, j, v_after in blows:
-        if not t[0] < at <= t[-1]:
-            continue
-        i = int(np.searchsorted(ta, at, side="left"))
-        insert_t, insert_v = [at, at], [v_after - j / m, v_after]
-        if ta[i] == at:
-            insert_t, insert_v = insert_t[:1], insert_v[:1]
-        ta = np.insert(ta, i, insert_t)
-        va = np.insert(va, i, insert_v)
-        keep = np.where(keep >= i, keep + len(insert_t), keep)
+    ta, va, keep = _split_at_blows(t, v, blows, m)
 
     def cumulative(values: np.ndarray) -> np.ndarray:
         steps = 0.5 * np.diff(ta) * (values[1:] + values[:-1])

@@ -35,7 +35,7 @@ import subprocess
 import tempfile
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
@@ -43,7 +43,7 @@ if TYPE_CHECKING:
     from matplotlib.animation import FuncAnimation
     from matplotlib.figure import Figure
 
-__all__ = ["VIDEO_OPTIONS", "Animation", "find_ffmpeg"]
+__all__ = ["VIDEO_OPTIONS", "Animation", "Panel", "compose", "find_ffmpeg"]
 
 #: Embedded videos are encoded with these ffmpeg settings (H.264, 4:2:0, web-friendly).
 VIDEO_OPTIONS = ("-c:v", "libx264", "-preset", "veryfast", "-crf", "30", "-pix_fmt", "yuv420p")
@@ -514,3 +514,40 @@ class Animation:
                 f"unsupported animation format {path.suffix!r}: use .mp4, .gif or .webp"
             )
         return path
+
+
+class Panel(NamedTuple):
+    """One part of an animation: its moving artists (in drawing order) and their update.
+
+    Builders of animations make one per Axes (or per group of artists) and join them
+    with :func:`compose`; the result gives :class:`Animation` its ``moving`` and
+    ``update``.
+
+    Examples
+    --------
+    >>> panel = Panel([], lambda i: None)
+    >>> panel.moving
+    []
+    """
+
+    moving: list[Any]
+    update: Callable[[int], None]
+
+
+def compose(panels: Sequence[Panel]) -> Panel:
+    """The panels as one: their moving artists in order, one update calling each in turn.
+
+    Examples
+    --------
+    >>> seen = []
+    >>> whole = compose([Panel(["a"], seen.append), Panel(["b", "c"], seen.append)])
+    >>> whole.update(3)
+    >>> whole.moving, seen
+    (['a', 'b', 'c'], [3, 3])
+    """
+
+    def update(i: int) -> None:
+        for panel in panels:
+            panel.update(i)
+
+    return Panel([a for panel in panels for a in panel.moving], update)
