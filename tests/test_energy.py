@@ -98,3 +98,21 @@ def test_not_a_system_is_a_type_error():
 
 def test_plots_keeps_the_old_name():
     assert plots.energies is energies  # the book imports it from oscillation.plots
+
+
+def test_the_numeric_modules_load_numpy_only():
+    import json
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, json, numpy as np, oscillation as osc\n"
+        "from oscillation import convergence, energy, player, style\n"
+        "energy.energies(osc.Oscillator(1, 1, 1), np.linspace(0, 1, 5), x0=1)\n"
+        "convergence.pulse_errors(osc.Oscillator(1, 3, 1), 1.0, [0.1])\n"
+        "print(json.dumps(sorted(sys.modules)))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
+    modules = json.loads(out.stdout.strip().splitlines()[-1])
+    heavy = ("sympy", "matplotlib", "scipy", "control")
+    assert [m for m in modules if m.split(".")[0] in heavy] == []
