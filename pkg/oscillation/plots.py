@@ -596,9 +596,9 @@ def plot_pulse_error(
 ) -> Axes:
     """How fast the pulse response approaches the impulse response, on log-log axes.
 
-    Plots :func:`oscillation.convergence.pulse_errors` against ``eps`` with a slope-1 guide: the error of
-    replacing ``strength * delta_eps(t - a)`` by ``strength * delta(t - a)`` is of
-    first order in ``eps``.
+    Plots :func:`oscillation.convergence.pulse_errors` against ``eps`` with a slope-1
+    guide: the error of replacing ``strength * delta_eps(t - a)`` by
+    ``strength * delta(t - a)`` is of first order in ``eps``.
 
     Parameters
     ----------
