@@ -33,7 +33,7 @@ def systems(draw):
 
 def _rates(system):
     """(fastest rate, slowest time scale) of the free motion."""
-    m, r, k = system._floats
+    m, r, k = system.floats
     w0 = math.sqrt(k / m)
     a = r / (2 * m)
     if a > w0:
@@ -52,14 +52,14 @@ def forces(draw, system, allow_harmonic=True):
     at = draw(st.floats(0.0, 2.0)) * slow
     amp = draw(st.floats(-3.0, 3.0).filter(lambda v: abs(v) > 1e-3))
     if kind == "impulse":
-        return Impulse(at, amp * system._floats[0] * fast)
+        return Impulse(at, amp * system.floats[0] * fast)
     if kind == "step":
-        return Step(at, amp * system._floats[2])
+        return Step(at, amp * system.floats[2])
     if kind == "pulse":
         width = 10.0 ** draw(st.floats(-6, 0)) * slow
-        return Pulse(at, width, amp * system._floats[0] * fast * width)
+        return Pulse(at, width, amp * system.floats[0] * fast * width)
     w = w0 * 10.0 ** draw(st.floats(-1, 1))
-    return Harmonic(amp * system._floats[2], w, draw(st.sampled_from(["cos", "sin"])))
+    return Harmonic(amp * system.floats[2], w, draw(st.sampled_from(["cos", "sin"])))
 
 
 def _events(force):
@@ -77,7 +77,7 @@ def test_satisfies_the_equation_of_motion(data):
     """v = dx/dt and (f - r v - k x)/m = dv/dt, by central differences away from events."""
     system = data.draw(systems())
     force = data.draw(forces(system))
-    m, r, k = system._floats
+    m, r, k = system.floats
     fast, slow = _rates(system)
     w = max(fast, float(getattr(force, "omega", 0.0)))
     h = 1e-3 / w
@@ -108,7 +108,7 @@ def test_initial_conditions(data):
     force = data.draw(forces(system))
     x0 = data.draw(st.floats(-2, 2))
     v0 = data.draw(st.floats(-2, 2)) * system.natural_frequency
-    m = system._floats[0]
+    m = system.floats[0]
     jump = sum(
         float(f.strength) / m for f in force.terms if isinstance(f, Impulse) and float(f.at) == 0
     )
@@ -167,7 +167,7 @@ def _matches_reference_late(system, force, at, taus):
     scale apart, so that it is never the size of a near-zero sample alone)."""
     fast, slow = _rates(system)
     t = np.array(sorted({at + tau for tau in taus} | {at + 0.37 * slow, at + 1.3 * slow}))
-    xr, vr = ref.states(system._floats, t.tolist(), force=_described(force))
+    xr, vr = ref.states(system.floats, t.tolist(), force=_described(force))
     for fn, expected in ((system.response, np.array(xr)), (system.velocity, np.array(vr))):
         got = fn(t, force=force)
         bound = (1e-12 + 1e-15 * fast * t) * np.abs(expected).max()
@@ -179,7 +179,7 @@ def _matches_reference_late(system, force, at, taus):
 def test_impulse_time_shift(data):
     """An impulse at T: exactly zero before T, and after it the 50-digit reference at T + tau."""
     system = data.draw(systems())
-    m = system._floats[0]
+    m = system.floats[0]
     fast, slow = _rates(system)
     at = data.draw(st.floats(0.0, 3.0)) * slow
     strength = data.draw(st.floats(0.1, 3.0)) * m * fast

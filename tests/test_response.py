@@ -149,7 +149,7 @@ def test_case_is_the_intended_one(sid, params):
     """The near-critical systems really have the sign of d their name says (exact sign)."""
     system = Oscillator(*params)
     if sid in EXPECTED_SIGN:
-        assert system._sign == EXPECTED_SIGN[sid]
+        assert system.exact.sign == EXPECTED_SIGN[sid]
     if sid.startswith("undamped"):
         assert system.damping is osc.Damping.UNDAMPED
 

@@ -19,7 +19,7 @@ import math
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
-from .forcing import Force, Harmonic, Impulse, Pulse, Step
+from .forcing import Force, Harmonic, Impulse, Pulse, Step, unknown_term
 
 if TYPE_CHECKING:
     from .model import Oscillator
@@ -109,14 +109,17 @@ def describe_force(force: Force | None) -> str:
         return "0"
     parts = []
     for term in force.terms:
-        if isinstance(term, Impulse):
-            parts.append(f"{fmt(term.strength)} δ(t − {fmt(term.at)})")
-        elif isinstance(term, Pulse):
-            parts.append(f"{fmt(term.strength)} δ_ε(t − {fmt(term.at)}), ε = {fmt(term.width)}")
-        elif isinstance(term, Step):
-            parts.append(f"{fmt(term.amplitude)} u(t − {fmt(term.at)})")
-        elif isinstance(term, Harmonic):
-            parts.append(f"{fmt(term.amplitude)} {term.kind}({fmt(term.omega)}t)")
-        else:  # pragma: no cover - every force class is handled above
-            parts.append(repr(term))
+        match term:
+            case Impulse():
+                parts.append(f"{fmt(term.strength)} δ(t − {fmt(term.at)})")
+            case Pulse():
+                parts.append(
+                    f"{fmt(term.strength)} δ_ε(t − {fmt(term.at)}), ε = {fmt(term.width)}"
+                )
+            case Step():
+                parts.append(f"{fmt(term.amplitude)} u(t − {fmt(term.at)})")
+            case Harmonic():
+                parts.append(f"{fmt(term.amplitude)} {term.kind}({fmt(term.omega)}t)")
+            case _:
+                raise unknown_term(term)
     return " + ".join(parts)

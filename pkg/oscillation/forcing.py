@@ -3,14 +3,20 @@
 The numeric and symbolic layers read these fields; the classes themselves know
 nothing of numpy or sympy, except :meth:`Force.__call__`, which evaluates the
 force's ordinary (non-impulsive) part on an array for plotting.
+
+Every layer checks a force with :func:`check_force` and then handles each term
+in one ``match`` statement over the classes of :data:`ELEMENTARY`, whose default
+case raises :func:`unknown_term`; a new force class is a new case in each layer.
 """
 
 from __future__ import annotations
 
+import numbers
+import sys
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
-from ._numbers import Number, as_array, check_number
+from ._numbers import Number, _is_sympy, as_array, check_number
 
 if TYPE_CHECKING:
     import numpy as np
@@ -259,3 +265,87 @@ class ForceSum(Force):
 
 ELEMENTARY: tuple[type[Force], ...] = (Impulse, Pulse, Step, Harmonic)
 """The force classes with closed-form responses; every term of a force must be one."""
+
+
+def unknown_term(term: object) -> TypeError:
+    """The error for a force term of no class in :data:`ELEMENTARY` (every dispatch's default).
+
+    Examples
+    --------
+    >>> print(unknown_term("wind"))
+    force must be a known force class (Impulse, Pulse, Step, Harmonic) or a sum of them,
+    got the term 'wind' (str)
+    """
+    names = ", ".join(cls.__name__ for cls in ELEMENTARY)
+    return TypeError(
+        f"force must be a known force class ({names}) or a sum of them, "
+        f"got the term {term!r} ({type(term).__name__})"
+    )
+
+
+def check_force(
+    force: Any, *, allow_callable: bool = False, allow_expression: bool = False
+) -> Any:
+    """``force`` itself if every layer can take it, else a TypeError naming ``force``.
+
+    The one check of forces shared by the numeric and the symbolic layer.
+
+    Parameters
+    ----------
+    force : object
+        What the user gave.
+    allow_callable : bool
+        Also accept a Python callable ``f(t)`` (the numeric layer integrates it).
+    allow_expression : bool
+        Also accept a sympy expression or a real number (the symbolic layer checks
+        what the expression contains).
+
+    Returns
+    -------
+    Force, callable, sympy expression, number or None
+        ``force`` unchanged: ``None`` (no force), a :class:`Force` whose every term is
+        of a class in :data:`ELEMENTARY`, or (when allowed) a callable or an expression.
+
+    Raises
+    ------
+    TypeError
+        For a term of an unknown class (:func:`unknown_term`) or anything else.
+
+    Examples
+    --------
+    >>> check_force(Step() + Impulse(1)) == Step() + Impulse(1)
+    True
+    >>> check_force("Step()")
+    Traceback (most recent call last):
+    ...
+    TypeError: force must be a Force (Impulse, Pulse, Step, Harmonic or a sum of them),
+    got the string 'Step()' (strings are never parsed)
+    """
+    if force is None:
+        return None
+    if isinstance(force, Force):
+        for term in force.terms:
+            if not isinstance(term, ELEMENTARY):
+                raise unknown_term(term)
+        return force
+    sympy_value = _is_sympy(force)
+    if allow_callable and callable(force) and not sympy_value and not isinstance(force, type):
+        return force
+    if allow_expression and (
+        (sympy_value and isinstance(force, sys.modules["sympy"].Expr))
+        or (isinstance(force, numbers.Number) and not isinstance(force, bool))
+    ):
+        return force
+    what = "a Force (Impulse, Pulse, Step, Harmonic or a sum of them)"
+    if allow_callable:
+        what += " or a Python callable f(t)"
+    if allow_expression:
+        what += " or a sympy expression of t"
+    if isinstance(force, str):
+        raise TypeError(
+            f"force must be {what}, got the string {force!r} (strings are never parsed)"
+        )
+    note = ""
+    if sympy_value and not allow_expression:
+        note = " (a sympy expression is accepted by solve() only)"
+    raise TypeError(f"force must be {what}, got {force!r} ({type(force).__name__}){note}")

@@ -61,7 +61,7 @@ def frequency_response(
     >>> frequency_response(Oscillator(1, 0, 4), [1.0, 2.0, 3.0])[1] / np.pi
     array([ 0. , -0.5, -1. ])
     """
-    m, r, _ = _check_system(system)._floats
+    m, r, _ = _check_system(system).floats
     arr, scalar = as_array("omega", omega)
     if scalar:
         arr = arr.reshape(1)
@@ -147,7 +147,7 @@ def peak_amplitude(system: Oscillator, F0: Number = 1) -> float:
     >>> peak_amplitude(Oscillator(1, 0, 1))
     inf
     """
-    _, rf, kf = _check_system(system)._floats
+    _, rf, kf = _check_system(system).floats
     f0 = abs(float(check_number("F0", F0)))
     if rf == 0.0:
         return math.inf if f0 != 0 else 0.0
@@ -188,11 +188,11 @@ def half_power_band(system: Oscillator) -> tuple[float, float]:
     >>> half_power_band(Oscillator(1, 2, 1))  # critical: no peak, [0, w_hi]
     (0.0, 0.6435942529055827)
     """
-    mf, rf, kf = _check_system(system)._floats
+    mf, rf, kf = _check_system(system).floats
     if rf == 0.0:
         w0 = system.natural_frequency
         return w0, w0
-    margin = system._resonance_margin  # 2 m k - r^2, exact
+    margin = system.exact.margin  # 2 m k - r^2, exact
     wr = system.resonance_frequency
     if wr is not None:
         ur = wr * wr
@@ -200,8 +200,8 @@ def half_power_band(system: Oscillator) -> tuple[float, float]:
         hi = math.sqrt(ur + half)
         # lo^2 = (w_r^4 - (r w_d/m)^2) / (w_r^2 + r w_d/m); the numerator, exactly, is
         # ((2 m k - r^2)^2 + r^2 d) / (4 m^4)
-        m, r, _ = system._exact
-        numerator = (margin * margin + r * r * system._discriminant_exact) / (4 * m**4)
+        m, r = system.exact.m, system.exact.r
+        numerator = (margin * margin + r * r * system.exact.discriminant) / (4 * m**4)
         if numerator > 0:
             return math.sqrt(float(numerator) / (ur + half)), hi
         return 0.0, hi
@@ -238,6 +238,6 @@ def half_power_bandwidth(system: Oscillator) -> float:
     lo, hi = half_power_band(system)
     if lo == 0.0 or lo == hi:
         return hi - lo
-    mf, rf, _ = system._floats
+    mf, rf, _ = system.floats
     span = 2.0 * rf * system.damped_frequency / mf  # hi^2 - lo^2 = 2 r w_d / m
     return span / (hi + lo)

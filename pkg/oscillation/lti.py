@@ -34,7 +34,7 @@ def to_control(system: Oscillator) -> Any:
     >>> float(abs(tf(2j)))  # |H(2i)| = 1 / (r w) at w0 = 2
     1.0
     """
-    m, r, k = _check_system(system)._floats
+    m, r, k = _check_system(system).floats
     import control
 
     return control.TransferFunction([1.0], [m, r, k])

@@ -43,6 +43,42 @@ class Damping(enum.Enum):
 
 
 @dataclass(frozen=True)
+class ExactValues:
+    """The exact numbers of an :class:`Oscillator` (its ``exact`` attribute).
+
+    ``m, r, k`` are Fractions, or exact sympy numbers when an input was a sympy
+    number; a float is read by its shortest decimal form (``0.1`` is ``1/10``).
+
+    Examples
+    --------
+    >>> values = Oscillator(1, 0.2, 0.01).exact
+    >>> values.r, values.discriminant, values.sign
+    (Fraction(1, 5), Fraction(0, 1), 0)
+    >>> values.margin  # 2 m k - r^2
+    Fraction(-1, 50)
+    """
+
+    m: Any
+    r: Any
+    k: Any
+
+    @cached_property
+    def discriminant(self) -> Any:
+        """``d = r^2 - 4 m k``, exact."""
+        return self.r**2 - 4 * self.m * self.k
+
+    @cached_property
+    def margin(self) -> Any:
+        """``2 m k - r^2``, exact: positive exactly when ``|H(i w)|`` has a peak at ``w > 0``."""
+        return 2 * self.m * self.k - self.r**2
+
+    @cached_property
+    def sign(self) -> int:
+        """The exact sign (-1, 0 or 1) of :attr:`discriminant`."""
+        return sign(self.discriminant)
+
+
+@dataclass(frozen=True)
 class Oscillator:
     """A body of mass ``m`` on a spring of constant ``k`` with a dashpot of constant ``r``.
 
@@ -60,6 +96,19 @@ class Oscillator:
     Each parameter may be an int, float, ``fractions.Fraction``, numpy scalar or sympy
     number; exact inputs keep :attr:`discriminant` and :meth:`solve` exact. A float is
     read by its shortest decimal form (``0.1`` is ``1/10``).
+
+    Internal interface
+    ------------------
+    For the package's own layers (numeric core, frequency response, symbolic layer,
+    plots); students use the public properties above. Both are computed once and cached.
+
+    ``system.floats``
+        ``(m, r, k)`` as Python floats.
+    ``system.exact``
+        An :class:`ExactValues`: ``m, r, k`` exact (Fractions, or sympy numbers when
+        an input was one; a float by its shortest decimal form), ``discriminant``
+        (``r^2 - 4 m k``), ``margin`` (``2 m k - r^2``, positive exactly when ``|H(i w)|``
+        peaks at some ``w > 0``) and ``sign`` (the exact sign of the discriminant).
 
     Examples
     --------
@@ -85,21 +134,18 @@ class Oscillator:
         check_number("r", self.r, nonnegative=True)
         check_number("k", self.k, positive=True)
 
-    # -- exact values --------------------------------------------------------------
+    # -- the internal interface: exact and float numbers -----------------------------
     @cached_property
-    def _exact(self) -> tuple[Any, Any, Any]:
+    def exact(self) -> ExactValues:
+        """The exact numbers of this system (internal interface; see the class docstring)."""
         values = tuple(exact(v) for v in (self.m, self.r, self.k))
         if any(_is_sympy(v) for v in values):
             values = tuple(to_sympy(v) for v in values)
-        return values
+        return ExactValues(*values)
 
     @cached_property
-    def _discriminant_exact(self) -> Any:
-        m, r, k = self._exact
-        return r**2 - 4 * m * k
-
-    @cached_property
-    def _floats(self) -> tuple[float, float, float]:
+    def floats(self) -> tuple[float, float, float]:
+        """``(m, r, k)`` as Python floats (internal interface; see the class docstring)."""
         return float(self.m), float(self.r), float(self.k)
 
     @property
@@ -119,13 +165,9 @@ class Oscillator:
         """
         if all(is_exact(v) for v in (self.m, self.r, self.k)):
             if all(isinstance(v, int) for v in (self.m, self.r, self.k)):
-                return int(self._discriminant_exact)
-            return self._discriminant_exact
-        return float(self._discriminant_exact)
-
-    @cached_property
-    def _sign(self) -> int:
-        return sign(self._discriminant_exact)
+                return int(self.exact.discriminant)
+            return self.exact.discriminant
+        return float(self.exact.discriminant)
 
     @property
     def damping(self) -> Damping:
@@ -136,9 +178,11 @@ class Oscillator:
         >>> Oscillator(1, 0, 1).damping, Oscillator(1, 7, 1).damping
         (<Damping.UNDAMPED: 'undamped'>, <Damping.OVERDAMPED: 'overdamped'>)
         """
-        if self._exact[1] == 0:
+        if self.exact.r == 0:
             return Damping.UNDAMPED
-        return {1: Damping.OVERDAMPED, 0: Damping.CRITICAL, -1: Damping.UNDERDAMPED}[self._sign]
+        return {1: Damping.OVERDAMPED, 0: Damping.CRITICAL, -1: Damping.UNDERDAMPED}[
+            self.exact.sign
+        ]
 
     # -- derived numbers (floats) --------------------------------------------------
     @property
@@ -150,7 +194,7 @@ class Oscillator:
         >>> Oscillator(1, 0.25, 4).natural_frequency
         2.0
         """
-        m, _, k = self._floats
+        m, _, k = self.floats
         return math.sqrt(k / m)
 
     @property
@@ -162,7 +206,7 @@ class Oscillator:
         >>> Oscillator(1, 2, 1).damping_ratio
         1.0
         """
-        m, r, k = self._floats
+        m, r, k = self.floats
         return r / (2.0 * math.sqrt(m) * math.sqrt(k))
 
     @property
@@ -174,7 +218,7 @@ class Oscillator:
         >>> Oscillator(1, 0.2, 1).decay_rate
         0.1
         """
-        m, r, _ = self._floats
+        m, r, _ = self.floats
         return r / (2.0 * m)
 
     @property
@@ -190,9 +234,9 @@ class Oscillator:
         >>> round(Oscillator(1, Fraction(1, 5), 1).damped_frequency, 12)  # 3 sqrt(11)/10
         0.994987437107
         """
-        if self._sign >= 0:
+        if self.exact.sign >= 0:
             return 0.0
-        return math.sqrt(float(-self._discriminant_exact)) / (2.0 * self._floats[0])
+        return math.sqrt(float(-self.exact.discriminant)) / (2.0 * self.floats[0])
 
     @property
     def resonance_frequency(self) -> float | None:
@@ -205,16 +249,10 @@ class Oscillator:
         >>> Oscillator(1, 3, 4).resonance_frequency is None
         True
         """
-        margin = self._resonance_margin
+        margin = self.exact.margin
         if not margin > 0:
             return None
-        return math.sqrt(float(margin) / 2.0) / self._floats[0]
-
-    @cached_property
-    def _resonance_margin(self) -> Any:
-        """``2 m k - r^2`` (exact): positive exactly when ``|H(i w)|`` has a peak at ``w > 0``."""
-        m, r, k = self._exact
-        return 2 * m * k - r**2
+        return math.sqrt(float(margin) / 2.0) / self.floats[0]
 
     @property
     def quality_factor(self) -> float:
@@ -225,7 +263,7 @@ class Oscillator:
         >>> Oscillator(1, 0.25, 4).quality_factor
         8.0
         """
-        m, r, k = self._floats
+        m, r, k = self.floats
         return math.inf if r == 0 else math.sqrt(m * k) / r
 
     # -- time responses (numpy, response.py) ----------------------------------------

@@ -535,7 +535,7 @@ def energies(
     True
     """
     t = np.asarray(t, dtype=float)
-    m, r, k = system._floats
+    m, r, k = system.floats
     x = system.response(t, x0=x0, v0=v0, force=force)
     v = system.velocity(t, x0=x0, v0=v0, force=force)
     # Each blow as (time, strength, velocity just after it), in time order.
@@ -625,7 +625,7 @@ def plot_energy(
         colors=[PALETTE["vermillion"], PALETTE["sky"], "#bbbbbb"],
         hatch=["", "//", ".."], edgecolor="white", linewidth=0.3,
     )  # fmt: skip
-    m, _, k = system._floats
+    m, _, k = system.floats
     e0 = 0.5 * m * float(v0) ** 2 + 0.5 * k * float(x0) ** 2
     ax.plot(tt, e0 + e["work"], color=PALETTE["black"], linestyle="--", label="initial + work")
     ax.set_xlim(tt[0], tt[-1])

@@ -4,7 +4,7 @@ numpy only. Every force class of :mod:`oscillation.forcing` and every sum of the
 closed form here; a Python callable ``f(t)`` is the one non-exact path (integrated
 with scipy's ``solve_ivp``, DOP853, ``rtol=1e-10``).
 
-How the numbers are kept (see DESIGN.md, "Numerics"):
+How the numbers are kept:
 
 - The free motion from a state ``(X, V)`` is ``X phi0(tau) + V phi1(tau)``, with
   ``phi1`` the impulse response times ``m``. The case is decided by the exact sign of
@@ -40,8 +40,8 @@ from typing import Any
 
 import numpy as np
 
-from ._numbers import Number, _is_sympy, as_array, check_number, exact
-from .forcing import ELEMENTARY, Force, Harmonic, Impulse, Pulse, Step
+from ._numbers import Number, as_array, check_number, exact
+from .forcing import Force, Harmonic, Impulse, Pulse, Step, check_force, unknown_term
 from .model import Oscillator, _check_system
 
 __all__ = ["SteadyState", "response", "steady_state", "velocity"]
@@ -50,24 +50,6 @@ __all__ = ["SteadyState", "response", "steady_state", "velocity"]
 # -- validation --------------------------------------------------------------------
 def _finish(out: np.ndarray, scalar: bool) -> np.ndarray:
     return out[()] if scalar else out
-
-
-def _check_force(force: Any, *, allow_callable: bool) -> Any:
-    if force is None:
-        return None
-    if isinstance(force, Force):
-        for term in force.terms:
-            if not isinstance(term, ELEMENTARY):
-                raise TypeError(f"force has a term of unknown type: {term!r}")
-        return force
-    if allow_callable and callable(force) and not _is_sympy(force) and not isinstance(force, type):
-        return force
-    what = "a Force (Impulse, Pulse, Step, Harmonic or a sum of them)"
-    if allow_callable:
-        what += " or a Python callable f(t)"
-    kind = type(force).__name__
-    note = " (a sympy expression is accepted by solve() only)" if _is_sympy(force) else ""
-    raise TypeError(f"force must be {what}, got {force!r} ({kind}){note}")
 
 
 # -- constants of one oscillator ---------------------------------------------------
@@ -87,18 +69,18 @@ class _Consts:
 
 @lru_cache(maxsize=256)
 def _consts(system: Oscillator) -> _Consts:
-    m, r, k = system._floats
+    m, r, k = system.floats
     a = r / (2.0 * m)
     w0sq = k / m
     wd = g = 0.0
     s1 = s2 = -a
-    if system._sign < 0:  # also every undamped system: d = -4 m k
+    if system.exact.sign < 0:  # also every undamped system: d = -4 m k
         wd = system.damped_frequency
         case = "ap" if wd >= a else "under"
-    elif system._sign == 0:
+    elif system.exact.sign == 0:
         case = "crit"
     else:
-        g = math.sqrt(float(system._discriminant_exact)) / (2.0 * m)
+        g = math.sqrt(float(system.exact.discriminant)) / (2.0 * m)
         s2 = -(a + g)
         s1 = -w0sq / (a + g)
         case = "over"
@@ -250,10 +232,11 @@ def _harmonic_numbers(system: Oscillator, force: Harmonic) -> tuple[float, float
     Fraction arithmetic on the exact parameters; when the user gave sympy numbers,
     the same operators make sympy do it (a Fraction operand is converted by sympy).
     """
-    m, _, k = system._exact
+    values = system.exact
+    m, k = values.m, values.k
     w = exact(force.omega)
     detune = k - m * w * w
-    wd2_minus_w2 = -system._discriminant_exact / (4 * m * m) - w * w  # w_d^2 = -d / (4 m^2)
+    wd2_minus_w2 = -values.discriminant / (4 * m * m) - w * w  # w_d^2 = -d / (4 m^2)
     return float(w), float(detune), float(wd2_minus_w2)
 
 
@@ -317,19 +300,22 @@ def _closed_form(
     pulses: list[tuple[float, float, float, tuple[float, float]]] = []
     harmonics: list[Harmonic] = []
     for term in force.terms if force is not None else ():
-        if isinstance(term, Impulse):
-            free.setdefault(float(term.at), [0.0, 0.0])[1] += float(term.strength) / m
-        elif isinstance(term, Step):
-            at = float(term.at)
-            steps[at] = steps.get(at, 0.0) + float(term.amplitude) / m
-        elif isinstance(term, Pulse):
-            at, width = float(term.at), float(term.width)
-            h = float(term.strength) / width / m
-            edge = np.array([width])
-            after = (h * float(_psi(c, edge)[0]), h * float(_phi1(c, edge)[0]))
-            pulses.append((at, width, h, after))
-        else:
-            harmonics.append(term)
+        match term:
+            case Impulse():
+                free.setdefault(float(term.at), [0.0, 0.0])[1] += float(term.strength) / m
+            case Step():
+                at = float(term.at)
+                steps[at] = steps.get(at, 0.0) + float(term.amplitude) / m
+            case Pulse():
+                at, width = float(term.at), float(term.width)
+                h = float(term.strength) / width / m
+                edge = np.array([width])
+                after = (h * float(_psi(c, edge)[0]), h * float(_phi1(c, edge)[0]))
+                pulses.append((at, width, h, after))
+            case Harmonic():
+                harmonics.append(term)
+            case _:
+                raise unknown_term(term)
 
     flat = t.reshape(-1)
     _check_horizon(flat, [_fastest(c)] + [float(h.omega) for h in harmonics])
@@ -379,7 +365,7 @@ def _integrate(
     """The one numerical path: ``solve_ivp`` (DOP853, rtol 1e-10) for a callable force."""
     from scipy.integrate import solve_ivp
 
-    m, r, k = system._floats
+    m, r, k = system.floats
     check_number("force(0)", force(0.0))
     flat = t.reshape(-1)
     if flat.size == 0:
@@ -415,7 +401,7 @@ def _evaluate(system: Any, t: Any, x0: Any, v0: Any, force: Any, want: str) -> n
     arr, scalar = as_array("t", t)
     x0f = float(check_number("x0", x0))
     v0f = float(check_number("v0", v0))
-    force = _check_force(force, allow_callable=True)
+    force = check_force(force, allow_callable=True)
     if force is not None and not isinstance(force, Force):
         out = _integrate(system, arr, x0f, v0f, force, want)
     else:
