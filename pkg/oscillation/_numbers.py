@@ -13,7 +13,17 @@ import sys
 from fractions import Fraction
 from typing import Any
 
-__all__ = ["Number", "as_array", "check_number", "exact", "is_exact", "sign", "to_sympy"]
+__all__ = [
+    "Number",
+    "as_array",
+    "check_number",
+    "exact",
+    "is_exact",
+    "sign",
+    "to_exact_sympy",
+    "to_sympy",
+    "to_sympy_as_typed",
+]
 
 Number = Any  # int | float | Fraction | numpy scalar | sympy number
 
@@ -220,3 +230,49 @@ def to_sympy(value: Fraction | Any) -> Any:
     if isinstance(value, Fraction):
         return sympy.Rational(value.numerator, value.denominator)
     return value
+
+
+def _check_real(value: object) -> None:
+    if not (_is_sympy(value) or (isinstance(value, numbers.Real) and not isinstance(value, bool))):
+        raise TypeError(f"expected a real number, got {value!r} ({type(value).__name__})")
+
+
+def to_exact_sympy(value: Number) -> Any:
+    """The exact sympy number of a number the user gave: the symbolic layer's one resolver.
+
+    ``to_sympy(exact(value))``: ints, Fractions and sympy Rationals stay exact, a
+    float is read by its shortest decimal form (``0.1`` is ``1/10``), and a sympy
+    symbol or expression without floats is kept as it is.
+
+    Examples
+    --------
+    >>> to_exact_sympy(0.1), to_exact_sympy(Fraction(2, 4)), to_exact_sympy(3)
+    (1/10, 1/2, 3)
+    >>> to_exact_sympy("1")
+    Traceback (most recent call last):
+    ...
+    TypeError: expected a real number, got '1' (str)
+    """
+    _check_real(value)
+    return to_sympy(exact(value))
+
+
+def to_sympy_as_typed(value: Number) -> Any:
+    """``value`` as a sympy number of its own kind: a float becomes a ``Float``.
+
+    For what is shown as the user typed it (``equation()``, ``transfer_function()``);
+    every computation that decides anything uses :func:`to_exact_sympy`.
+
+    Examples
+    --------
+    >>> to_sympy_as_typed(0.25), to_sympy_as_typed(Fraction(1, 4))
+    (0.250000000000000, 1/4)
+    """
+    import sympy
+
+    _check_real(value)
+    if _is_sympy(value):
+        return value
+    if isinstance(value, numbers.Rational):
+        return sympy.Rational(int(value.numerator), int(value.denominator))
+    return sympy.Float(float(value))

@@ -1,0 +1,111 @@
+"""The symbolic layer: equation of motion, Laplace route, exact solutions, formulas.
+
+Everything here is sympy. :func:`solve` does not call ``dsolve``: it takes the
+Laplace route, ``X(s) = (m s x0 + m v0 + r x0 + F(s)) / (m s^2 + r s + k)``, and
+inverts each piece through closed forms whose coefficients are computed exactly
+(one per damping case, decided by the exact sign of ``d = r^2 - 4 m k``). A force
+given as a sympy expression of :data:`t` goes through ``laplace_transform`` and
+``inverse_laplace_transform`` instead.
+
+Known traps this module steers clear of:
+
+- :data:`t` is real, not positive (a positive ``t`` makes ``DiracDelta(t)`` vanish);
+- an impulse at ``t = 0`` gives the full response (``dsolve`` gives half of it);
+- floats are turned into rationals (by their shortest decimal representation)
+  before any transform, and the result back into floats ("floats give floats");
+- the general solutions of :func:`general_solution` each hold in one damping case
+  only, so they are never turned into numeric functions here.
+
+Examples
+--------
+>>> from oscillation import Oscillator, Impulse
+>>> Oscillator(1, 0, 1).solve(x0=2)
+Eq(x(t), 2*cos(t))
+>>> sol = Oscillator(1, 3, 1).solve(force=Impulse(at=0, strength=1))
+>>> sol.rhs.subs(t, 0), sol.rhs.diff(t).subs(t, 0).expand()  # x(0+) = 0, x'(0+) = 1/m
+(0, 1)
+
+The package's modules, by concept (every public name is re-exported here):
+``_symbols`` (:data:`t`, :data:`s`, ...), ``_forces`` (:func:`force_expression`,
+:func:`force_transform`), ``_plant`` (the closed forms of ``1/(m s^2 + r s + k)``),
+``_solver`` (the equation, the Laplace route, :func:`solve`), ``_frequency``
+(``|H|``, ``arg H``, resonance, steady state) and ``_paper`` (the derivations
+through ``d``, :func:`general_solution`, ``delta_eps``).
+"""
+
+from __future__ import annotations
+
+from ._forces import force_expression, force_transform
+from ._frequency import (
+    amplitude_phase,
+    magnitude,
+    peak_amplitude,
+    phase,
+    resonance_frequency,
+    steady_state,
+)
+from ._paper import (
+    classify,
+    damping_conditions,
+    delta_eps,
+    delta_eps_area,
+    delta_eps_limit,
+    delta_eps_response,
+    delta_eps_transform,
+    equation_in_d,
+    general_solution,
+    mass_from_discriminant,
+)
+from ._solver import (
+    equation,
+    inverse_laplace,
+    lambdify_solution,
+    laplace_equation,
+    laplace_solution,
+    solve,
+    transfer_function,
+)
+from ._symbols import F_0, F, X, a, d, eps, k, m, omega, r, s, t, v_0, x, x_0
+
+__all__ = [
+    "F_0",
+    "F",
+    "X",
+    "a",
+    "amplitude_phase",
+    "classify",
+    "d",
+    "damping_conditions",
+    "delta_eps",
+    "delta_eps_area",
+    "delta_eps_limit",
+    "delta_eps_response",
+    "delta_eps_transform",
+    "eps",
+    "equation",
+    "equation_in_d",
+    "force_expression",
+    "force_transform",
+    "general_solution",
+    "inverse_laplace",
+    "k",
+    "lambdify_solution",
+    "laplace_equation",
+    "laplace_solution",
+    "m",
+    "magnitude",
+    "mass_from_discriminant",
+    "omega",
+    "peak_amplitude",
+    "phase",
+    "r",
+    "resonance_frequency",
+    "s",
+    "solve",
+    "steady_state",
+    "t",
+    "transfer_function",
+    "v_0",
+    "x",
+    "x_0",
+]

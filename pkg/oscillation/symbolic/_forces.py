@@ -1,0 +1,195 @@
+"""Forces in the symbolic layer: the check, the expression ``f(t)`` and the transform ``F(s)``.
+
+:func:`_term` is the layer's one dispatch over the force classes: for each
+elementary force it gives its numbers, its expression, its Laplace transform and
+its response from rest, so that a new force class is one new case there.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import sympy
+from sympy import Add, DiracDelta, Float, Heaviside, I, Integer, cos, exp, sin
+
+from .._numbers import check_number, is_exact, to_exact_sympy, to_sympy_as_typed
+from ..forcing import Force, Harmonic, Impulse, Pulse, Step, check_force, unknown_term
+from ..model import Oscillator
+from ._plant import TAU, _has_float, _Plant, _pulse_response, _shifted
+from ._symbols import s, t
+
+
+def _check_force(force: Any) -> Any:
+    """``force`` if it is None, a known force or a sympy expression of ``t``; else raise.
+
+    A plain number is a constant force (a sympy number of its kind).
+    """
+    force = check_force(force, allow_expression=True)
+    if force is None or isinstance(force, Force):
+        return force
+    if not isinstance(force, sympy.Basic):
+        return to_sympy_as_typed(check_number("force", force))
+    if force.has(sympy.core.function.AppliedUndef) or force.has(sympy.Derivative):
+        raise ValueError(f"force must be an explicit expression of t, got {force}")
+    others = force.free_symbols - {t}
+    if others:
+        names = ", ".join(sorted(str(v) for v in others))
+        raise ValueError(f"force must be an expression of t only, got {force} (also in {names})")
+    if force.has(I) or force.is_real is False:
+        raise ValueError(f"force must be real, got {force}")
+    return force
+
+
+# -- the rectangular pulse, shared by the force classes and the paper's delta_eps ------
+def _pulse_expression(at: Any, width: Any, strength: Any) -> Any:
+    """``strength * (u(t - at) - u(t - at - width)) / width`` from sympy values."""
+    return strength / width * (Heaviside(t - at) - Heaviside(t - at - width))
+
+
+def _pulse_transform(at: Any, width: Any, strength: Any) -> Any:
+    """The Laplace transform of :func:`_pulse_expression`."""
+    return strength * exp(-at * s) * (1 - exp(-width * s)) / (width * s)
+
+
+# -- the one dispatch over the force classes -------------------------------------------
+@dataclass(frozen=True)
+class _Term:
+    """One elementary force as the symbolic layer sees it."""
+
+    numbers: tuple[Any, ...]
+    """The numbers the user gave (to decide whether the result is exact)."""
+    expression: Callable[[Callable[[Any], Any]], Any]
+    """``f(t)``, its numbers converted by the function given (exact or as typed)."""
+    transform: Callable[[], Any]
+    """``F(s)``, exact."""
+    response: Callable[[_Plant], Any]
+    """The response from rest of the plant given, exact, for ``t >= 0``."""
+
+
+def _term(term: Force) -> _Term:
+    """The :class:`_Term` of an elementary force; a TypeError for an unknown class."""
+    ex = to_exact_sympy
+    match term:
+        case Impulse(at=at, strength=size):
+            return _Term(
+                (at, size),
+                lambda num: num(size) * DiracDelta(t - num(at)),
+                lambda: ex(size) * exp(-ex(at) * s),
+                lambda plant: _shifted(plant.inverse(0, ex(size), TAU), TAU, ex(at)),
+            )
+        case Pulse(at=at, width=width, strength=size):
+            return _Term(
+                (at, width, size),
+                lambda num: _pulse_expression(num(at), num(width), num(size)),
+                lambda: _pulse_transform(ex(at), ex(width), ex(size)),
+                lambda plant: _pulse_response(plant, ex(at), ex(width), ex(size)),
+            )
+        case Step(at=at, amplitude=size):
+            return _Term(
+                (at, size),
+                lambda num: num(size) * Heaviside(t - num(at)),
+                lambda: ex(size) * exp(-ex(at) * s) / s,
+                lambda plant: _shifted(plant.step(TAU, ex(size)), TAU, ex(at)),
+            )
+        case Harmonic(amplitude=size, omega=w, kind=kind):
+            wave = cos if kind == "cos" else sin
+            return _Term(
+                (size, w),
+                lambda num: num(size) * wave(num(w) * t),
+                lambda: ex(size) * (s if kind == "cos" else ex(w)) / (s**2 + ex(w) ** 2),
+                lambda plant: plant.harmonic(ex(size), ex(w), kind),
+            )
+        case _:
+            raise unknown_term(term)
+
+
+def _all_exact(system: Oscillator, values: tuple[Any, ...], force: Any) -> bool:
+    """Whether the system, ``values`` and the force hold no float (then results are exact)."""
+    nums = (system.m, system.r, system.k, *values)
+    if isinstance(force, Force):
+        for term in force.terms:
+            nums += _term(term).numbers
+    elif _has_float(force):
+        return False
+    return all(is_exact(v) for v in nums)
+
+
+# -- forces as expressions and transforms ---------------------------------------------
+def force_expression(force: Any, *, exact: bool = False) -> Any:
+    """The force ``f(t)`` as a sympy expression of :data:`t`.
+
+    Parameters
+    ----------
+    force : Force, sympy expression of t, number or None
+        ``None`` is no force (0).
+    exact : bool
+        Convert floats to rationals (by their shortest decimal form).
+
+    Returns
+    -------
+    sympy.Expr
+
+    Examples
+    --------
+    >>> from oscillation import Impulse, Pulse, Harmonic
+    >>> force_expression(Impulse(at=sympy.pi, strength=5))
+    5*DiracDelta(t - pi)
+    >>> force_expression(Pulse(at=sympy.pi, width=3, strength=5))
+    5*Heaviside(t - pi)/3 - 5*Heaviside(t - pi - 3)/3
+    >>> force_expression(Harmonic(2, 2, kind="sin") + Impulse(1))
+    2*sin(2*t) + DiracDelta(t - 1)
+    >>> force_expression("sin(t)")
+    Traceback (most recent call last):
+    ...
+    TypeError: force must be a Force (Impulse, Pulse, Step, Harmonic or a sum of them)
+    or a sympy expression of t, got the string 'sin(t)' (strings are never parsed)
+    """
+    force = _check_force(force)
+    num = to_exact_sympy if exact else to_sympy_as_typed
+    if force is None:
+        return Integer(0)
+    if isinstance(force, sympy.Expr):
+        return sympy.nsimplify(force, rational=True) if exact and force.has(Float) else force
+    return Add(*(_term(term).expression(num) for term in force.terms))
+
+
+def _laplace_of_expression(expr: Any) -> Any:
+    transform = sympy.laplace_transform(expr, t, s, noconds=True)
+    if transform.has(sympy.LaplaceTransform) or transform.has(sympy.Integral):
+        raise ValueError(f"force {expr} has no Laplace transform that sympy can compute")
+    return transform
+
+
+def force_transform(force: Any) -> Any:
+    """The Laplace transform ``F(s)`` of a force (exact: floats become rationals).
+
+    Parameters
+    ----------
+    force : Force, sympy expression of t, number or None
+        ``None`` is no force (0); an expression goes through ``laplace_transform``.
+
+    Returns
+    -------
+    sympy.Expr
+        ``F(s)``, an expression of :data:`s`.
+
+    Examples
+    --------
+    >>> from oscillation import Impulse, Pulse, Harmonic, Step
+    >>> force_transform(Impulse(at=sympy.pi, strength=5))
+    5*exp(-pi*s)
+    >>> force_transform(Pulse(at=0, width=3))
+    (1 - exp(-3*s))/(3*s)
+    >>> force_transform(Harmonic(2, 2))
+    2*s/(s**2 + 4)
+    >>> force_transform(t * sympy.exp(-t))
+    (s + 1)**(-2)
+    """
+    force = _check_force(force)
+    if force is None:
+        return Integer(0)
+    if isinstance(force, sympy.Expr):
+        return _laplace_of_expression(force_expression(force, exact=True))
+    return Add(*(_term(term).transform() for term in force.terms))

@@ -1,0 +1,284 @@
+"""The frequency response ``H(i w)`` in sympy: ``|H|``, ``arg H``, resonance, steady state.
+
+The branches (a peak at ``w > 0`` or at ``w = 0``, undamped resonance) are decided
+on exact values, so they are the ones :mod:`oscillation.frequency` takes.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import sympy
+from sympy import Eq, Integer, atan2, cos, sin, sqrt
+
+from .._numbers import check_number, is_exact, to_exact_sympy, to_sympy_as_typed
+from ..forcing import Harmonic
+from ..model import Oscillator, _check_system
+from ._forces import _all_exact
+from ._plant import _parameters, _result
+from ._symbols import F_0, omega, t
+
+
+def _resonance_square(mm: Any, rr: Any, kk: Any) -> Any:
+    """``w_r^2 = k/m - r^2/(2 m^2)``, or None when it is known not to be positive."""
+    square = kk / mm - rr**2 / (2 * mm**2)
+    if square.is_positive is False:
+        return None
+    if square.is_number and square.is_positive is None:  # pragma: no cover - sympy gave up
+        raise ValueError(f"cannot decide the sign of 2*m*k - r**2 = {2 * mm * kk - rr**2}")
+    return square
+
+
+def magnitude(
+    system: Oscillator | None = None,
+    *,
+    m: Any = None,
+    r: Any = None,
+    k: Any = None,
+    w: Any = omega,
+) -> Any:
+    """``|H(i w)| = 1 / sqrt((k - m w^2)^2 + r^2 w^2)`` as an expression in :data:`omega`.
+
+    Keyword parameters override the system's (or the general symbols), e.g. a
+    symbol ``r`` for the paper's families of curves.
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    m, r, k : number or sympy expression, optional
+        Replace the system's mass, damping or spring constant.
+    w : number or sympy expression
+        The angular frequency; default the symbol :data:`omega`.
+
+    Returns
+    -------
+    sympy.Expr
+        ``|H(i w)|`` (floats stay floats).
+
+    Examples
+    --------
+    >>> magnitude(m=1, r=sympy.Symbol("r", positive=True), k=4)
+    1/sqrt(omega**4 + omega**2*r**2 - 8*omega**2 + 16)
+    """
+    (mm, rr, kk), _ = _parameters(system, (m, r, k), exact=False)
+    return 1 / sqrt(sympy.expand((kk - mm * w**2) ** 2 + rr**2 * w**2))
+
+
+def phase(
+    system: Oscillator | None = None,
+    *,
+    m: Any = None,
+    r: Any = None,
+    k: Any = None,
+    w: Any = omega,
+) -> Any:
+    """``arg H(i w) = atan2(-r w, k - m w^2)``, in ``[-pi, 0]``.
+
+    For ``r = 0``, ``H`` is real: the phase is 0 below the natural frequency, ``-pi``
+    above it and ``-pi/2`` at it, the limit of ``arg H(i w0)`` as ``r -> 0+`` (as in
+    :func:`oscillation.frequency.frequency_response`).
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    m, r, k : number or sympy expression, optional
+        Replace the system's mass, damping or spring constant.
+    w : number or sympy expression
+        The angular frequency; default the symbol :data:`omega`.
+
+    Returns
+    -------
+    sympy.Expr
+        ``arg H(i w)``: an ``atan2``, or for ``r = 0`` a ``Piecewise`` in ``w``.
+
+    Examples
+    --------
+    >>> from sympy import Rational
+    >>> phase(m=1, r=sympy.Symbol("r", positive=True), k=4)
+    atan2(-omega*r, 4 - omega**2)
+    >>> phase(m=1, r=Rational(1, 4), k=4, w=2)
+    -pi/2
+    >>> phase(m=1, r=0, k=4)
+    Piecewise((0, omega**2 < 4), (-pi/2, Eq(omega**2, 4)), (-pi, True))
+    >>> phase(m=1, r=0, k=4, w=2)
+    -pi/2
+    """
+    (mm, rr, kk), _ = _parameters(system, (m, r, k), exact=False)
+    if rr == 0:  # H is real: 0 below the natural frequency, -pi above, -pi/2 at it
+        return sympy.Piecewise(
+            (0, mm * w**2 < kk), (-sympy.pi / 2, Eq(mm * w**2, kk)), (-sympy.pi, True)
+        )
+    return atan2(-rr * w, kk - mm * w**2)
+
+
+def amplitude_phase(system: Oscillator, force: Harmonic) -> tuple[Any, Any]:
+    """The steady-state amplitude ``F0 |H(i w)|`` and phase ``arg H(i w)`` of a harmonic force.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    force : Harmonic
+        The force ``F0 cos(w t)`` (or ``F0 sin(w t)``).
+
+    Returns
+    -------
+    (sympy.Expr, sympy.Expr)
+        The amplitude and the phase; exact for exact inputs, floats otherwise.
+
+    Raises
+    ------
+    ValueError
+        At undamped resonance (``r = 0``, ``w`` the natural frequency): no steady state.
+
+    Examples
+    --------
+    >>> from sympy import Rational
+    >>> from oscillation import Oscillator, Harmonic
+    >>> amplitude_phase(Oscillator(1, Rational(1, 4), 4), Harmonic(2, 2))
+    (4, -pi/2)
+    """
+    system = _check_system(system)
+    if not isinstance(force, Harmonic):
+        raise TypeError(f"force must be a Harmonic, got {force!r}")
+    (mm, rr, kk), _ = _parameters(system, exact=True)
+    amp, w = to_exact_sympy(force.amplitude), to_exact_sympy(force.omega)
+    if rr == 0 and kk == mm * w**2:
+        raise ValueError(f"no steady state at undamped resonance (omega = {force.omega})")
+    amplitude = sympy.radsimp(amp * magnitude(m=mm, r=rr, k=kk, w=w))
+    angle = phase(m=mm, r=rr, k=kk, w=w)
+    exact_in = _all_exact(system, (), force)
+    return _result(amplitude, exact_in), _result(angle, exact_in)
+
+
+def steady_state(system: Oscillator | None = None, force: Harmonic | None = None) -> Any:
+    """The steady state ``F0 |H(i w)| cos(w t + arg H(i w))`` (``sin`` for a sine force).
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without it (and without a force), the general formula in
+        ``F_0, m, r, k, omega``.
+    force : Harmonic or None
+        The harmonic force (required with a system).
+
+    Returns
+    -------
+    sympy.Expr
+        The steady state as an expression of :data:`t`.
+
+    Examples
+    --------
+    >>> from sympy import Rational
+    >>> from oscillation import Oscillator, Harmonic
+    >>> steady_state(Oscillator(1, Rational(1, 4), 4), Harmonic(2, 2))  # 4 cos(2t - pi/2)
+    4*sin(2*t)
+    >>> steady_state()
+    F_0*cos(omega*t + atan2(-omega*r, k - m*omega**2))/sqrt(k**2 - 2*k*m*omega**2
+        + m**2*omega**4 + omega**2*r**2)
+    """
+    if system is None:
+        return F_0 * magnitude() * cos(omega * t + phase())
+    amplitude, angle = amplitude_phase(system, force)
+    w = to_sympy_as_typed(force.omega)
+    wave = cos if force.kind == "cos" else sin
+    return amplitude * wave(w * t + angle)
+
+
+def resonance_frequency(
+    system: Oscillator | None = None, *, m: Any = None, r: Any = None, k: Any = None
+) -> Any:
+    """``sqrt(k/m - r^2/(2 m^2))``, where ``|H(i w)|`` peaks; ``None`` if ``r^2 >= 2 m k``.
+
+    The case is decided on exact values (a float by its shortest decimal form), so it
+    is the one :attr:`oscillation.Oscillator.resonance_frequency` takes, also on the
+    boundary ``r^2 = 2 m k``.
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    m, r, k : number or sympy expression, optional
+        Replace the system's mass, damping or spring constant.
+
+    Returns
+    -------
+    sympy.Expr or None
+        The resonance frequency (exact for exact inputs, a float otherwise), or
+        ``None`` when ``r^2 >= 2 m k`` (then ``|H(i w)|`` is largest at ``w = 0``).
+
+    Examples
+    --------
+    >>> resonance_frequency()
+    sqrt(k/m - r**2/(2*m**2))
+    >>> resonance_frequency(m=1, r=0, k=4)
+    2
+    >>> resonance_frequency(m=1, r=3, k=4) is None
+    True
+    >>> resonance_frequency(m=1, r=0.25, k=4)
+    1.99217218131365
+    """
+    (mm, rr, kk), exact_in = _parameters(system, (m, r, k), exact=True)
+    square = _resonance_square(mm, rr, kk)
+    if square is None:
+        return None
+    return _result(sqrt(square), exact_in)
+
+
+def peak_amplitude(
+    system: Oscillator | None = None,
+    F0: Any = F_0,
+    *,
+    m: Any = None,
+    r: Any = None,
+    k: Any = None,
+) -> Any:
+    """The largest steady-state amplitude over ``w``: ``2 m |F0| / (r sqrt(4 m k - r^2))``.
+
+    That is ``|F0| |H|`` at :func:`resonance_frequency`; when ``r^2 >= 2 m k`` the
+    peak is at ``w = 0`` and is ``|F0| / k``. It is ``oo`` when ``r = 0`` (and
+    ``F0 != 0``), and 0 when ``F0 = 0``, as in :func:`oscillation.frequency.peak_amplitude`.
+
+    Parameters
+    ----------
+    system : Oscillator or None
+        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    F0 : number or sympy expression
+        The force amplitude (its sign does not matter); default the symbol :data:`F_0`.
+    m, r, k : number or sympy expression, optional
+        Replace the system's mass, damping or spring constant.
+
+    Returns
+    -------
+    sympy.Expr
+        The peak amplitude: exact for exact inputs, a float otherwise.
+
+    Examples
+    --------
+    >>> from sympy import Rational
+    >>> peak_amplitude()
+    2*F_0*m/(r*sqrt(4*k*m - r**2))
+    >>> peak_amplitude(m=1, r=Rational(1, 4), k=4, F0=2)
+    64*sqrt(255)/255
+    >>> peak_amplitude(m=1, r=Rational(1, 4), k=4, F0=-2)
+    64*sqrt(255)/255
+    >>> peak_amplitude(m=1, r=0, k=4, F0=2), peak_amplitude(m=1, r=0, k=4, F0=0)
+    (oo, 0)
+    """
+    (mm, rr, kk), exact_in = _parameters(system, (m, r, k), exact=True)
+    if not isinstance(F0, sympy.Basic):
+        check_number("F0", F0)
+    exact_in = exact_in and is_exact(F0)
+    size = abs(to_exact_sympy(F0))
+    if size.is_zero:
+        return Integer(0)
+    if rr == 0:
+        return (
+            sympy.oo if size.is_positive else sympy.Piecewise((0, Eq(size, 0)), (sympy.oo, True))
+        )
+    if _resonance_square(mm, rr, kk) is None:
+        return _result(size / kk, exact_in)
+    peak = 2 * mm * size / (rr * sqrt(4 * mm * kk - rr**2))
+    return _result(sympy.radsimp(peak) if peak.is_number else peak, exact_in)
