@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
 
-from oscillation import ForceSum, Harmonic, Impulse, Pulse, Step
+from oscillation import Force, ForceSum, Harmonic, Impulse, Oscillator, Pulse, Step
+from oscillation._format import describe_force
+from oscillation.forcing import check_force
 
 
 def test_sum_flattens_and_keeps_order():
@@ -73,3 +76,79 @@ def test_scalar_time_gives_a_numpy_float():
 def test_force_sum_checks_its_parts():
     with pytest.raises(TypeError, match="parts must"):
         ForceSum(())
+
+
+# -- one check of force terms, one dispatch per layer ---------------------------------------
+@dataclass(frozen=True)
+class Wind(Force):
+    """A force class no layer knows: every layer must refuse it, never take it as a Harmonic."""
+
+    def _values(self, t: np.ndarray) -> np.ndarray:
+        return np.ones_like(t)
+
+
+def _symbolic(name: str):
+    sympy = pytest.importorskip("sympy")
+    assert sympy
+    from oscillation import symbolic
+
+    return getattr(symbolic, name)
+
+
+LAYERS = {
+    "response": lambda f: Oscillator(1, 0.5, 2).response([0.0, 1.0], force=f),
+    "velocity": lambda f: Oscillator(1, 0.5, 2).velocity([0.0, 1.0], force=f),
+    "solve": lambda f: _symbolic("solve")(Oscillator(1, 1, 1), force=f),
+    "equation": lambda f: _symbolic("equation")(Oscillator(1, 1, 1), force=f),
+    "force_expression": lambda f: _symbolic("force_expression")(f),
+    "force_transform": lambda f: _symbolic("force_transform")(f),
+    "describe_force": describe_force,
+}
+
+
+@pytest.mark.parametrize("layer", sorted(LAYERS))
+@pytest.mark.parametrize("force", [Wind(), Step(1) + Wind()], ids=["alone", "in a sum"])
+def test_unknown_force_class_is_a_type_error_in_every_layer(layer, force):
+    with pytest.raises(TypeError, match=r"known force class .* got the term Wind\(\) \(Wind\)"):
+        LAYERS[layer](force)
+
+
+def test_unknown_term_is_raised_by_each_dispatch_itself():
+    """Past check_force too (a dispatch's default case), the term is named, not guessed."""
+    from oscillation import symbolic  # noqa: F401  (loads the layer)
+    from oscillation.response import _closed_form
+    from oscillation.symbolic._forces import _term
+
+    with pytest.raises(TypeError, match="got the term Wind"):
+        _term(Wind())
+    with pytest.raises(TypeError, match="got the term Wind"):
+        _closed_form(Oscillator(1, 1, 1), np.zeros(1), 0.0, 0.0, Wind(), "x")
+    with pytest.raises(TypeError, match="got the term Wind"):
+        describe_force(ForceSum((Wind(),)))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "accepted"),
+    [
+        ({}, [None, Step(), Step() + Impulse(1)]),
+        ({"allow_callable": True}, [None, Step(), math.cos]),
+    ],
+)
+def test_check_force_returns_what_it_accepts(kwargs, accepted):
+    for force in accepted:
+        assert check_force(force, **kwargs) is force
+
+
+@pytest.mark.parametrize(
+    ("force", "kwargs", "match"),
+    [
+        ("Step()", {}, r"^force must be a Force \(.*\), got the string 'Step\(\)' \(strings"),
+        (math.cos, {}, r"^force must be a Force \(.*\), got <built-in function cos>"),
+        (Step, {"allow_callable": True}, r"or a Python callable f\(t\), got <class"),
+        (3.0, {}, r"got 3.0 \(float\)$"),
+        ([Impulse()], {"allow_expression": True}, r"or a sympy expression of t, got \[Impulse"),
+    ],
+)
+def test_check_force_names_what_it_refuses(force, kwargs, match):
+    with pytest.raises(TypeError, match=match):
+        check_force(force, **kwargs)

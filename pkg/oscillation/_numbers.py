@@ -29,7 +29,11 @@ Number = Any  # int | float | Fraction | numpy scalar | sympy number
 
 
 def _is_sympy(value: object) -> bool:
-    return type(value).__module__.startswith("sympy")
+    """Whether ``value`` is a sympy object (also an applied undefined function like ``x(t)``)."""
+    sympy = sys.modules.get("sympy")
+    if sympy is not None and isinstance(value, sympy.Basic):
+        return True
+    return (type(value).__module__ or "").startswith("sympy")
 
 
 def check_number(
