@@ -72,7 +72,7 @@ def test_step_response_agrees(params):
 
 
 def test_to_control_rejects_non_oscillator():
-    """A clear TypeError naming system (DESIGN.md: bad input names the parameter)."""
+    """A clear TypeError naming system (bad input names the parameter)."""
     from oscillation.lti import to_control
 
     with pytest.raises(TypeError, match="system must be an Oscillator"):

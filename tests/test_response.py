@@ -341,13 +341,13 @@ def test_steady_state_undamped_at_resonance_raises():
 
 
 def test_steady_state_needs_harmonic():
-    """Only a Harmonic has a steady state (DESIGN.md API): a TypeError naming force."""
+    """Only a Harmonic has a steady state: a TypeError naming force."""
     with pytest.raises(TypeError, match="force must be a Harmonic"):
         Oscillator(1, 0, 4).steady_state(Step())
 
 
 def test_two_subtracted_steps_would_fail_the_bound():
-    """The bound is sharp enough to see the cancellation DESIGN.md warns of.
+    """The bound is sharp enough to see the cancellation of two subtracted steps.
 
     A pulse of width 1e-6 written as the difference of two steps loses about six digits;
     our pulse meets (1e-12 + 1e-15 w t) * amplitude against the mpmath reference.
