@@ -35,6 +35,7 @@ through ``d``, :func:`general_solution`, ``delta_eps``).
 
 from __future__ import annotations
 
+from . import _symbols
 from ._forces import force_expression, force_transform
 from ._frequency import (
     amplitude_phase,
@@ -65,7 +66,6 @@ from ._solver import (
     solve,
     transfer_function,
 )
-from ._symbols import F_0, F, X, a, d, eps, k, m, omega, r, s, t, v_0, x, x_0
 
 __all__ = [
     "F_0",
@@ -109,3 +109,29 @@ __all__ = [
     "x",
     "x_0",
 ]
+
+# -- the symbols used in every expression (made in _symbols) ---------------------
+t = _symbols.t
+"""Time. Real, *not* positive: a positive ``t`` makes ``DiracDelta(t)`` vanish."""
+s = _symbols.s
+"""The Laplace variable."""
+omega = _symbols.omega
+"""The angular frequency of a harmonic force."""
+x = _symbols.x
+"""The displacement ``x(t)``."""
+X = _symbols.X
+"""The Laplace transform ``X(s)`` of the displacement."""
+F = _symbols.F
+"""The Laplace transform ``F(s)`` of the force."""
+m, r, k = _symbols.m, _symbols.r, _symbols.k
+"""Mass, damping constant and spring constant of the general (symbolic) oscillator."""
+x_0, v_0 = _symbols.x_0, _symbols.v_0
+"""Initial displacement and velocity of the general solutions."""
+d = _symbols.d
+"""The discriminant ``d = r^2 - 4 m k`` that decides the damping case."""
+F_0 = _symbols.F_0
+"""The amplitude of a harmonic force in the general formulas."""
+eps = _symbols.eps
+"""The width of the rectangular pulse ``delta_eps``."""
+a = _symbols.a
+"""The start of a pulse or blow in the general formulas."""
