@@ -97,18 +97,18 @@ class Oscillator:
     number; exact inputs keep :attr:`discriminant` and :meth:`solve` exact. A float is
     read by its shortest decimal form (``0.1`` is ``1/10``).
 
-    Internal interface
-    ------------------
-    For the package's own layers (numeric core, frequency response, symbolic layer,
-    plots); students use the public properties above. Both are computed once and cached.
+    **Internal interface.** For the package's own layers (numeric core, frequency
+    response, symbolic layer, plots); students use the public properties. Both are
+    computed once and cached:
 
     ``system.floats``
         ``(m, r, k)`` as Python floats.
     ``system.exact``
         An :class:`ExactValues`: ``m, r, k`` exact (Fractions, or sympy numbers when
         an input was one; a float by its shortest decimal form), ``discriminant``
-        (``r^2 - 4 m k``), ``margin`` (``2 m k - r^2``, positive exactly when ``|H(i w)|``
-        peaks at some ``w > 0``) and ``sign`` (the exact sign of the discriminant).
+        (``r^2 - 4 m k``), ``margin`` (``2 m k - r^2``, positive exactly when
+        ``|H(i w)|`` peaks at some ``w > 0``) and ``sign`` (the exact sign of the
+        discriminant).
 
     Examples
     --------

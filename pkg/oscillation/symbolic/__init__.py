@@ -7,7 +7,14 @@ inverts each piece through closed forms whose coefficients are computed exactly
 given as a sympy expression of :data:`t` goes through ``laplace_transform`` and
 ``inverse_laplace_transform`` instead.
 
-Known traps this module steers clear of:
+The package's modules, by concept (every public name is re-exported here):
+``_symbols`` (:data:`t`, :data:`s`, ...), ``_forces`` (:func:`force_expression`,
+:func:`force_transform`), ``_plant`` (the closed forms of ``1/(m s^2 + r s + k)``),
+``_solver`` (the equation, the Laplace route, :func:`solve`), ``_frequency``
+(``|H|``, ``arg H``, resonance, steady state) and ``_paper`` (the derivations
+through ``d``, :func:`general_solution`, ``delta_eps``).
+
+Known traps this layer steers clear of:
 
 - :data:`t` is real, not positive (a positive ``t`` makes ``DiracDelta(t)`` vanish);
 - an impulse at ``t = 0`` gives the full response (``dsolve`` gives half of it);
@@ -24,13 +31,6 @@ Eq(x(t), 2*cos(t))
 >>> sol = Oscillator(1, 3, 1).solve(force=Impulse(at=0, strength=1))
 >>> sol.rhs.subs(t, 0), sol.rhs.diff(t).subs(t, 0).expand()  # x(0+) = 0, x'(0+) = 1/m
 (0, 1)
-
-The package's modules, by concept (every public name is re-exported here):
-``_symbols`` (:data:`t`, :data:`s`, ...), ``_forces`` (:func:`force_expression`,
-:func:`force_transform`), ``_plant`` (the closed forms of ``1/(m s^2 + r s + k)``),
-``_solver`` (the equation, the Laplace route, :func:`solve`), ``_frequency``
-(``|H|``, ``arg H``, resonance, steady state) and ``_paper`` (the derivations
-through ``d``, :func:`general_solution`, ``delta_eps``).
 """
 
 from __future__ import annotations
