@@ -165,3 +165,37 @@ def test_oscillator_is_frozen_and_hashable():
     with pytest.raises(AttributeError):
         system.m = 3
     assert {system: 1}[Oscillator(1, 2, 1)] == 1
+
+
+# -- the internal interface: system.floats and system.exact ----------------------------------
+@pytest.mark.parametrize(
+    ("params", "exact", "discriminant", "margin", "sign"),
+    [
+        # by hand: d = r^2 - 4 m k, margin = 2 m k - r^2, floats read as typed
+        ((1, 0.2, 0.01), (1, Fraction(1, 5), Fraction(1, 100)), 0, Fraction(-1, 50), 0),
+        ((2, 3, 1), (2, 3, 1), 1, -5, 1),
+        ((1, Fraction(1, 5), 1), (1, Fraction(1, 5), 1), Fraction(-99, 25), Fraction(49, 25), -1),
+        ((1, 2, 2), (1, 2, 2), -4, 0, -1),  # r^2 = 2 m k: no peak at w > 0
+    ],
+)
+def test_exact_values(params, exact, discriminant, margin, sign):
+    values = Oscillator(*params).exact
+    assert (values.m, values.r, values.k) == exact
+    assert all(isinstance(v, Fraction) for v in (values.m, values.r, values.k))
+    assert (values.discriminant, values.margin, values.sign) == (discriminant, margin, sign)
+
+
+def test_exact_values_of_sympy_inputs_are_sympy():
+    values = Oscillator(1, sympy.sqrt(2), 1).exact
+    assert values.r == sympy.sqrt(2) and isinstance(values.m, sympy.Integer)
+    assert values.discriminant == -2 and values.sign == -1 and values.margin == 0
+
+
+def test_floats_and_exact_are_cached_and_frozen():
+    system = Oscillator(1, Fraction(1, 4), 4)
+    assert system.floats == (1.0, 0.25, 4.0)
+    assert all(type(v) is float for v in system.floats)
+    assert system.exact is system.exact and system.floats is system.floats
+    with pytest.raises(AttributeError):
+        system.exact.m = 2
+    assert Oscillator(1, Fraction(1, 4), 4).exact == system.exact

@@ -349,3 +349,18 @@ def check_force(
     if sympy_value and not allow_expression:
         note = " (a sympy expression is accepted by solve() only)"
     raise TypeError(f"force must be {what}, got {force!r} ({type(force).__name__}){note}")
+
+
+def check_harmonic(force: object) -> Harmonic:
+    """``force`` if it is a :class:`Harmonic` (the one force with a steady state), else raise.
+
+    Examples
+    --------
+    >>> check_harmonic(Step())
+    Traceback (most recent call last):
+    ...
+    TypeError: force must be a Harmonic, got Step(at=0, amplitude=1) (Step)
+    """
+    if not isinstance(force, Harmonic):
+        raise TypeError(f"force must be a Harmonic, got {force!r} ({type(force).__name__})")
+    return force

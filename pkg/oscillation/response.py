@@ -41,7 +41,16 @@ from typing import Any
 import numpy as np
 
 from ._numbers import Number, as_array, check_number, exact
-from .forcing import Force, Harmonic, Impulse, Pulse, Step, check_force, unknown_term
+from .forcing import (
+    Force,
+    Harmonic,
+    Impulse,
+    Pulse,
+    Step,
+    check_force,
+    check_harmonic,
+    unknown_term,
+)
 from .model import Oscillator, _check_system
 
 __all__ = ["SteadyState", "response", "steady_state", "velocity"]
@@ -648,8 +657,7 @@ def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
     from .frequency import frequency_response
 
     system = _check_system(system)
-    if not isinstance(force, Harmonic):
-        raise TypeError(f"force must be a Harmonic, got {force!r} ({type(force).__name__})")
+    force = check_harmonic(force)
     w = float(force.omega)
     mag, phase = frequency_response(system, w)
     if not math.isfinite(mag):

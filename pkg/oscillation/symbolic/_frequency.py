@@ -12,7 +12,7 @@ import sympy
 from sympy import Eq, Integer, atan2, cos, sin, sqrt
 
 from .._numbers import check_number, is_exact, to_exact_sympy, to_sympy_as_typed
-from ..forcing import Harmonic
+from ..forcing import Harmonic, check_harmonic
 from ..model import Oscillator, _check_system
 from ._forces import _all_exact
 from ._plant import _parameters, _result
@@ -141,8 +141,7 @@ def amplitude_phase(system: Oscillator, force: Harmonic) -> tuple[Any, Any]:
     (4, -pi/2)
     """
     system = _check_system(system)
-    if not isinstance(force, Harmonic):
-        raise TypeError(f"force must be a Harmonic, got {force!r}")
+    force = check_harmonic(force)
     (mm, rr, kk), _ = _parameters(system, exact=True)
     amp, w = to_exact_sympy(force.amplitude), to_exact_sympy(force.omega)
     if rr == 0 and kk == mm * w**2:
