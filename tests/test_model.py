@@ -187,15 +187,19 @@ def test_exact_values(params, exact, discriminant, margin, sign):
 
 def test_exact_values_of_sympy_inputs_are_sympy():
     values = Oscillator(1, sympy.sqrt(2), 1).exact
-    assert values.r == sympy.sqrt(2) and isinstance(values.m, sympy.Integer)
-    assert values.discriminant == -2 and values.sign == -1 and values.margin == 0
+    assert values.r == sympy.sqrt(2)
+    assert isinstance(values.m, sympy.Integer)
+    assert values.discriminant == -2
+    assert values.sign == -1
+    assert values.margin == 0
 
 
 def test_floats_and_exact_are_cached_and_frozen():
     system = Oscillator(1, Fraction(1, 4), 4)
     assert system.floats == (1.0, 0.25, 4.0)
     assert all(type(v) is float for v in system.floats)
-    assert system.exact is system.exact and system.floats is system.floats
+    assert system.exact is system.exact
+    assert system.floats is system.floats
     with pytest.raises(AttributeError):
         system.exact.m = 2
     assert Oscillator(1, Fraction(1, 4), 4).exact == system.exact
