@@ -13,13 +13,28 @@ import sys
 from fractions import Fraction
 from typing import Any
 
-__all__ = ["Number", "as_array", "check_number", "exact", "is_exact", "sign", "to_sympy"]
+__all__ = [
+    "Number",
+    "as_array",
+    "check_number",
+    "exact",
+    "is_exact",
+    "is_sympy",
+    "sign",
+    "to_exact_sympy",
+    "to_sympy",
+    "to_sympy_as_typed",
+]
 
 Number = Any  # int | float | Fraction | numpy scalar | sympy number
 
 
-def _is_sympy(value: object) -> bool:
-    return type(value).__module__.startswith("sympy")
+def is_sympy(value: object) -> bool:
+    """Whether ``value`` is a sympy object (also an applied undefined function like ``x(t)``)."""
+    sympy = sys.modules.get("sympy")
+    if sympy is not None and isinstance(value, sympy.Basic):
+        return True
+    return (type(value).__module__ or "").startswith("sympy")
 
 
 def check_number(
@@ -68,7 +83,7 @@ def check_number(
     kind = type(value).__name__
     if isinstance(value, bool):
         raise TypeError(f"{name} must be a real number, got {value!r} (bool)")
-    if _is_sympy(value):
+    if is_sympy(value):
         sympy = sys.modules["sympy"]
         if not (isinstance(value, sympy.Expr) and value.is_number and value.is_real is True):
             raise TypeError(f"{name} must be a real number, got {value!r} (sympy {kind})")
@@ -136,7 +151,7 @@ def as_array(name: str, value: Any, *, nonnegative: bool = True) -> tuple[Any, b
     else:
         if isinstance(value, (bool, np.bool_, str, bytes)) or value is None:
             raise TypeError(f"{name} must be a real number or an array of them, got {value!r}")
-        if _is_sympy(value) or isinstance(value, numbers.Number):
+        if is_sympy(value) or isinstance(value, numbers.Number):
             check_number(name, value, nonnegative=nonnegative)
             return np.asarray(float(value)), True
         arr = np.asarray(value)
@@ -166,7 +181,7 @@ def is_exact(value: Number) -> bool:
     >>> is_exact(3), is_exact(Fraction(1, 5)), is_exact(0.2)
     (True, True, False)
     """
-    if _is_sympy(value):
+    if is_sympy(value):
         return not value.has(sys.modules["sympy"].Float)
     return isinstance(value, numbers.Rational)
 
@@ -184,7 +199,7 @@ def exact(value: Number) -> Fraction | Any:
     >>> exact(0.5), exact(3), exact(0.1)
     (Fraction(1, 2), Fraction(3, 1), Fraction(1, 10))
     """
-    if _is_sympy(value):
+    if is_sympy(value):
         sympy = sys.modules["sympy"]
         if isinstance(value, sympy.Float) and value._prec <= 53:  # a float's digits
             return Fraction(repr(float(value)))
@@ -220,3 +235,49 @@ def to_sympy(value: Fraction | Any) -> Any:
     if isinstance(value, Fraction):
         return sympy.Rational(value.numerator, value.denominator)
     return value
+
+
+def _check_real(value: object) -> None:
+    if not (is_sympy(value) or (isinstance(value, numbers.Real) and not isinstance(value, bool))):
+        raise TypeError(f"expected a real number, got {value!r} ({type(value).__name__})")
+
+
+def to_exact_sympy(value: Number) -> Any:
+    """The exact sympy number of a number the user gave: the symbolic layer's one resolver.
+
+    ``to_sympy(exact(value))``: ints, Fractions and sympy Rationals stay exact, a
+    float is read by its shortest decimal form (``0.1`` is ``1/10``), and a sympy
+    symbol or expression without floats is kept as it is.
+
+    Examples
+    --------
+    >>> to_exact_sympy(0.1), to_exact_sympy(Fraction(2, 4)), to_exact_sympy(3)
+    (1/10, 1/2, 3)
+    >>> to_exact_sympy("1")
+    Traceback (most recent call last):
+    ...
+    TypeError: expected a real number, got '1' (str)
+    """
+    _check_real(value)
+    return to_sympy(exact(value))
+
+
+def to_sympy_as_typed(value: Number) -> Any:
+    """``value`` as a sympy number of its own kind: a float becomes a ``Float``.
+
+    For what is shown as the user typed it (``equation()``, ``transfer_function()``);
+    every computation that decides anything uses :func:`to_exact_sympy`.
+
+    Examples
+    --------
+    >>> to_sympy_as_typed(0.25), to_sympy_as_typed(Fraction(1, 4))
+    (0.250000000000000, 1/4)
+    """
+    import sympy
+
+    _check_real(value)
+    if is_sympy(value):
+        return value
+    if isinstance(value, numbers.Rational):
+        return sympy.Rational(int(value.numerator), int(value.denominator))
+    return sympy.Float(float(value))

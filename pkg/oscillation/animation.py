@@ -32,7 +32,7 @@ import numpy as np
 from ._format import describe_force, fmt, system_text
 from .convergence import PulseResponses, pulse_responses
 from .forcing import Force, Impulse
-from .model import _check_system
+from .model import check_system
 from .player import VIDEO_OPTIONS, Animation, Panel, compose, find_ffmpeg
 from .style import PALETTE, PAPER_R, SWEEP_R, frame_count, new_figure, omega_grid, phase_axis
 
@@ -456,7 +456,7 @@ def mass_spring(
     >>> bool(anim.marker.get_xdata()[0] == 14.0)
     True
     """
-    system = _check_system(system)
+    system = check_system(system)
     motion = _motion(system, x0, v0, force, duration, frames)
     forced = motion.f_curve is not None
     fig, grid, ax_m, ax_e, ax_x = _mass_spring_axes(dpi, energy, forced)
@@ -535,7 +535,7 @@ def pulse_convergence(
     >>> anim.parameter.tolist(), bool(anim.errors[0] > anim.errors[-1])
     ([3.0, 1.0, 0.1], True)
     """
-    system = _check_system(system)
+    system = check_system(system)
     widths = np.asarray(widths, dtype=float)
     at = float(at)
     data = pulse_responses(system, at, widths, strength, t_max, 1201)

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 
 from .forcing import Impulse, Pulse
-from .model import _check_system
+from .model import check_system
 
 if TYPE_CHECKING:
     from .model import Oscillator
@@ -80,7 +80,7 @@ def pulse_responses(
     >>> float(out.t[-1]), len(out.pulses), out.errors.shape
     (5.0, 2, (2,))
     """
-    system = _check_system(system)
+    system = check_system(system)
     widths = np.asarray(widths, dtype=float)
     if widths.ndim != 1 or widths.size == 0 or not np.all(widths > 0):
         raise ValueError(f"widths must be a non-empty sequence of positive numbers, got {widths}")

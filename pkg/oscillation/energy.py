@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .forcing import Impulse
-from .model import _check_system
+from .model import check_system
 
 if TYPE_CHECKING:
     from .forcing import Force
@@ -134,9 +134,9 @@ def energies(
     ...
     ValueError: t must be sorted (non-decreasing), got t[2] = 1.0 after 2.0
     """
-    system = _check_system(system)
+    system = check_system(system)
     t = _check_times(t)
-    m, r, k = float(system.m), float(system.r), float(system.k)
+    m, r, k = system.floats
     x = system.response(t, x0=x0, v0=v0, force=force)
     v = system.velocity(t, x0=x0, v0=v0, force=force)
     blows = _blows(system, x0, v0, force)

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from .model import Oscillator, _check_system
+from .model import Oscillator, check_system
 
 __all__ = ["to_control"]
 
@@ -34,7 +34,7 @@ def to_control(system: Oscillator) -> Any:
     >>> float(abs(tf(2j)))  # |H(2i)| = 1 / (r w) at w0 = 2
     1.0
     """
-    m, r, k = _check_system(system)._floats
+    m, r, k = check_system(system).floats
     import control
 
     return control.TransferFunction([1.0], [m, r, k])

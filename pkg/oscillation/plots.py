@@ -25,7 +25,7 @@ from ._format import fmt, system_text
 from .convergence import pulse_errors
 from .energy import energies
 from .forcing import Force, Harmonic, Pulse
-from .model import Oscillator, _check_system
+from .model import Oscillator, check_system
 from .style import (
     PALETTE,
     PAPER_R,
@@ -284,7 +284,7 @@ def plot_forced_response(
     >>> ax.get_lines()[0].get_label()
     'x(t)'
     """
-    system = _check_system(system)
+    system = check_system(system)
     ax = axes_or_new(ax)
     tt = time_grid(t, num)
     ax.plot(tt, system.response(tt, x0=x0, v0=v0, force=force), label="x(t)", **line_style(0))
@@ -333,7 +333,7 @@ def plot_steady_state(
     >>> [line.get_label() for line in ax.get_lines()[:2]]
     ['input f(t)', 'steady-state response']
     """
-    system = _check_system(system)
+    system = check_system(system)
     ax = axes_or_new(ax)
     tt = time_grid(t, num)
     ss = system.steady_state(force)
@@ -505,7 +505,7 @@ def plot_energy(
     >>> [c.get_label() for c in ax.collections]
     ['kinetic m v²/2', 'potential k x²/2', 'dissipated ∫ r v² dt']
     """
-    system = _check_system(system)
+    system = check_system(system)
     ax = axes_or_new(ax)
     tt = np.linspace(float(t[0]), float(t[1]), num)
     e = energies(system, tt, x0=x0, v0=v0, force=force)
@@ -515,7 +515,7 @@ def plot_energy(
         colors=[PALETTE["vermillion"], PALETTE["sky"], "#bbbbbb"],
         hatch=["", "//", ".."], edgecolor="white", linewidth=0.3,
     )  # fmt: skip
-    m, k = float(system.m), float(system.k)
+    m, _, k = system.floats
     e0 = 0.5 * m * float(v0) ** 2 + 0.5 * k * float(x0) ** 2
     ax.plot(tt, e0 + e["work"], color=PALETTE["black"], linestyle="--", label="initial + work")
     ax.set_xlim(tt[0], tt[-1])
@@ -626,7 +626,7 @@ def plot_pulse_error(
     >>> ax.get_xscale(), ax.get_yscale()
     ('log', 'log')
     """
-    system = _check_system(system)
+    system = check_system(system)
     ax = axes_or_new(ax)
     if widths is None:
         widths = np.logspace(-3, math.log10(3), 20)
