@@ -93,7 +93,7 @@ def _time_responses() -> None:
         f"max |control - ours| {np.abs(ctrl - ours).max():.1e}",
     )
 
-    step = osc.Step(0.0, 1.0)
+    step = osc.Step(1.0, at=0.0)
     ours_step_t = best_time(lambda: system.response(t, force=step), repeat=5, setup=COLD)
     ours_step = system.response(t, force=step)
     u = np.ones_like(t)
@@ -137,7 +137,7 @@ def _time_responses() -> None:
     w0 = system.natural_frequency
     for label, force, sysm in [
         ("harmonic at resonance, zeta 1e-8", osc.Harmonic(1, 1.0), osc.Oscillator(1, 2e-8, 1)),
-        ("narrow pulse (width 1e-6)", osc.Pulse(3.0, 1e-6), system),
+        ("narrow pulse (width 1e-6)", osc.Pulse(width=1e-6, at=3.0), system),
         ("undamped resonance t sin(wt)", osc.Harmonic(1, w0), osc.Oscillator(1, 0, 4)),
     ]:
         elapsed = best_time(lambda s=sysm, f=force: s.response(t, force=f), repeat=3, setup=COLD)

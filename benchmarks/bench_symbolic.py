@@ -34,7 +34,7 @@ CASES = [
         "hammer blow 5 delta(t - pi) (Fig. 12)",
         Oscillator(1, 3, 1),
         0,
-        Impulse(PI, 5),
+        Impulse(5, at=PI),
         5 * sympy.DiracDelta(t - PI),
     ),
     (
@@ -63,7 +63,7 @@ PULSE = (
     "rectangular pulse 5 delta_eps(t - pi), eps=3 (Fig. 11)",
     Oscillator(1, 3, 1),
     0,
-    Pulse(PI, 3, 5),
+    Pulse(5, width=3, at=PI),
     R(5, 3) * (sympy.Heaviside(t - PI) - sympy.Heaviside(t - PI - 3)),
 )
 

@@ -39,7 +39,7 @@ def forced():
 @pytest.fixture(scope="module")
 def blow():
     system = osc.Oscillator(1, 3, 1)
-    force = osc.Impulse(math.pi, 5)
+    force = osc.Impulse(5, at=math.pi)
     return mass_spring(system, force=force, duration=14, frames=15, dpi=DPI), system, force
 
 
@@ -235,8 +235,10 @@ def test_bad_arguments():
 
 
 def test_describe_force_and_animation_repr():
-    assert describe_force(osc.Impulse(math.pi, 5) + osc.Harmonic(2, 2)) == "5 δ(t − π) + 2 cos(2t)"
-    assert describe_force(osc.Step(1, 3)) == "3 u(t − 1)"
+    assert (
+        describe_force(osc.Impulse(5, at=math.pi) + osc.Harmonic(2, 2)) == "5 δ(t − π) + 2 cos(2t)"
+    )
+    assert describe_force(osc.Step(3, at=1)) == "3 u(t − 1)"
     assert isinstance(resonance_sweep([0.5], dpi=DPI), Animation)
     assert repr(resonance_sweep([0.5, 1], dpi=DPI)).startswith("<Animation: 2 frames")
 

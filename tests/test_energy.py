@@ -43,7 +43,7 @@ def test_energy_balance_with_a_force_and_with_a_blow():
     e = energies(osc.Oscillator(1, 0.25, 4), t, force=force)
     assert np.allclose(e["kinetic"] + e["potential"] + e["dissipated"], e["work"], atol=1e-5)
     # A blow 5 delta(t - pi) on a mass at rest gives it m v^2 / 2 = 12.5 J at once.
-    e = energies(osc.Oscillator(1, 3, 1), t, force=osc.Impulse(math.pi, 5))
+    e = energies(osc.Oscillator(1, 3, 1), t, force=osc.Impulse(5, at=math.pi))
     assert np.allclose(e["work"][t >= math.pi], 12.5)
     assert np.allclose(e["kinetic"] + e["potential"] + e["dissipated"], e["work"], atol=1e-3)
 
@@ -53,7 +53,7 @@ def test_energy_of_two_blows():
     # after both. The first blow does work 1/2; the second meets v = cos 1 and leaves
     # cos 1 + 1, so it does 1 * (cos 1 + (cos 1 + 1)) / 2; in all 1 + cos 1 = (x^2 + v^2)/2.
     t = np.linspace(0, 4, 4001)
-    force = osc.Impulse(2, 1) + osc.Impulse(1, 1)  # out of time order on purpose
+    force = osc.Impulse(1, at=2) + osc.Impulse(1, at=1)  # out of time order on purpose
     e = energies(osc.Oscillator(1, 0, 1), t, force=force)
     assert np.all(e["work"][t < 1] == 0)
     assert np.allclose(e["work"][(t >= 1) & (t < 2)], 0.5)

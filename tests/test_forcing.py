@@ -14,10 +14,10 @@ from oscillation.forcing import check_force
 
 
 def test_sum_flattens_and_keeps_order():
-    total = Impulse(1) + (Step(2) + Harmonic(1, 3))
+    total = Impulse(at=1) + (Step(at=2) + Harmonic(1, 3))
     assert isinstance(total, ForceSum)
-    assert total.terms == (Impulse(1), Step(2), Harmonic(1, 3))
-    assert sum([Step(), Step(1)]).terms == (Step(), Step(1))
+    assert total.terms == (Impulse(at=1), Step(at=2), Harmonic(1, 3))
+    assert sum([Step(), Step(at=1)]).terms == (Step(), Step(at=1))
 
 
 def test_adding_a_number_is_an_error():
@@ -27,7 +27,7 @@ def test_adding_a_number_is_an_error():
 
 def test_pulse_has_unit_area_by_default():
     """The paper's delta_eps: height 1/eps on [a, a + eps), area 1 (Fig. 10: a = pi, eps = 3)."""
-    pulse = Pulse(at=math.pi, width=3)
+    pulse = Pulse(width=3, at=math.pi)
     t = np.linspace(0, 10, 2_000_001)
     area = np.sum(pulse(t)) * (t[1] - t[0])
     assert area == pytest.approx(1.0, abs=1e-5)
@@ -36,22 +36,22 @@ def test_pulse_has_unit_area_by_default():
 
 def test_point_values():
     t = np.array([0.0, 1.0, 2.5])
-    assert np.array_equal(Step(at=1, amplitude=2)(t), [0.0, 2.0, 2.0])
+    assert np.array_equal(Step(2, at=1)(t), [0.0, 2.0, 2.0])
     assert np.allclose(Harmonic(2, 2)(t), 2 * np.cos(2 * t))
     assert np.allclose(Harmonic(2, 2, kind="sin")(t), 2 * np.sin(2 * t))
-    assert np.array_equal(Impulse(1)(t), [0.0, 0.0, 0.0])
+    assert np.array_equal(Impulse(at=1)(t), [0.0, 0.0, 0.0])
     assert np.allclose((Step() + Harmonic(1, 1))(t), 1 + np.cos(t))
 
 
 @pytest.mark.parametrize(
     ("make", "name", "error"),
     [
-        (lambda: Pulse(at=1, width=-0.5), "width", ValueError),
-        (lambda: Pulse(at=1, width=0), "width", ValueError),
-        (lambda: Pulse(at=-1, width=1), "at", ValueError),
+        (lambda: Pulse(width=-0.5, at=1), "width", ValueError),
+        (lambda: Pulse(width=0, at=1), "width", ValueError),
+        (lambda: Pulse(width=1, at=-1), "at", ValueError),
         (lambda: Impulse(at=math.nan), "at", ValueError),
-        (lambda: Impulse(strength="5"), "strength", TypeError),
-        (lambda: Step(amplitude=None), "amplitude", TypeError),
+        (lambda: Impulse("5"), "strength", TypeError),
+        (lambda: Step(None), "amplitude", TypeError),
         (lambda: Harmonic(2, 0), "omega", ValueError),
         (lambda: Harmonic(2, 1j), "omega", TypeError),
         (lambda: Harmonic(True, 2), "amplitude", TypeError),
@@ -68,8 +68,8 @@ def test_scalar_time_gives_a_numpy_float():
     value = Harmonic(2, 2)(0.0)
     assert type(value) is np.float64
     assert value == 2.0  # 2 cos(0)
-    assert type((Step(1) + Pulse(0, 1, 3))(0.5)) is np.float64
-    assert (Step(1) + Pulse(0, 1, 3))(0.5) == 3.0  # only the pulse, height 3 / 1
+    assert type((Step(at=1) + Pulse(3, width=1, at=0))(0.5)) is np.float64
+    assert (Step(at=1) + Pulse(3, width=1, at=0))(0.5) == 3.0  # only the pulse, height 3 / 1
     assert Step()(np.zeros((2, 3))).shape == (2, 3)
 
 
@@ -107,7 +107,7 @@ LAYERS = {
 
 
 @pytest.mark.parametrize("layer", sorted(LAYERS))
-@pytest.mark.parametrize("force", [Wind(), Step(1) + Wind()], ids=["alone", "in a sum"])
+@pytest.mark.parametrize("force", [Wind(), Step(at=1) + Wind()], ids=["alone", "in a sum"])
 def test_unknown_force_class_is_a_type_error_in_every_layer(layer, force):
     with pytest.raises(TypeError, match=r"known force class .* got the term Wind\(\) \(Wind\)"):
         LAYERS[layer](force)
@@ -130,7 +130,7 @@ def test_unknown_term_is_raised_by_each_dispatch_itself():
 @pytest.mark.parametrize(
     ("kwargs", "accepted"),
     [
-        ({}, [None, Step(), Step() + Impulse(1)]),
+        ({}, [None, Step(), Step() + Impulse(at=1)]),
         ({"allow_callable": True}, [None, Step(), math.cos]),
     ],
 )

@@ -47,7 +47,7 @@ def test_impulse_response_agrees(params):
     system = Oscillator(*params)
     t = np.linspace(0, 15, 301)
     resp = control.impulse_response(system.to_control(), T=t)
-    ours = system.response(t, force=Impulse(0, 1))
+    ours = system.response(t, force=Impulse(1, at=0))
     assert np.allclose(ours, np.squeeze(resp.outputs), rtol=0, atol=1e-9)
 
 
@@ -67,7 +67,7 @@ def test_step_response_agrees(params):
     system = Oscillator(*params)
     t = np.linspace(0, 15, 301)
     resp = control.forced_response(_physical_ss(*params), T=t, U=np.ones_like(t))
-    ours = system.response(t, force=Step(0, 1))
+    ours = system.response(t, force=Step(1, at=0))
     assert np.allclose(ours, np.squeeze(resp.outputs), rtol=0, atol=1e-9)
 
 

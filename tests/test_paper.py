@@ -265,9 +265,9 @@ def test_fig11_pulse_equations():
     # paper, Fig. 11 output: y'' + 3 y' + y = (5/3) u(t - pi) - (5/3) u(-pi - 3 + t), eps = 3,
     # and y'' + 3 y' + y = 5 Dirac(t - pi)
     system = Oscillator(1, 3, 1)
-    eq = system.equation(Pulse(pi, 3, 5))
+    eq = system.equation(Pulse(5, width=3, at=pi))
     assert sympy.expand(eq.rhs - (5 * Heaviside(t - pi) / 3 - 5 * Heaviside(-pi - 3 + t) / 3)) == 0
-    assert system.equation(Impulse(pi, 5)).rhs == 5 * sympy.DiracDelta(t - pi)
+    assert system.equation(Impulse(5, at=pi)).rhs == 5 * sympy.DiracDelta(t - pi)
 
 
 def test_fig10_pulse_area_is_one():
@@ -281,7 +281,7 @@ def test_fig10_pulse_area_is_one():
 def test_fig12_hammer_blow():
     # paper, Fig. 12 output:
     #   sqrt5 u(t - pi) e^{(t-pi)(-3+sqrt5)/2} - sqrt5 u(t - pi) e^{-(t-pi)(3+sqrt5)/2}
-    sol = Oscillator(1, 3, 1).solve(force=Impulse(pi, 5))
+    sol = Oscillator(1, 3, 1).solve(force=Impulse(5, at=pi))
     paper = sqrt(5) * Heaviside(t - pi) * exp((t - pi) * (-3 + sqrt(5)) / 2) - sqrt(5) * Heaviside(
         t - pi
     ) * exp(-(t - pi) * (3 + sqrt(5)) / 2)

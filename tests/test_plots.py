@@ -103,7 +103,7 @@ def test_phase_is_the_papers_formula():
 
 
 def test_pulse_has_unit_area_and_the_papers_height():
-    ax = plots.plot_pulse(osc.Pulse(at=math.pi, width=3), t=(0, 10))
+    ax = plots.plot_pulse(osc.Pulse(width=3, at=math.pi), t=(0, 10))
     t, y = curves(ax)[0].get_data()
     area = sum((t[i + 1] - t[i]) * y[i] for i in range(len(t) - 1) if y[i] == y[i + 1])
     assert area == pytest.approx(1.0)

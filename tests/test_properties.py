@@ -52,14 +52,14 @@ def forces(draw, system, allow_harmonic=True):
     at = draw(st.floats(0.0, 2.0)) * slow
     amp = draw(st.floats(-3.0, 3.0).filter(lambda v: abs(v) > 1e-3))
     if kind == "impulse":
-        return Impulse(at, amp * system.floats[0] * fast)
+        return Impulse(amp * system.floats[0] * fast, at=at)
     if kind == "step":
-        return Step(at, amp * system.floats[2])
+        return Step(amp * system.floats[2], at=at)
     if kind == "pulse":
         width = 10.0 ** draw(st.floats(-6, 0)) * slow
-        return Pulse(at, width, amp * system.floats[0] * fast * width)
+        return Pulse(amp * system.floats[0] * fast * width, width=width, at=at)
     w = w0 * 10.0 ** draw(st.floats(-1, 1))
-    return Harmonic(amp * system.floats[2], w, draw(st.sampled_from(["cos", "sin"])))
+    return Harmonic(amp * system.floats[2], w, kind=draw(st.sampled_from(["cos", "sin"])))
 
 
 def _events(force):
@@ -136,10 +136,10 @@ def test_superposition(data):
         parts = fn(t, x0, 0.0, f1) + fn(t, 0.0, v0, f2)
         scale = np.abs(fn(t, x0, 0.0, f1)).max() + np.abs(fn(t, 0.0, v0, f2)).max()
         assert np.all(np.abs(total - parts) <= 1e-12 * scale + 1e-300)
-    doubled = Impulse(0.0, 1.0) + Impulse(0.0, 1.0)
+    doubled = Impulse(1.0, at=0.0) + Impulse(1.0, at=0.0)
     assert np.allclose(
         system.response(t, force=doubled),
-        2 * system.response(t, force=Impulse(0.0, 1.0)),
+        2 * system.response(t, force=Impulse(1.0, at=0.0)),
         rtol=1e-14,
         atol=1e-300,
     )
@@ -184,7 +184,7 @@ def test_impulse_time_shift(data):
     at = data.draw(st.floats(0.0, 3.0)) * slow
     strength = data.draw(st.floats(0.1, 3.0)) * m * fast
     taus = [tau * slow for tau in data.draw(st.lists(st.floats(0.0, 5.0), min_size=1, max_size=4))]
-    shifted = Impulse(at, strength)
+    shifted = Impulse(strength, at=at)
     _matches_reference_late(system, shifted, at, taus)
     before = np.linspace(0.0, at, 5)
     before = before[before < at]

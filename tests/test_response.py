@@ -85,21 +85,33 @@ def _forces(params):
     at = 0.3 * slow
     wide = 0.2 * slow
     yield "free", None, (), 0.0, ()
-    yield "impulse", Impulse(at, 2.0), [("impulse", at, 2.0)], 0.0, (at,)
-    yield "step", Step(at, 3.0), [("step", at, 3.0)], 0.0, (at,)
-    yield "pulse-1e-6", Pulse(at, 1e-6, 2.0), [("pulse", at, 1e-6, 2.0)], 0.0, (at, at + 1e-6)
-    yield "pulse-wide", Pulse(at, wide, 2.0), [("pulse", at, wide, 2.0)], 0.0, (at, at + wide)
+    yield "impulse", Impulse(2.0, at=at), [("impulse", at, 2.0)], 0.0, (at,)
+    yield "step", Step(3.0, at=at), [("step", at, 3.0)], 0.0, (at,)
+    yield (
+        "pulse-1e-6",
+        Pulse(2.0, width=1e-6, at=at),
+        [("pulse", at, 1e-6, 2.0)],
+        0.0,
+        (at, at + 1e-6),
+    )
+    yield (
+        "pulse-wide",
+        Pulse(2.0, width=wide, at=at),
+        [("pulse", at, wide, 2.0)],
+        0.0,
+        (at, at + wide),
+    )
     yield "cos-0.7w0", Harmonic(1.5, 0.7 * w0), [("harmonic", 1.5, 0.7 * w0, "cos")], 0.7 * w0, ()
     yield "cos-w0", Harmonic(1.0, w0), [("harmonic", 1.0, w0, "cos")], w0, ()
-    yield "sin-w0", Harmonic(1.0, w0, "sin"), [("harmonic", 1.0, w0, "sin")], w0, ()
+    yield "sin-w0", Harmonic(1.0, w0, kind="sin"), [("harmonic", 1.0, w0, "sin")], w0, ()
     yield (
         "sin-2.3w0",
-        Harmonic(2.0, 2.3 * w0, "sin"),
+        Harmonic(2.0, 2.3 * w0, kind="sin"),
         [("harmonic", 2.0, 2.3 * w0, "sin")],
         (2.3 * w0),
         (),
     )
-    total = Impulse(at, 1.0) + Step(0.5 * at, -1.0) + Harmonic(1.0, 1.1 * w0)
+    total = Impulse(1.0, at=at) + Step(-1.0, at=0.5 * at) + Harmonic(1.0, 1.1 * w0)
     desc = [("impulse", at, 1.0), ("step", 0.5 * at, -1.0), ("harmonic", 1.0, 1.1 * w0, "cos")]
     yield "sum", total, desc, 1.1 * w0, (at, 0.5 * at)
 
@@ -180,7 +192,7 @@ def test_narrow_pulse_tends_to_impulse():
     """Pulses of width 1e-9 give the impulse response up to O(width) (the paper's delta_eps)."""
     system = Oscillator(1, 0.25, 4)
     t = np.linspace(1.1, 30, 200)
-    x_pulse = system.response(t, force=Pulse(1, 1e-9, 2))
+    x_pulse = system.response(t, force=Pulse(2, width=1e-9, at=1))
     xr, _ = ref.states((1, 0.25, 4), t[::20].tolist(), force=[("impulse", 1.0, 2.0)])
     assert np.allclose(x_pulse[::20], xr, rtol=0, atol=2e-9)
 
@@ -229,8 +241,8 @@ def test_scalar_and_shapes():
 def test_impulse_acts_at_its_instant():
     """At t = at, x is continuous (0) and x' already has the jump strength/m (reference)."""
     system = Oscillator(2, 0.5, 3)
-    x = system.response([1.5], force=Impulse(1.5, 4))
-    v = system.velocity([1.5], force=Impulse(1.5, 4))
+    x = system.response([1.5], force=Impulse(4, at=1.5))
+    v = system.velocity([1.5], force=Impulse(4, at=1.5))
     xr, vr = ref.state((2, 0.5, 3), 1.5, force=[("impulse", 1.5, 4)])
     assert float(xr) == 0.0
     assert abs(x[0]) <= 1e-16
@@ -265,7 +277,11 @@ def test_no_warnings_at_extremes():
             system = Oscillator(*params)
             w0 = system.natural_frequency
             force = (
-                Impulse(1.0) + Step(2.0) + Pulse(3.0, 1e-6) + Harmonic(1, w0) + Harmonic(1, 3 * w0)
+                Impulse(at=1.0)
+                + Step(at=2.0)
+                + Pulse(width=1e-6, at=3.0)
+                + Harmonic(1, w0)
+                + Harmonic(1, 3 * w0)
             )
             m, r, _ = params
             rate = max(w0, 3 * w0, r / m)  # the fastest rate: up to 1e300 / rate is valid
@@ -279,7 +295,7 @@ def test_steady_state_amplitude_and_phase():
     """Amplitude F0 |H(iw)| and phase arg H(iw) from the complex H (numpy complex, independent)."""
     system = Oscillator(2, 0.5, 3)
     for kind, shift in (("cos", 0.0), ("sin", -math.pi / 2)):
-        ss = system.steady_state(Harmonic(1.5, 0.8, kind))
+        ss = system.steady_state(Harmonic(1.5, 0.8, kind=kind))
         h = 1 / (3 - 2 * 0.8**2 + 1j * 0.5 * 0.8)
         assert ss.amplitude == pytest.approx(1.5 * abs(h), rel=1e-14)
         assert ss.phase == pytest.approx(np.angle(h) + shift, rel=1e-14)
@@ -290,7 +306,7 @@ def test_steady_state_plus_transient_is_the_response():
     """ss(t) + transient(t) equals the mpmath reference of the full response."""
     params = (1.0, 0.3, 2.0)
     system = Oscillator(*params)
-    force = Harmonic(2.0, 1.7, "sin")
+    force = Harmonic(2.0, 1.7, kind="sin")
     ss = system.steady_state(force)
     times = [0.0, 0.4, 3.0, 25.0]
     xr, _ = ref.states(params, times, 0.5, -1.0, [("harmonic", 2.0, 1.7, "sin")])
@@ -318,7 +334,7 @@ def test_steady_state_expr_is_the_papers():
     ("params", "force"),
     [
         ((1, 0.5, 1), Harmonic(1, 2)),
-        ((2, Fraction(3, 10), 5), Harmonic(Fraction(3, 2), Fraction(7, 4), "sin")),
+        ((2, Fraction(3, 10), 5), Harmonic(Fraction(3, 2), Fraction(7, 4), kind="sin")),
         ((1, 0, 1), Harmonic(3, 2)),
     ],
 )
@@ -358,10 +374,10 @@ def test_two_subtracted_steps_would_fail_the_bound():
     times = [1.5, 3.0, 7.0, 20.0]
     xr, _ = ref.states(params, times, force=[("pulse", at, width, strength)])
     height = strength / width
-    naive = system.response(times, force=Step(at, height)) - system.response(
-        times, force=Step(at + width, height)
+    naive = system.response(times, force=Step(height, at=at)) - system.response(
+        times, force=Step(height, at=at + width)
     )
-    ours = system.response(times, force=Pulse(at, width, strength))
+    ours = system.response(times, force=Pulse(strength, width=width, at=at))
     amp = np.abs(xr).max()
     bound = (1e-12 + 1e-15 * 2.0 * np.array(times)) * amp
     assert np.all(np.abs(ours - xr) <= bound)

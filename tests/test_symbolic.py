@@ -48,15 +48,15 @@ SYSTEMS = {
 
 FORCES = {
     "free": None,
-    "impulse-0": Impulse(0, 2),
-    "impulse-pi": Impulse(pi, 5),
-    "step-0": Step(0, 1),
-    "step-1": Step(1, 3),
-    "pulse-0": Pulse(0, 2, 1),
-    "pulse-1": Pulse(1, Rational(1, 2), 3),
+    "impulse-0": Impulse(2, at=0),
+    "impulse-pi": Impulse(5, at=pi),
+    "step-0": Step(1, at=0),
+    "step-1": Step(3, at=1),
+    "pulse-0": Pulse(1, width=2, at=0),
+    "pulse-1": Pulse(3, width=Rational(1, 2), at=1),
     "cos": Harmonic(2, 2),
     "sin": Harmonic(3, Rational(1, 2), kind="sin"),
-    "sum": Impulse(1) + Harmonic(1, 3) + Step(2, -1),
+    "sum": Impulse(at=1) + Harmonic(1, 3) + Step(-1, at=2),
 }
 
 
@@ -174,7 +174,7 @@ def test_impulse_at_zero_acts_in_full():
     # a blow S delta(t) at rest gives x'(0+) = S/m: the free motion from v0 = S/m (dsolve);
     # sympy's own dsolve with DiracDelta(t) would give half of it
     system = Oscillator(2, 3, 1)
-    ours = system.solve(force=Impulse(0, 4)).rhs
+    ours = system.solve(force=Impulse(4, at=0)).rhs
     free = sympy.dsolve(system.equation(), x(t), ics={x(0): 0, x(t).diff(t).subs(t, 0): 2}).rhs
     assert sympy.simplify(ours - free) == 0
     same_by_expression = system.solve(force=4 * DiracDelta(t)).rhs
@@ -220,8 +220,8 @@ def test_expression_and_class_forces_agree():
     # two routes: sympy's transforms for the expression, our closed forms for the classes
     system = Oscillator(1, 3, 1)
     for expr, force in [
-        (5 * DiracDelta(t - pi), Impulse(pi, 5)),
-        (3 * Heaviside(t - 1), Step(1, 3)),
+        (5 * DiracDelta(t - pi), Impulse(5, at=pi)),
+        (3 * Heaviside(t - 1), Step(3, at=1)),
         (2 * cos(2 * t), Harmonic(2, 2)),
     ]:
         a = system.solve(x0=1, force=expr).rhs
@@ -284,7 +284,7 @@ class Unknown(Force):
         (object(), TypeError, "object"),
         (lambda u: u, TypeError, "function"),
         (Unknown(), TypeError, "known force class \\(Impulse, Pulse, Step, Harmonic\\)"),
-        (Impulse(1) + Unknown(), TypeError, "got the term <test_symbolic.Unknown"),
+        (Impulse(at=1) + Unknown(), TypeError, "got the term <test_symbolic.Unknown"),
         (Eq(t, 1), TypeError, "Equality"),
         (sin(sympy.Symbol("w") * t), ValueError, "also in w"),
         (x(t), ValueError, "explicit expression"),
@@ -331,7 +331,7 @@ def test_laplace_solution_matches_sympy_solve():
 
 def test_transfer_function_is_transform_of_impulse_response():
     system = Oscillator(1, 3, 2)
-    g = system.solve(force=Impulse(0, 1)).rhs
+    g = system.solve(force=Impulse(1, at=0)).rhs
     ref = sympy.laplace_transform(g, t, s, noconds=True)
     assert sympy.simplify(ref - system.transfer_function()) == 0
     assert sym.transfer_function(system) == 1 / (s**2 + 3 * s + 2)
@@ -346,7 +346,12 @@ def test_inverse_laplace_round_trip():
 
 
 def test_force_transform_matches_sympy():
-    for force in (Impulse(2, 3), Step(1, 2), Pulse(1, 2, 3), Harmonic(2, 3, kind="sin")):
+    for force in (
+        Impulse(3, at=2),
+        Step(2, at=1),
+        Pulse(3, width=2, at=1),
+        Harmonic(2, 3, kind="sin"),
+    ):
         ref = sympy.laplace_transform(sym.force_expression(force), t, s, noconds=True)
         assert sympy.simplify(sym.force_transform(force) - ref) == 0
 
@@ -584,13 +589,13 @@ def test_delta_eps_response_solves_the_equation(width):
     system = Oscillator(1, 3, 1)
     symbolic = sym.delta_eps_response(system, pi, sym.eps, 5)
     response = symbolic.subs(sym.eps, width)
-    assert_solves(system, 0, 0, Pulse(pi, width, 5), Eq(x(t), response))
+    assert_solves(system, 0, 0, Pulse(5, width=width, at=pi), Eq(x(t), response))
 
 
 @pytest.mark.parametrize("system", SYSTEMS.values(), ids=SYSTEMS.keys())
 def test_delta_eps_limit_is_the_dirac_response(system):
     limit = sym.delta_eps_limit(system, 1, 2)
-    dirac = sym.solve(system, force=Impulse(1, 2)).rhs.subs(Heaviside(t - 1), 1)
+    dirac = sym.solve(system, force=Impulse(2, at=1)).rhs.subs(Heaviside(t - 1), 1)
     for point in (Rational(3, 2), 3, 6):
         assert abs(_num(limit - dirac, point)) < 1e-30
 
@@ -610,9 +615,9 @@ def _ivp(system, force, x0, v0, t_end):
 @pytest.mark.parametrize(
     ("system", "force"),
     [
-        (Oscillator(1, 3, 1), Pulse(1, 0.5, 3)),
+        (Oscillator(1, 3, 1), Pulse(3, width=0.5, at=1)),
         (Oscillator(1, 0.25, 4), Harmonic(2, 2)),
-        (Oscillator(1, 2, 1), Step(1, 2) + Harmonic(1, 3, kind="sin")),
+        (Oscillator(1, 2, 1), Step(2, at=1) + Harmonic(1, 3, kind="sin")),
     ],
 )
 def test_lambdified_solution_matches_solve_ivp(system, force):
@@ -646,11 +651,11 @@ def test_lambdify_refuses_general_solutions():
     "force",
     [
         None,
-        Impulse(math.pi, 5),
-        Pulse(1, 0.5, 3),
-        Step(2, -1),
+        Impulse(5, at=math.pi),
+        Pulse(3, width=0.5, at=1),
+        Step(-1, at=2),
         Harmonic(2, 2),
-        Harmonic(1, 0.5, kind="sin") + Impulse(0, 1),
+        Harmonic(1, 0.5, kind="sin") + Impulse(1, at=0),
     ],
     ids=["free", "impulse", "pulse", "step", "cos", "sin+impulse"],
 )

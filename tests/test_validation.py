@@ -117,15 +117,15 @@ def test_callable_returning_garbage():
 @pytest.mark.parametrize(
     ("make", "exc", "pattern"),
     [
-        (lambda: Pulse(1, -1e-3), ValueError, r"^width must be positive, got -0\.001$"),
-        (lambda: Pulse(1, 0), ValueError, r"^width must be positive, got 0$"),
-        (lambda: Pulse(1, math.nan), ValueError, r"^width must be finite, got nan$"),
-        (lambda: Impulse(-1), ValueError, r"^at must be non-negative, got -1$"),
-        (lambda: Impulse(0, "2"), TypeError, r"^strength must be a real number, got '2'"),
-        (lambda: Step(0, None), TypeError, r"^amplitude must be a real number, got None"),
+        (lambda: Pulse(width=-1e-3, at=1), ValueError, r"^width must be positive, got -0\.001$"),
+        (lambda: Pulse(width=0, at=1), ValueError, r"^width must be positive, got 0$"),
+        (lambda: Pulse(width=math.nan, at=1), ValueError, r"^width must be finite, got nan$"),
+        (lambda: Impulse(at=-1), ValueError, r"^at must be non-negative, got -1$"),
+        (lambda: Impulse("2", at=0), TypeError, r"^strength must be a real number, got '2'"),
+        (lambda: Step(None, at=0), TypeError, r"^amplitude must be a real number, got None"),
         (lambda: Harmonic(1, 0), ValueError, r"^omega must be positive, got 0$"),
         (lambda: Harmonic(1j, 1), TypeError, r"^amplitude must be a real number, got 1j"),
-        (lambda: Harmonic(1, 1, "tan"), ValueError, r"^kind must be 'cos' or 'sin'"),
+        (lambda: Harmonic(1, 1, kind="tan"), ValueError, r"^kind must be 'cos' or 'sin'"),
         (lambda: Harmonic(math.inf, 1), ValueError, r"^amplitude must be finite, got inf$"),
     ],
 )
@@ -201,7 +201,7 @@ def test_system_must_be_an_oscillator(name):
 )
 def test_force_values_check_t_like_response(t, exc, pattern):
     """Force(t) names t, as response() does (DESIGN.md: bad input names the parameter)."""
-    for force in (Step(), Pulse(0, 1) + Harmonic(1, 2)):
+    for force in (Step(), Pulse(width=1, at=0) + Harmonic(1, 2)):
         with pytest.raises(exc, match=pattern):
             force(t)
 

@@ -98,7 +98,7 @@ def describe_force(force: Force | None) -> str:
     Examples
     --------
     >>> import math
-    >>> describe_force(Impulse(at=math.pi, strength=5))
+    >>> describe_force(Impulse(5, at=math.pi))
     '5 δ(t − π)'
     >>> describe_force(Harmonic(2, 2, kind="sin"))
     '2 sin(2t)'

@@ -451,7 +451,7 @@ def mass_spring(
     Examples
     --------
     >>> import oscillation as osc
-    >>> anim = mass_spring(osc.Oscillator(1, 3, 1), force=osc.Impulse(3, 5), frames=4, dpi=30)
+    >>> anim = mass_spring(osc.Oscillator(1, 3, 1), force=osc.Impulse(5, at=3), frames=4, dpi=30)
     >>> anim.set_frame(3)
     >>> bool(anim.marker.get_xdata()[0] == 14.0)
     True

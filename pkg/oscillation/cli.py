@@ -264,7 +264,7 @@ def _animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         system = Oscillator(args.m, args.r, args.k)
         terms = []
         if args.impulse is not None:
-            terms.append(Impulse(at=args.impulse[0], strength=args.impulse[1]))
+            terms.append(Impulse(args.impulse[1], at=args.impulse[0]))
         if args.harmonic is not None:
             kind = "sin" if args.sin else "cos"
             terms.append(Harmonic(args.harmonic[0], args.harmonic[1], kind=kind))

@@ -87,8 +87,8 @@ def pulse_responses(
     at = float(at)
     t_max = float(t_max) if t_max is not None else (5 * at if at > 0 else 15.0)
     t = np.linspace(0.0, t_max, num)
-    x_impulse = system.response(t, force=Impulse(at, strength))
-    x_pulses = [system.response(t, force=Pulse(at, w, strength)) for w in widths]
+    x_impulse = system.response(t, force=Impulse(strength, at=at))
+    x_pulses = [system.response(t, force=Pulse(strength, width=w, at=at)) for w in widths]
     errors = np.array([float(np.max(np.abs(xp - x_impulse))) for xp in x_pulses])
     return PulseResponses(t, x_impulse, x_pulses, errors)
 

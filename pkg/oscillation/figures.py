@@ -307,7 +307,7 @@ def _static(n: int, dpi: float) -> PaperFigure:
     elif n == 9:
         plots.plot_comparison((7, 2, Fraction(1, 2), Fraction(1, 5)), ax=ax)
     elif n == 10:
-        plots.plot_pulse(Pulse(at=math.pi, width=3, strength=1), t=(0.0, 10.0), ax=ax)
+        plots.plot_pulse(Pulse(1, width=3, at=math.pi), t=(0.0, 10.0), ax=ax)
     elif n == 13:
         plots.plot_forced_response(Oscillator(1, 0.25, 4), Harmonic(2, 2), t=(0.0, 40.0), ax=ax)
     elif n == 14:
@@ -340,7 +340,7 @@ def _animated(n: int, frames: int | None, dpi: float) -> Animation:
         )
     elif n == 12:
         anim = animation.mass_spring(
-            Oscillator(1, 3, 1), force=Impulse(math.pi, 5), duration=14.0, frames=nf,
+            Oscillator(1, 3, 1), force=Impulse(5, at=math.pi), duration=14.0, frames=nf,
             title=title + ": f(t) = 5 δ(t − π)\nm = 1, r = 3, k = 1", **common,
         )  # fmt: skip
     elif n in (16, 18):

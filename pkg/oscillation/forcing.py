@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numbers
 import sys
-from dataclasses import dataclass
+from dataclasses import KW_ONLY, dataclass
 from typing import TYPE_CHECKING, Any
 
 from ._numbers import Number, as_array, check_number, is_sympy
@@ -32,7 +32,7 @@ class Force:
     >>> total = Impulse(at=1) + Step(at=2) + Harmonic(2, 3)
     >>> len(total.terms)
     3
-    >>> sum([Impulse(1), Impulse(2)]).terms == (Impulse(1), Impulse(2))
+    >>> sum([Impulse(at=1), Impulse(at=2)]).terms == (Impulse(at=1), Impulse(at=2))
     True
     """
 
@@ -43,7 +43,7 @@ class Force:
         Examples
         --------
         >>> Step(at=1).terms
-        (Step(at=1, amplitude=1),)
+        (Step(amplitude=1, at=1),)
         """
         return (self,)
 
@@ -65,9 +65,9 @@ class Force:
 
         Examples
         --------
-        >>> Pulse(at=1, width=2, strength=4)([0.5, 1.5, 3.5])
+        >>> Pulse(4, width=2, at=1)([0.5, 1.5, 3.5])
         array([0., 2., 0.])
-        >>> Step(amplitude=3)(2.0)
+        >>> Step(3)(2.0)
         np.float64(3.0)
         >>> Step()(-1.0)
         Traceback (most recent call last):
@@ -92,24 +92,25 @@ class Impulse(Force):
 
     Parameters
     ----------
-    at : number
-        The time of the blow, ``at >= 0``.
     strength : number
         Its impulse (N s): the jump it gives the momentum ``m x'``.
+    at : number, keyword-only
+        The time of the blow, ``at >= 0``.
 
     Examples
     --------
     >>> import math
-    >>> Impulse(at=math.pi, strength=5)
-    Impulse(at=3.141592653589793, strength=5)
+    >>> Impulse(5, at=math.pi)
+    Impulse(strength=5, at=3.141592653589793)
     """
 
-    at: Number = 0
     strength: Number = 1
+    _: KW_ONLY
+    at: Number = 0
 
     def __post_init__(self) -> None:
-        check_number("at", self.at, nonnegative=True)
         check_number("strength", self.strength)
+        check_number("at", self.at, nonnegative=True)
 
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
@@ -122,35 +123,36 @@ class Pulse(Force):
     """A rectangular pulse ``strength * (u(t - at) - u(t - at - width)) / width``.
 
     Its area is ``strength`` whatever the width; as ``width -> 0`` it tends to
-    ``Impulse(at, strength)`` (the paper's ``delta_eps``).
+    ``Impulse(strength, at=at)`` (the paper's ``delta_eps``).
 
     Parameters
     ----------
-    at : number
-        Start of the pulse, ``at >= 0``.
-    width : number
-        Duration ``eps > 0``.
     strength : number
         Area of the pulse (N s).
+    width : number, keyword-only
+        Duration ``eps > 0``.
+    at : number, keyword-only
+        Start of the pulse, ``at >= 0``.
 
     Examples
     --------
-    >>> Pulse(at=3, width=0.5, strength=2).height
+    >>> Pulse(2, width=0.5, at=3).height
     4.0
-    >>> Pulse(at=3, width=-1)
+    >>> Pulse(width=-1, at=3)
     Traceback (most recent call last):
     ...
     ValueError: width must be positive, got -1
     """
 
-    at: Number
-    width: Number
     strength: Number = 1
+    _: KW_ONLY
+    width: Number
+    at: Number = 0
 
     def __post_init__(self) -> None:
-        check_number("at", self.at, nonnegative=True)
-        check_number("width", self.width, positive=True)
         check_number("strength", self.strength)
+        check_number("width", self.width, positive=True)
+        check_number("at", self.at, nonnegative=True)
 
     @property
     def height(self) -> float:
@@ -158,7 +160,7 @@ class Pulse(Force):
 
         Examples
         --------
-        >>> Pulse(at=0, width=0.25, strength=3).height
+        >>> Pulse(3, width=0.25).height
         12.0
         """
         return float(self.strength) / float(self.width)
@@ -174,18 +176,26 @@ class Pulse(Force):
 class Step(Force):
     """A constant force switched on at ``at``: ``amplitude * u(t - at)``.
 
+    Parameters
+    ----------
+    amplitude : number
+        The force once switched on (N).
+    at : number, keyword-only
+        When it is switched on, ``at >= 0``.
+
     Examples
     --------
-    >>> Step(at=1, amplitude=3)([0.0, 2.0])
+    >>> Step(3, at=1)([0.0, 2.0])
     array([0., 3.])
     """
 
-    at: Number = 0
     amplitude: Number = 1
+    _: KW_ONLY
+    at: Number = 0
 
     def __post_init__(self) -> None:
-        check_number("at", self.at, nonnegative=True)
         check_number("amplitude", self.amplitude)
+        check_number("at", self.at, nonnegative=True)
 
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
@@ -203,7 +213,7 @@ class Harmonic(Force):
         ``F0`` (N).
     omega : number
         Angular frequency (rad/s), ``omega > 0``.
-    kind : {"cos", "sin"}
+    kind : {"cos", "sin"}, keyword-only
         Which of the two.
 
     Examples
@@ -218,6 +228,7 @@ class Harmonic(Force):
 
     amplitude: Number
     omega: Number
+    _: KW_ONLY
     kind: str = "cos"
 
     def __post_init__(self) -> None:
@@ -239,8 +250,8 @@ class ForceSum(Force):
 
     Examples
     --------
-    >>> (Step() + Impulse(2)).terms
-    (Step(at=0, amplitude=1), Impulse(at=2, strength=1))
+    >>> (Step() + Impulse(at=2)).terms
+    (Step(amplitude=1, at=0), Impulse(strength=1, at=2))
     """
 
     parts: tuple[Force, ...]
@@ -257,8 +268,8 @@ class ForceSum(Force):
 
         Examples
         --------
-        >>> (Impulse(1) + (Step() + Impulse(2))).terms
-        (Impulse(at=1, strength=1), Step(at=0, amplitude=1), Impulse(at=2, strength=1))
+        >>> (Impulse(at=1) + (Step() + Impulse(at=2))).terms
+        (Impulse(strength=1, at=1), Step(amplitude=1, at=0), Impulse(strength=1, at=2))
         """
         return self.parts
 
@@ -313,7 +324,7 @@ def check_force(
 
     Examples
     --------
-    >>> check_force(Step() + Impulse(1)) == Step() + Impulse(1)
+    >>> check_force(Step() + Impulse(at=1)) == Step() + Impulse(at=1)
     True
     >>> check_force("Step()")
     Traceback (most recent call last):
@@ -359,7 +370,7 @@ def check_harmonic(force: object) -> Harmonic:
     >>> check_harmonic(Step())
     Traceback (most recent call last):
     ...
-    TypeError: force must be a Harmonic, got Step(at=0, amplitude=1) (Step)
+    TypeError: force must be a Harmonic, got Step(amplitude=1, at=0) (Step)
     """
     if not isinstance(force, Harmonic):
         raise TypeError(f"force must be a Harmonic, got {force!r} ({type(force).__name__})")

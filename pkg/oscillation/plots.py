@@ -207,7 +207,7 @@ def plot_pulse(
     Examples
     --------
     >>> import math, oscillation as osc
-    >>> ax = plot_pulse(osc.Pulse(at=math.pi, width=3))
+    >>> ax = plot_pulse(osc.Pulse(width=3, at=math.pi))
     >>> round(float(max(ax.get_lines()[0].get_ydata())), 6)
     0.333333
     """

@@ -465,7 +465,7 @@ def response(
     >>> system = Oscillator(m=1, r=0, k=4)
     >>> response(system, [0.0, np.pi / 4], x0=1).round(12)
     array([1., 0.])
-    >>> float(response(system, np.pi / 4, force=Impulse(0, 2)))  # sin(2t)
+    >>> float(response(system, np.pi / 4, force=Impulse(2, at=0)))  # sin(2t)
     1.0
 
     Undamped resonance grows like ``t sin(w t) / (2 m w)``:
@@ -509,7 +509,7 @@ def velocity(
     >>> system = Oscillator(m=2, r=0, k=8)
     >>> velocity(system, [0.0], v0=3).round(12)
     array([3.])
-    >>> velocity(system, [1.0, 1.0 + 1e-300], force=Impulse(at=1, strength=4))
+    >>> velocity(system, [1.0, 1.0 + 1e-300], force=Impulse(4, at=1))
     array([2., 2.])
     """
     return _evaluate(system, t, x0, v0, force, "v")

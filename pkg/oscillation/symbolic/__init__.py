@@ -28,7 +28,7 @@ Examples
 >>> from oscillation import Oscillator, Impulse
 >>> Oscillator(1, 0, 1).solve(x0=2)
 Eq(x(t), 2*cos(t))
->>> sol = Oscillator(1, 3, 1).solve(force=Impulse(at=0, strength=1))
+>>> sol = Oscillator(1, 3, 1).solve(force=Impulse(1, at=0))
 >>> sol.rhs.subs(t, 0), sol.rhs.diff(t).subs(t, 0).expand()  # x(0+) = 0, x'(0+) = 1/m
 (0, 1)
 """

@@ -134,11 +134,11 @@ def force_expression(force: Any, *, exact: bool = False) -> Any:
     Examples
     --------
     >>> from oscillation import Impulse, Pulse, Harmonic
-    >>> force_expression(Impulse(at=sympy.pi, strength=5))
+    >>> force_expression(Impulse(5, at=sympy.pi))
     5*DiracDelta(t - pi)
-    >>> force_expression(Pulse(at=sympy.pi, width=3, strength=5))
+    >>> force_expression(Pulse(5, width=3, at=sympy.pi))
     5*Heaviside(t - pi)/3 - 5*Heaviside(t - pi - 3)/3
-    >>> force_expression(Harmonic(2, 2, kind="sin") + Impulse(1))
+    >>> force_expression(Harmonic(2, 2, kind="sin") + Impulse(at=1))
     2*sin(2*t) + DiracDelta(t - 1)
     >>> force_expression("sin(t)")
     Traceback (most recent call last):
@@ -178,9 +178,9 @@ def force_transform(force: Any) -> Any:
     Examples
     --------
     >>> from oscillation import Impulse, Pulse, Harmonic, Step
-    >>> force_transform(Impulse(at=sympy.pi, strength=5))
+    >>> force_transform(Impulse(5, at=sympy.pi))
     5*exp(-pi*s)
-    >>> force_transform(Pulse(at=0, width=3))
+    >>> force_transform(Pulse(width=3, at=0))
     (1 - exp(-3*s))/(3*s)
     >>> force_transform(Harmonic(2, 2))
     2*s/(s**2 + 4)

@@ -47,7 +47,7 @@ def equation(system: Oscillator, force: Any = None) -> Any:
     Examples
     --------
     >>> from oscillation import Oscillator, Impulse
-    >>> equation(Oscillator(1, 3, 1), Impulse(at=sympy.pi, strength=5))
+    >>> equation(Oscillator(1, 3, 1), Impulse(5, at=sympy.pi))
     Eq(x(t) + 3*Derivative(x(t), t) + Derivative(x(t), (t, 2)), 5*DiracDelta(t - pi))
     >>> equation(Oscillator(1, 0.25, 4))
     Eq(4*x(t) + 0.25*Derivative(x(t), t) + Derivative(x(t), (t, 2)), 0)
@@ -125,7 +125,7 @@ def laplace_solution(
     >>> laplace_solution(x0=0, v0=0)
     Eq(X(s), F(s)/(k + m*s**2 + r*s))
     >>> from oscillation import Impulse
-    >>> laplace_solution(Oscillator(1, 1, 1), x0=2, v0=0, force=Impulse(0, 3))
+    >>> laplace_solution(Oscillator(1, 1, 1), x0=2, v0=0, force=Impulse(3, at=0))
     Eq(X(s), (2*s + 5)/(s**2 + s + 1))
     """
     eq = laplace_equation(system, force)
@@ -260,7 +260,7 @@ def solve(system: Oscillator, x0: Any = 0, v0: Any = 0, force: Any = None) -> An
     >>> from oscillation import Oscillator, Impulse, Harmonic
     >>> solve(Oscillator(1, 2, 1), x0=2)
     Eq(x(t), 2*t*exp(-t) + 2*exp(-t))
-    >>> solve(Oscillator(1, 3, 1), force=Impulse(sympy.pi, 5))
+    >>> solve(Oscillator(1, 3, 1), force=Impulse(5, at=sympy.pi))
     Eq(x(t), (-sqrt(5)*exp((-3/2 - sqrt(5)/2)*(t - pi))
               + sqrt(5)*exp((-3/2 + sqrt(5)/2)*(t - pi)))*Heaviside(t - pi))
     >>> solve(Oscillator(1, 0.25, 4), force=Harmonic(2, 2))  # floats give floats
