@@ -1,4 +1,10 @@
-"""Shared fixtures: a headless matplotlib that is reset around every test."""
+"""Shared fixtures: a headless matplotlib reset around every test, the built book, tiers.
+
+Two Hypothesis profiles: ``default`` (200 examples, ``make test``) and ``fast`` (25,
+``make check``: ``--hypothesis-profile=fast``). A test that needs the built book (the
+``book`` fixture) is marked ``slow`` and put in the xdist group ``book``, so that with
+``-n 2 --dist loadgroup`` one worker builds the book once and runs all of them.
+"""
 
 from __future__ import annotations
 
@@ -7,6 +13,7 @@ import os
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 import pytest
+from _book import BookBuild, build_book
 from hypothesis import HealthCheck, settings
 
 settings.register_profile(
@@ -15,6 +22,7 @@ settings.register_profile(
     max_examples=200,
     suppress_health_check=[HealthCheck.too_slow],
 )
+settings.register_profile("fast", parent=settings.get_profile("default"), max_examples=25)
 settings.load_profile("default")
 
 
@@ -30,3 +38,17 @@ def _reset_matplotlib():
 
         plt.close("all")
         mpl.rcdefaults()
+
+
+@pytest.fixture(scope="session")
+def book(tmp_path_factory: pytest.TempPathFactory) -> BookBuild:
+    """The book built once per session (per xdist worker: see the module docstring)."""
+    return build_book(tmp_path_factory.mktemp("book"))
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Every test that uses the built book is slow and runs in the xdist group ``book``."""
+    for item in items:
+        if "book" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.slow)
+            item.add_marker(pytest.mark.xdist_group("book"))

@@ -1,25 +1,28 @@
 """The built book: every chapter, the paper's 20 figures, offline assets, downloads, sizes.
 
 One build (``jupyter-book build -W -n --keep-going``, chapters executed) into a temporary
-folder serves every test here and in test_browser.py (see ``_book.py``).
+folder serves every test here, in test_browser.py and in test_notebooks.py: the session
+fixture ``book`` of conftest.py (see ``_book.py``); the tests that use it are ``slow``.
+The first tests, on the sources (every file the pages name exists), need no build.
 """
 
 from __future__ import annotations
 
+import ast
 import base64
+import io
 import json
 import os
 import re
 import shutil
 import subprocess
 import sys
+import tokenize
 from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
-from _book import ANIMATED, CHAPTERS, ROOT, BookBuild, build_book, rebuild
-
-pytestmark = pytest.mark.slow
+from _book import ANIMATED, CHAPTERS, ROOT, BookBuild, rebuild
 
 PAGE_LIMIT = 5 * 1024 * 1024  # bytes per chapter page
 ANIMATION_LIMIT = 400 * 1024  # bytes per embedded animation (the decoded video)
@@ -36,12 +39,99 @@ TITLES = {
 EXERCISES = ["free", "impulse", "resonance"]
 
 
-@pytest.fixture(scope="module")
-def book(tmp_path_factory: pytest.TempPathFactory) -> BookBuild:
-    return build_book(tmp_path_factory.mktemp("book"))
+# -- the sources name only files that are in the repository (no build needed) ------------
+
+#: What is made, not kept: outputs of ``make``, the venv, the notebooks, MathJax.
+GENERATED = {"_build", "notebooks", ".venv", "_vendor", ".pytest_cache", ".hypothesis"}
+FILE_SUFFIXES = {".py", ".md", ".yml", ".yaml", ".toml", ".bib", ".sh", ".cfg", ".txt", ".js"}
+TOP_DIRS = {"pkg", "tests", "book", "benchmarks", ".ci"}
+PROSE = ["README.md", "CONTRIBUTING.md", "book/*.md", "book/_data/*.md"]
 
 
-@pytest.fixture(scope="module")
+def named_files(text: str) -> set[str]:
+    """Repository paths named in Markdown: in backticks, or as the target of a link.
+
+    >>> sorted(named_files("See `tests/reference.py`, `make test`, [x](free.md) and `a.b`."))
+    ['free.md', 'tests/reference.py']
+    """
+    text = re.sub(r"^(```|~~~).*?^\1", "", text, flags=re.S | re.M)  # code blocks
+    spans = re.findall(r"`([^`\s]+)`", text)
+    links = [t for t in re.findall(r"\]\(([^)\s]+)\)", text) if not re.match(r"\w+:|#", t)]
+    names = set()
+    for span in [*spans, *links]:
+        span = span.split("::")[0].split("#")[0].rstrip("/")
+        if not re.fullmatch(r"[\w./*-]+", span):
+            continue
+        first = span.split("/")[0]
+        if first in GENERATED:
+            continue
+        if (
+            first in TOP_DIRS
+            or Path(span).suffix in FILE_SUFFIXES
+            or span in {"Makefile", "LICENSE"}
+        ):
+            names.add(span)
+    return names
+
+
+def _exists(name: str, document: Path) -> bool:
+    """A path from the root or from the document's folder; a bare file name anywhere."""
+    for base in (ROOT, document.parent):
+        if list(base.glob(name)) if "*" in name else (base / name).exists():
+            return True
+    if "/" not in name:  # `test_paper.py`, `model.py`: a file of that name somewhere
+        return any(not set(p.relative_to(ROOT).parts) & GENERATED for p in ROOT.rglob(name))
+    return False
+
+
+def _prose() -> list[Path]:
+    return sorted({p for pattern in PROSE for p in ROOT.glob(pattern)})
+
+
+@pytest.mark.parametrize("document", _prose(), ids=lambda p: str(p.relative_to(ROOT)))
+def test_named_files_exist(document: Path) -> None:
+    names = named_files(document.read_text(encoding="utf-8"))
+    missing = sorted(name for name in names if not _exists(name, document))
+    assert not missing, (
+        f"{document.relative_to(ROOT)} names files not in the repository: {missing}"
+    )
+
+
+def _docstrings_and_comments(path: Path) -> str:
+    source = path.read_text(encoding="utf-8")
+    nodes = [n for n in ast.walk(ast.parse(source)) if isinstance(n, DOCUMENTED)]
+    docs = [ast.get_docstring(n) or "" for n in nodes]
+    tokens = tokenize.generate_tokens(io.StringIO(source).readline)
+    return "\n".join(docs + [tok.string for tok in tokens if tok.type == tokenize.COMMENT])
+
+
+DOCUMENTED = (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)
+CODE = sorted(p for d in ("pkg", "tests", "benchmarks") for p in (ROOT / d).rglob("*.py"))
+
+
+@pytest.mark.parametrize("path", CODE, ids=lambda p: str(p.relative_to(ROOT)))
+def test_docstrings_and_comments_name_existing_files(path: Path) -> None:
+    """Paths such as ``tests/reference.py`` and ``book/_data/misprints.md`` exist."""
+    text = _docstrings_and_comments(path)
+    found = re.findall(
+        r"(?<![\w/.-])((?:pkg|tests|book|benchmarks)/[\w./*-]*\w|[\w-]+\.md)\b", text
+    )
+    missing = sorted({name for name in found if not _exists(name, path)})
+    assert not missing, f"{path.relative_to(ROOT)} names files not in the repository: {missing}"
+
+
+def test_a_missing_file_is_seen() -> None:
+    missing = "tests/" + "no_such_test.py"
+    assert named_files(f"See `{missing}`.") == {missing}
+    assert not _exists(missing, ROOT / "README.md")
+    assert _exists("test_paper.py", ROOT / "README.md")
+    assert _exists("book/*.md", ROOT / "README.md")
+
+
+# -- the built book -----------------------------------------------------------------------
+
+
+@pytest.fixture(scope="session")
 def pages(book: BookBuild) -> dict[str, str]:
     return {name: book.page(name).read_text(encoding="utf-8") for name in CHAPTERS}
 
@@ -257,6 +347,7 @@ kernelspec: {display_name: Python 3, language: python, name: python3}
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("cell", "message"),
     [

@@ -12,7 +12,7 @@ import shutil
 from pathlib import Path
 
 import pytest
-from _book import CHAPTERS, ROOT, BookBuild, build_book
+from _book import CHAPTERS, ROOT, BookBuild
 
 pytestmark = pytest.mark.slow
 
@@ -23,11 +23,6 @@ sync_api = pytest.importorskip("playwright.sync_api", reason="pip install playwr
 
 SCREENSHOTS = ROOT / "_build" / "screenshots"
 LOCAL = ("file:", "data:", "blob:")
-
-
-@pytest.fixture(scope="module")
-def book(tmp_path_factory: pytest.TempPathFactory) -> BookBuild:
-    return build_book(tmp_path_factory.mktemp("book"))
 
 
 @pytest.fixture(scope="module")

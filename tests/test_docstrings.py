@@ -53,10 +53,11 @@ def documented_parameters(doc: str | None) -> set[str]:
     text = inspect.cleandoc(doc or "")
     headers = list(SECTION.finditer(text))
     names: set[str] = set()
-    for header, following in zip(headers, [*headers[1:], None], strict=True):
+    ends = [following.start() for following in headers[1:]] + [len(text)] * bool(headers)
+    for header, end in zip(headers, ends, strict=True):
         if header["title"].strip() not in PARAMETER_SECTIONS:
             continue
-        body = text[header.end() : following.start() if following else len(text)]
+        body = text[header.end() : end]
         for line in body.splitlines():
             if not line.strip() or line[0].isspace():
                 continue  # a blank line or a description
@@ -72,17 +73,17 @@ def _module_names() -> list[str]:
     return ["oscillation", *sorted(f"oscillation.{name}" for name in public)]
 
 
-def _import(name: str):
-    try:
-        return importlib.import_module(name)
-    except ModuleNotFoundError as error:
-        if error.name == name:  # named in _SUBMODULES but not (yet) written
-            pytest.skip(f"{name} does not exist")
-        raise
+def _modules() -> Iterator[object]:
+    for name in _module_names():
+        try:
+            yield importlib.import_module(name)
+        except ModuleNotFoundError as error:
+            if error.name != name:  # a module that exists but fails to import
+                raise  # (one named in _SUBMODULES but not written yet is left out)
 
 
 def _ours(obj: object) -> bool:
-    return getattr(obj, "__module__", "").split(".")[0] == "oscillation"
+    return (getattr(obj, "__module__", None) or "").split(".")[0] == "oscillation"
 
 
 def _callables(module) -> Iterator[tuple[str, Callable, str | None]]:
@@ -97,8 +98,12 @@ def _callables(module) -> Iterator[tuple[str, Callable, str | None]]:
 
 def _class_callables(cls: type) -> Iterator[tuple[str, Callable, str | None]]:
     qualified = f"{cls.__module__}.{cls.__qualname__}"
-    if not issubclass(cls, enum.Enum):  # an Enum is not called with its members' fields
-        init = cls.__dict__.get("__init__")
+    # The constructor is documented by the class of the package that defines __init__ (a
+    # subclass that inherits it need not repeat it); one inherited from outside the
+    # package (matplotlib's Figure, Enum) is documented there.
+    owner = next((c for c in cls.__mro__ if "__init__" in vars(c)), object)
+    if (owner is cls or owner is object) and not issubclass(cls, enum.Enum):
+        init = vars(cls).get("__init__")
         doc = cls.__doc__ or ""
         if init is not None and init.__doc__:
             doc += "\n\n" + inspect.cleandoc(init.__doc__)
@@ -110,44 +115,37 @@ def _class_callables(cls: type) -> Iterator[tuple[str, Callable, str | None]]:
             if name.startswith("_") and name != "__call__":
                 continue
             if name in vars(cls) and base is not cls:
-                continue  # overridden: checked where defined in cls
+                continue  # overridden in cls
             if isinstance(attr, (staticmethod, classmethod)):
                 attr = attr.__func__
-            if inspect.isfunction(attr):
-                yield f"{qualified}.{name}", attr, attr.__doc__
+            if inspect.isfunction(attr) and _ours(attr):  # (not matplotlib's generated set)
+                yield f"{base.__module__}.{base.__qualname__}.{name}", attr, attr.__doc__
 
 
 def _parameters(fn: Callable) -> list[str]:
-    try:
-        signature = inspect.signature(fn)
-    except (TypeError, ValueError):  # pragma: no cover - a builtin without a signature
-        return []
-    names = list(signature.parameters)
+    names = list(inspect.signature(fn).parameters)
     if inspect.isfunction(fn) and "." in fn.__qualname__ and names[:1] in (["self"], ["cls"]):
         names = names[1:]
     return names
 
 
-def undocumented(module) -> list[str]:
-    """``"qualified name: a, b"`` for every callable of ``module`` with undocumented parameters."""
-    problems = []
-    seen: set[int] = set()
-    for qualified, fn, doc in _callables(module):
-        if id(fn) in seen:
-            continue
-        seen.add(id(fn))
-        missing = [p for p in _parameters(fn) if p not in documented_parameters(doc)]
-        if missing:
-            problems.append(f"{qualified}: {', '.join(missing)}")
-    return problems
+def public_callables() -> dict[str, tuple[Callable, str | None]]:
+    """Every public callable of the package once, by its qualified name."""
+    found: dict[str, tuple[Callable, str | None]] = {}
+    for module in _modules():
+        for qualified, fn, doc in _callables(module):
+            found.setdefault(qualified, (fn, doc))
+    return found
 
 
-@pytest.mark.parametrize("name", _module_names())
-def test_every_parameter_is_documented(name: str) -> None:
-    problems = undocumented(_import(name))
-    assert not problems, "parameters missing from the docstrings' Parameters sections:\n" + (
-        "\n".join(problems)
-    )
+PUBLIC = public_callables()
+
+
+@pytest.mark.parametrize("qualified", sorted(PUBLIC))
+def test_every_parameter_is_documented(qualified: str) -> None:
+    fn, doc = PUBLIC[qualified]
+    missing = [p for p in _parameters(fn) if p not in documented_parameters(doc)]
+    assert not missing, f"{qualified}: not in the docstring's Parameters: {', '.join(missing)}"
 
 
 def test_the_check_sees_a_missing_parameter() -> None:
@@ -181,3 +179,6 @@ def test_every_public_module_is_checked() -> None:
     for module in ("oscillation.model", "oscillation.response", "oscillation.plots"):
         assert module in names
     assert not any(name.split(".")[-1].startswith("_") for name in names)
+    modules = {name.rsplit(".", 1)[0] for name in PUBLIC if name.count(".") == 2}
+    assert {"oscillation.model", "oscillation.forcing", "oscillation.symbolic"} <= modules
+    assert "oscillation.model.Oscillator.response" in PUBLIC

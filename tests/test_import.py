@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import ast
 import json
 import subprocess
 import sys
+from pathlib import Path
+
+import pytest
 
 HEAVY = ("sympy", "matplotlib", "scipy", "control")
 
@@ -49,3 +53,85 @@ def test_heavy_packages_load_on_first_use():
     modules = _loaded_after(code)
     assert "scipy" in modules
     assert "control" in modules
+
+
+# The layers of CONTRIBUTING.md, lowest first. A module may import from its own layer
+# and the layers below; the rules below are checked on the source (every import
+# statement, also those inside functions, which is how heavy packages load on use).
+PARAMETERS = {"model", "forcing", "_numbers"}
+NUMERIC = {"response", "frequency", "energy", "convergence"}
+PICTURES = {"style", "_format", "drawing", "plots", "player", "animation", "figures", "cli"}
+PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"
+
+
+def _imports(module: str) -> tuple[set[str], set[str]]:
+    """(everything the module's files import anywhere, what they import at module level).
+
+    Names are top-level packages (``sympy``) or, for the package's own modules,
+    ``oscillation.<module>``. A package (``symbolic/``) is all its files together.
+    """
+    files = [PACKAGE / f"{module}.py"] if (PACKAGE / f"{module}.py").is_file() else []
+    files += sorted((PACKAGE / module).glob("*.py")) if (PACKAGE / module).is_dir() else []
+    anywhere: set[str] = set()
+    top: set[str] = set()
+    for path in files:
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            names = _imported(node)
+            anywhere |= names
+            if node in tree.body:
+                top |= names
+    return anywhere, top
+
+
+def _imported(node: ast.AST) -> set[str]:
+    if isinstance(node, ast.Import):
+        return {alias.name.split(".")[0] for alias in node.names}
+    if not isinstance(node, ast.ImportFrom):
+        return set()
+    if node.level == 0:
+        return {(node.module or "").split(".")[0]}
+    if node.module:  # from .plots import x; from ..model import y (inside a subpackage)
+        return {f"oscillation.{node.module.split('.')[0]}"}
+    return {f"oscillation.{alias.name}" for alias in node.names}  # from . import plots
+
+
+def _ours(names: set[str]) -> set[str]:
+    return {n.removeprefix("oscillation.") for n in names if n.startswith("oscillation.")}
+
+
+def _existing(modules: set[str]) -> list[str]:
+    return sorted(m for m in modules if (PACKAGE / f"{m}.py").is_file() or (PACKAGE / m).is_dir())
+
+
+@pytest.mark.parametrize("module", _existing(PARAMETERS | NUMERIC))
+def test_numeric_layers_never_draw_and_load_no_heavy_package_at_import(module):
+    """Parameters and solutions: no matplotlib, no picture module, anywhere; sympy, scipy,
+    control and the symbolic layer only inside the function that needs them."""
+    anywhere, top = _imports(module)
+    assert "matplotlib" not in anywhere
+    assert not _ours(anywhere) & PICTURES
+    assert not top & {"sympy", "scipy", "control"}
+    assert not _ours(top) & {"symbolic", "lti"}
+    if module in PARAMETERS:
+        assert not _ours(top) & (NUMERIC | {"symbolic", "lti"})
+
+
+@pytest.mark.parametrize("module", _existing({"symbolic", "lti"}))
+def test_symbolic_and_control_layers_never_draw(module):
+    anywhere, top = _imports(module)
+    assert "matplotlib" not in anywhere
+    assert not _ours(anywhere) & PICTURES
+    if module == "lti":
+        assert "sympy" not in anywhere
+        assert "control" not in top  # imported on first use
+
+
+def test_layer_lists_name_existing_modules():
+    """The lists above follow the package: every module is in one layer."""
+    modules = {p.stem for p in PACKAGE.glob("*.py")} | {
+        p.name for p in PACKAGE.iterdir() if (p / "__init__.py").is_file()
+    }
+    modules -= {"__init__", "__main__"}
+    unplaced = modules - PARAMETERS - NUMERIC - PICTURES - {"symbolic", "lti"}
+    assert not unplaced, f"modules in no layer of CONTRIBUTING.md: {sorted(unplaced)}"

@@ -1,7 +1,8 @@
 """Bad input gets a ValueError or TypeError whose message names the parameter and the value.
 
-The expected messages follow DESIGN.md ("m must be positive, got -1"); nothing is
-passed to sympify or eval, so a string is a TypeError, never an expression.
+The messages read like "m must be positive, got -1"; nothing is passed to sympify or
+eval, so a string is a TypeError, never an expression. The oscillator's own parameters
+m, r, k (non-numbers, non-finite, zero mass or spring) are tested in test_model.py.
 """
 
 from __future__ import annotations
@@ -25,31 +26,16 @@ BAD_NUMBERS = [
 GOOD = {"m": 1.0, "r": 0.5, "k": 2.0}
 
 
-@pytest.mark.parametrize("name", ["m", "r", "k"])
-@pytest.mark.parametrize(("value", "exc", "words"), BAD_NUMBERS)
-def test_bad_parameters(name, value, exc, words):
-    kwargs = dict(GOOD, **{name: value})
-    with pytest.raises(exc, match=rf"^{name} must be .*{words}.*{_escape(value)}"):
-        Oscillator(**kwargs)
-
-
-def _escape(value):
-    import re
-
-    return re.escape(repr(value)) if not (isinstance(value, float) and value != value) else "nan"
-
-
 @pytest.mark.parametrize(
     ("name", "value", "rule"),
     [
-        ("m", 0, "positive"),
         ("m", -1, "positive"),
-        ("k", 0, "positive"),
         ("k", -2.5, "positive"),
         ("r", -0.1, "non-negative"),
     ],
 )
 def test_out_of_range_parameters(name, value, rule):
+    """The whole message, rule included (zero m and k: test_model.py)."""
     kwargs = dict(GOOD, **{name: value})
     with pytest.raises(ValueError, match=rf"^{name} must be {rule}, got {value!r}$"):
         Oscillator(**kwargs)
@@ -200,7 +186,7 @@ def test_system_must_be_an_oscillator(name):
     ],
 )
 def test_force_values_check_t_like_response(t, exc, pattern):
-    """Force(t) names t, as response() does (DESIGN.md: bad input names the parameter)."""
+    """Force(t) names t, as response() does."""
     for force in (Step(), Pulse(0, 1) + Harmonic(1, 2)):
         with pytest.raises(exc, match=pattern):
             force(t)
