@@ -5,7 +5,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: test book bench lint format notebooks clean
+.PHONY: check test book bench lint format notebooks clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -13,10 +13,21 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install -q -e ".[book,test,dev]"
 	touch $@
 
+# Two tiers, both on 2 pytest-xdist workers. `make check` (under a minute): lint and the
+# tests not marked slow, with 25 Hypothesis examples each. `make test` (CI): everything,
+# with 200 examples; the tests that need the built book share one worker (xdist group
+# "book", see tests/conftest.py), which builds it once.
+XDIST := -n 2 --dist loadgroup
+
+check: $(STAMP)
+	$(VENV)/bin/ruff check pkg tests benchmarks
+	$(VENV)/bin/ruff format --check pkg tests benchmarks
+	$(PY) -m pytest $(XDIST) -m "not slow" --hypothesis-profile=fast
+
 test: $(STAMP)
 	$(VENV)/bin/ruff check pkg tests benchmarks
 	$(VENV)/bin/ruff format --check pkg tests benchmarks
-	$(PY) -m pytest
+	$(PY) -m pytest $(XDIST)
 
 # The book: chapters executed at build time, cached in _build/.jupyter_cache. The cache knows
 # only the chapters' code, so it is cleared when the package changed since it was last written,

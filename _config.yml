@@ -50,7 +50,12 @@ html:
   use_edit_page_button: false
   use_multitoc_numbering: true
   home_page_in_navbar: true
-  extra_footer: "Companion to H. Pleym's paper on free and forced harmonic oscillations."
+  extra_footer: |
+    <p>Companion to H. Pleym's paper on free and forced harmonic oscillations.
+    The text of this book is licensed under
+    <a href="https://creativecommons.org/licenses/by/4.0/">CC BY 4.0</a>;
+    the code (the package <code>oscillation</code> and the chapters' code cells)
+    under the BSD 3-Clause License (the repository's LICENSE file).</p>
 
 # No launch buttons: the book reads offline, and nothing on a page reaches the network.
 launch_buttons:
