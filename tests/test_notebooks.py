@@ -1,36 +1,40 @@
-"""Every chapter runs top to bottom as a notebook in a fresh kernel (jupytext + nbclient)."""
+"""Every chapter runs top to bottom as a notebook in a fresh kernel.
+
+The book build (the session fixture ``book``) already executes each chapter as a
+notebook in a fresh kernel, and fails on a failing cell or on anything written to
+stderr. These tests read the notebooks it executed rather than running every chapter a
+second time: their code cells are those of the notebook ``make notebooks`` writes with
+jupytext (so a reader runs exactly what the book ran), every cell ran, none failed or
+wrote to stderr, and every plotting cell shows a figure.
+"""
 
 from __future__ import annotations
 
-import pytest
-from _book import CHAPTERS, ROOT
+import json
 
-pytestmark = pytest.mark.slow
+import pytest
+from _book import CHAPTERS, ROOT, BookBuild
 
 jupytext = pytest.importorskip("jupytext")
-nbclient = pytest.importorskip("nbclient")
 
 
 @pytest.mark.parametrize("chapter", CHAPTERS)
-def test_chapter_executes(chapter: str, monkeypatch: pytest.MonkeyPatch) -> None:
-    path = ROOT / "book" / f"{chapter}.md"
-    notebook = jupytext.read(path)
+def test_chapter_executes(book: BookBuild, chapter: str) -> None:
+    notebook = jupytext.read(ROOT / "book" / f"{chapter}.md")  # what `make notebooks` writes
     assert notebook.metadata["kernelspec"]["name"] == "python3"
-    monkeypatch.delenv("MPLBACKEND", raising=False)  # the kernel's inline backend shows figures
-    client = nbclient.NotebookClient(
-        notebook,
-        timeout=600,
-        kernel_name="python3",
-        resources={"metadata": {"path": str(path.parent)}},
-    )
-    client.execute()
-    code = [cell for cell in notebook.cells if cell.cell_type == "code"]
+    executed = book.html / "_sources" / "book" / f"{chapter}.ipynb"  # the .ipynb download
+    cells = json.loads(executed.read_text(encoding="utf-8"))["cells"]
+    code = [cell for cell in cells if cell["cell_type"] == "code"]
+    source = [cell.source for cell in notebook.cells if cell.cell_type == "code"]
+    ran = ["".join(cell["source"]).strip() for cell in code]
+    assert ran == [s.strip() for s in source], f"{chapter}: the book ran other code"
     for cell in code:
-        assert cell.get("execution_count"), f"{chapter}: a cell did not run"
+        text = "".join(cell["source"])
+        assert cell.get("execution_count"), f"{chapter}: a cell did not run:\n{text[:200]}"
         for output in cell.get("outputs", []):
             assert output.get("output_type") != "error", f"{chapter}: {output.get('ename')}"
             if output.get("output_type") == "stream" and output.get("name") == "stderr":
                 pytest.fail(f"{chapter} wrote to stderr: {output.get('text')!r}")
-        if "plt." in cell.source or "plot_" in cell.source:
+        if "plt." in text or "plot_" in text:
             shown = [o for o in cell.get("outputs", []) if "image/png" in o.get("data", {})]
-            assert shown, f"{chapter}: a plotting cell shows no figure:\n{cell.source[:200]}"
+            assert shown, f"{chapter}: a plotting cell shows no figure:\n{text[:200]}"
