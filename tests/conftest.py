@@ -9,6 +9,7 @@ Two Hypothesis profiles: ``default`` (200 examples, ``make test``) and ``fast`` 
 from __future__ import annotations
 
 import os
+import re
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
@@ -46,9 +47,32 @@ def book(tmp_path_factory: pytest.TempPathFactory) -> BookBuild:
     return build_book(tmp_path_factory.mktemp("book"))
 
 
+#: The expensive end of the other test files (each case about a second or more: sympy's
+#: dsolve and checkodesol, video encoding, all twenty figures), left to ``make test``.
+#: Measured with ``--durations=0``; matched against node ids. (An explicit
+#: ``@pytest.mark.slow`` in the test file does the same.) Of the 50-digit reference
+#: matrix, ``make check`` keeps the free motion, the impulse and the step of every system.
+SLOW = re.compile(
+    "|".join(
+        [
+            r"tests/test_response\.py::test_matches_mpmath_reference\[.*-(?!free\]|impulse\]|step\])[^-]*\]$",
+            r"tests/test_figures\.py::test_(embedded_animation_stays_small|animated_figure_builds_with_requested_frames)\b",
+            r"tests/test_cli\.py::test_(all_twenty_figures_in_one_command|animate_writes_a_video|only_and_other_formats|module_entry_point_exit_status)\b",
+            r"tests/test_paper\.py::test_(fig4_fig6_printed_equations_lack_kx|fig3_5_7_solutions_equal_dsolve|critical_general_solution|underdamped_general_solution_in_m|overdamped_general_solution|fig13_exact_solution|general_solutions_specialise_to_the_figures|underdamped_general_solution_sign_misprint|phase_goes_from_0_to_minus_pi)\b",
+            r"tests/test_properties\.py::test_(pulse_and_step_time_shift|impulse_time_shift)\b",
+            r"tests/test_symbolic\.py::test_(general_solutions_solve_their_case|delta_eps_response_solves_the_equation|general_solution_specialised_matches_dsolve|lambdified_solution_matches_solve_ivp|floats_at_critical_damping_give_the_critical_form|expression_forces|free_and_harmonic_pass_checkodesol|delta_eps_transform_with_symbols_matches_sympy|float_expression_force|matches_dsolve_on_a_forced_case|expression_and_class_forces_agree|inverse_laplace_round_trip|lambdify_refuses_general_solutions|floats_next_to_critical_damping)\b",
+            r"tests/test_symbolic\.py::test_bad_forces\[.*no Laplace transform",
+            r"tests/test_animation\.py::test_(energy_bar_adds_up_to_the_initial_energy|sweeps_and_pulse_blit_equal_redraw|blitted_frames_equal_full_redraw|save_formats|jshtml_fallback_keeps_every_frame_past_the_embed_limit)\b",
+        ]
+    )
+)
+
+
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """Every test that uses the built book is slow and runs in the xdist group ``book``."""
+    """Tests that use the built book: slow, in the xdist group ``book``; SLOW: slow."""
     for item in items:
         if "book" in getattr(item, "fixturenames", ()):
             item.add_marker(pytest.mark.slow)
             item.add_marker(pytest.mark.xdist_group("book"))
+        elif SLOW.search(item.nodeid):
+            item.add_marker(pytest.mark.slow)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import ast
 import base64
+import functools
 import io
 import json
 import os
@@ -79,9 +80,17 @@ def _exists(name: str, document: Path) -> bool:
     for base in (ROOT, document.parent):
         if list(base.glob(name)) if "*" in name else (base / name).exists():
             return True
-    if "/" not in name:  # `test_paper.py`, `model.py`: a file of that name somewhere
-        return any(not set(p.relative_to(ROOT).parts) & GENERATED for p in ROOT.rglob(name))
-    return False
+    return "/" not in name and name in _file_names()  # `model.py`: a file of that name
+
+
+@functools.cache
+def _file_names() -> frozenset[str]:
+    """The names of the repository's files (not in generated or hidden folders)."""
+    names = set()
+    for _, dirs, files in os.walk(ROOT):
+        dirs[:] = [d for d in dirs if d not in GENERATED and not d.startswith(".")]
+        names.update(files)
+    return frozenset(names)
 
 
 def _prose() -> list[Path]:

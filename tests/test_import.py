@@ -42,6 +42,7 @@ def test_numeric_use_stays_light():
     assert [m for m in modules if m.split(".")[0] in HEAVY] == []
 
 
+@pytest.mark.slow  # a fresh interpreter importing scipy and python-control
 def test_heavy_packages_load_on_first_use():
     """The callable-force path loads scipy; to_control loads control."""
     code = (
