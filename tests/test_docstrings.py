@@ -179,6 +179,6 @@ def test_every_public_module_is_checked() -> None:
     for module in ("oscillation.model", "oscillation.response", "oscillation.plots"):
         assert module in names
     assert not any(name.split(".")[-1].startswith("_") for name in names)
-    modules = {name.rsplit(".", 1)[0] for name in PUBLIC if name.count(".") == 2}
-    assert {"oscillation.model", "oscillation.forcing", "oscillation.symbolic"} <= modules
+    modules = {name.split(".")[1] for name in PUBLIC if name.count(".") >= 2}
+    assert {"model", "forcing", "symbolic"} <= modules
     assert "oscillation.model.Oscillator.response" in PUBLIC

@@ -33,7 +33,7 @@ def test_numeric_use_stays_light():
     code = (
         "import oscillation as osc\n"
         "s = osc.Oscillator(1, 0.5, 2)\n"
-        "s.response([0.0, 1.0], 1, 0, osc.Pulse(0.1, 0.2) + osc.Harmonic(1, 1.4))\n"
+        "s.response([0.0, 1.0], 1, 0, osc.Pulse(width=0.2, at=0.1) + osc.Harmonic(1, 1.4))\n"
         "s.velocity([1.0], force=osc.Step())\n"
         "s.frequency_response([1.0]); s.peak_amplitude(); s.half_power_band()\n"
         "s.steady_state(osc.Harmonic(1, 2))(1.0)"

@@ -28,7 +28,19 @@ __all__ = ["PulseResponses", "pulse_errors", "pulse_responses"]
 
 
 class PulseResponses(NamedTuple):
-    """What :func:`pulse_responses` returns."""
+    """What :func:`pulse_responses` returns.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        The time grid.
+    impulse : numpy.ndarray
+        The response to ``strength * delta(t - at)`` on ``t``.
+    pulses : list of numpy.ndarray
+        The response to each pulse ``strength * delta_eps(t - at)`` on ``t``.
+    errors : numpy.ndarray
+        ``max_t |pulse - impulse|`` for each width.
+    """
 
     #: The time grid.
     t: np.ndarray

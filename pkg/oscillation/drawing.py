@@ -346,6 +346,11 @@ class MassSpringDrawing:
     def mass_left(self, x: float) -> float:
         """The drawn position of the mass's left face for displacement ``x``.
 
+        Parameters
+        ----------
+        x : float
+            The displacement (m).
+
         Examples
         --------
         >>> from matplotlib.figure import Figure

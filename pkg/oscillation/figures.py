@@ -58,6 +58,17 @@ __all__ = [
 class FigureInfo:
     """What one of the paper's figures is: its number, kind, title and caption.
 
+    Parameters
+    ----------
+    number : int
+        The paper's figure number, 1 to 20.
+    animated : bool
+        Whether the paper shows it as an animation.
+    title : str
+        A short title.
+    caption : str
+        The book's caption.
+
     Examples
     --------
     >>> FIGURES[1]  # doctest: +ELLIPSIS

@@ -63,6 +63,11 @@ class Force:
         ``t`` is checked as in :func:`oscillation.response.response`; the result has its
         shape, and a scalar ``t`` gives a ``numpy.float64``.
 
+        Parameters
+        ----------
+        t : array_like
+            Times ``>= 0`` (s).
+
         Examples
         --------
         >>> Pulse(4, width=2, at=1)([0.5, 1.5, 3.5])
@@ -247,6 +252,11 @@ class Harmonic(Force):
 @dataclass(frozen=True)
 class ForceSum(Force):
     """The sum of elementary forces; made by ``+``, rarely by hand.
+
+    Parameters
+    ----------
+    parts : tuple of Force
+        The elementary forces (no sums), in order.
 
     Examples
     --------

@@ -280,6 +280,15 @@ class Oscillator:
         Python callable ``force(t)`` is integrated numerically (``solve_ivp``).
         See :func:`oscillation.response.response`.
 
+        Parameters
+        ----------
+        t : array_like
+            Times ``>= 0`` (s); a scalar gives a scalar.
+        x0, v0 : number
+            The initial displacement (m) and velocity (m/s).
+        force : Force, optional
+            The driving force (N): a force class, a sum of them, or a Python callable ``f(t)``.
+
         Examples
         --------
         >>> Oscillator(1, 0, 1).response([0.0, 3.141592653589793], x0=2).round(12)
@@ -298,6 +307,15 @@ class Oscillator:
     ) -> np.ndarray:
         """The velocity ``x'(t)``; see :meth:`response` and :func:`oscillation.response.velocity`.
 
+        Parameters
+        ----------
+        t : array_like
+            Times ``>= 0`` (s); a scalar gives a scalar.
+        x0, v0 : number
+            The initial displacement (m) and velocity (m/s).
+        force : Force, optional
+            The driving force (N), as in :meth:`response`.
+
         Examples
         --------
         >>> Oscillator(1, 0, 1).velocity([0.0], x0=0, v0=3)
@@ -311,6 +329,11 @@ class Oscillator:
         """The periodic part of the response to a :class:`~oscillation.Harmonic` force.
 
         See :func:`oscillation.response.steady_state`.
+
+        Parameters
+        ----------
+        force : Harmonic
+            The periodic force.
 
         Examples
         --------
@@ -328,6 +351,11 @@ class Oscillator:
 
         See :func:`oscillation.frequency.frequency_response`.
 
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequencies ``>= 0`` (rad/s).
+
         Examples
         --------
         >>> mag, phase = Oscillator(1, 0, 4).frequency_response([2.0])
@@ -342,6 +370,11 @@ class Oscillator:
         """The largest steady-state amplitude ``max_w F0 |H(i w)|`` (``inf`` when ``r == 0``).
 
         See :func:`oscillation.frequency.peak_amplitude`.
+
+        Parameters
+        ----------
+        F0 : number
+            The force amplitude (N).
 
         Examples
         --------
@@ -373,6 +406,11 @@ class Oscillator:
 
         See :func:`oscillation.symbolic.equation`.
 
+        Parameters
+        ----------
+        force : Force, optional
+            The driving force (N): a force class, a sum of them, or a sympy expression in ``t``.
+
         Examples
         --------
         >>> Oscillator(1, 0, 1).equation()
@@ -386,6 +424,13 @@ class Oscillator:
         """The exact solution ``Eq(x(t), ...)``; exact for exact inputs.
 
         See :func:`oscillation.symbolic.solve`.
+
+        Parameters
+        ----------
+        x0, v0 : number
+            The initial displacement (m) and velocity (m/s).
+        force : Force, optional
+            The driving force (N): a force class, a sum of them, or a sympy expression in ``t``.
 
         Examples
         --------

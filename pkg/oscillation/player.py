@@ -192,6 +192,11 @@ class Animation:
     def set_frame(self, i: int) -> None:
         """Put the moving artists in the state of frame ``i`` (nothing is drawn).
 
+        Parameters
+        ----------
+        i : int
+            The frame's index (negative counts from the end).
+
         Examples
         --------
         >>> from oscillation.animation import resonance_sweep
@@ -222,6 +227,11 @@ class Animation:
 
     def frame(self, i: int) -> np.ndarray:
         """Frame ``i`` as an ``(height, width, 3)`` uint8 RGB array, rendered by blitting.
+
+        Parameters
+        ----------
+        i : int
+            The frame's index (negative counts from the end).
 
         Examples
         --------
@@ -286,6 +296,11 @@ class Animation:
 
     def redraw_frame(self, i: int) -> np.ndarray:
         """Frame ``i`` rendered by matplotlib's full redraw (slow; for comparisons).
+
+        Parameters
+        ----------
+        i : int
+            The frame's index (negative counts from the end).
 
         Examples
         --------
@@ -380,6 +395,11 @@ class Animation:
 
     def to_mp4(self, fps: float | None = None) -> bytes:
         """The animation as H.264 MP4 bytes (``VIDEO_OPTIONS``; needs ffmpeg).
+
+        Parameters
+        ----------
+        fps : float, optional
+            Frames per second (default: the animation's own).
 
         Examples
         --------
@@ -523,6 +543,13 @@ class Panel(NamedTuple):
     with :func:`compose`; the result gives :class:`Animation` its ``moving`` and
     ``update``.
 
+    Parameters
+    ----------
+    moving : list of Artist
+        The artists the panel moves, in drawing order.
+    update : callable
+        ``update(i)`` puts them in the state of frame ``i``.
+
     Examples
     --------
     >>> panel = Panel([], lambda i: None)
@@ -536,6 +563,16 @@ class Panel(NamedTuple):
 
 def compose(panels: Sequence[Panel]) -> Panel:
     """The panels as one: their moving artists in order, one update calling each in turn.
+
+    Parameters
+    ----------
+    panels : sequence of Panel
+        The panels, in drawing order.
+
+    Returns
+    -------
+    Panel
+        Their moving artists joined, and an update that calls each panel's.
 
     Examples
     --------

@@ -524,7 +524,7 @@ class SteadyState:
     ``F0``) and ``phase = arg H(i w)`` in ``[-pi, 0]``; for ``kind="sin"``, since
     ``sin(w t) = cos(w t - pi/2)``, the phase is ``arg H(i w) - pi/2``.
 
-    Attributes
+    Parameters
     ----------
     amplitude, phase, omega : float
         As above.
@@ -552,6 +552,11 @@ class SteadyState:
     def __call__(self, t: np.typing.ArrayLike) -> np.ndarray:
         """The steady-state displacement at ``t >= 0``.
 
+        Parameters
+        ----------
+        t : array_like
+            Times ``>= 0`` (s).
+
         Examples
         --------
         >>> from oscillation import Oscillator, Harmonic
@@ -565,6 +570,11 @@ class SteadyState:
 
     def velocity(self, t: np.typing.ArrayLike) -> np.ndarray:
         """The steady-state velocity at ``t >= 0``.
+
+        Parameters
+        ----------
+        t : array_like
+            Times ``>= 0`` (s).
 
         Examples
         --------
@@ -583,6 +593,13 @@ class SteadyState:
 
         It is computed as the free motion from ``(x0 - x_ss(0), v0 - x_ss'(0))``,
         which equals ``response(t) - self(t)`` without subtracting the two.
+
+        Parameters
+        ----------
+        t : array_like
+            Times ``>= 0`` (s).
+        x0, v0 : number
+            The initial displacement and velocity of the whole response.
 
         Examples
         --------

@@ -73,6 +73,11 @@ SWEEP_R = tuple(round(0.05 * i, 2) for i in range(1, 29))
 def line_style(i: int) -> dict[str, Any]:
     """The colour and line style of curve ``i`` (cycling through :data:`STYLES`).
 
+    Parameters
+    ----------
+    i : int
+        The curve's index.
+
     Examples
     --------
     >>> line_style(0) == line_style(len(STYLES))
@@ -84,6 +89,13 @@ def line_style(i: int) -> dict[str, Any]:
 
 def time_grid(t: tuple[float, float] | np.typing.ArrayLike, num: int) -> np.ndarray:
     """``num`` times over the span ``t = (start, stop)``, or the times ``t`` themselves.
+
+    Parameters
+    ----------
+    t : (float, float) or array_like
+        A span ``(start, stop)`` or the times themselves.
+    num : int
+        How many times in a span.
 
     Examples
     --------
@@ -102,6 +114,15 @@ def omega_grid(omega: tuple[float, float], num: int, m: Any, k: Any) -> np.ndarr
     With the natural frequency on the grid, a phase curve passes exactly through
     ``-π/2`` there and an amplitude curve of light damping keeps its peak.
 
+    Parameters
+    ----------
+    omega : (float, float)
+        The span ``(low, high)`` (rad/s).
+    num : int
+        How many frequencies, before ``sqrt(k/m)`` is added.
+    m, k : number
+        The mass and the spring constant.
+
     Examples
     --------
     >>> omega_grid((1.0, 3.0), 2, m=1, k=4).tolist()
@@ -116,6 +137,11 @@ def omega_grid(omega: tuple[float, float], num: int, m: Any, k: Any) -> np.ndarr
 
 def phase_axis(ax: Axes) -> None:
     """The phase axis ``[-π, 0]``: ticks in quarters of π, a dotted line at ``-π/2``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes whose y axis is the phase.
 
     Examples
     --------
@@ -138,6 +164,15 @@ def new_figure(
 
     Pyplot never sees it, so a notebook shows no stray static image of it.
 
+    Parameters
+    ----------
+    figsize : (float, float)
+        Width and height (inches).
+    dpi : float
+        Dots per inch.
+    figure_class : type, optional
+        A subclass of ``matplotlib.figure.Figure``.
+
     Examples
     --------
     >>> new_figure((6.4, 4.0), 10).canvas.get_width_height()
@@ -153,6 +188,11 @@ def new_figure(
 
 def axes_or_new(ax: Axes | None) -> Axes:
     """``ax`` itself, or the Axes of a new pyplot figure (which a notebook shows).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes or None
+        The axes to draw on, if any.
 
     Examples
     --------
@@ -172,6 +212,13 @@ def frame_count(frames: Any, name: str = "frames") -> int:
 
     A non-integer (a bool or a float too) is a ``TypeError``, a count below 1 a
     ``ValueError``; both messages name the parameter and the value.
+
+    Parameters
+    ----------
+    frames : int
+        The count to check.
+    name : str
+        The parameter's name, for the messages.
 
     Examples
     --------
