@@ -48,6 +48,7 @@ _SUBMODULES = {
     "animation",
     "figures",
     "cli",
+    "explore",
 }
 _SYMBOLS = {"t", "s", "omega"}
 

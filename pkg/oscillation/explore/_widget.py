@@ -1,0 +1,231 @@
+"""The :class:`Explorer` widget: sliders, the figure's view and a readout, kept in step.
+
+Imports ipywidgets (the ``notebook`` extra); :mod:`oscillation.explore` imports this
+module only when an explorer is made, and turns a missing ipywidgets into an
+ImportError naming the extra.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import base64
+import html
+import io
+import time
+from typing import Any
+
+import ipywidgets as widgets
+
+from ._panels import Frame, Panels
+from ._story import CONTROLS, Story
+
+__all__ = ["Explorer"]
+
+#: The matplotlib backend names under which figures are ipympl canvases.
+IPYMPL_BACKENDS = {"module://ipympl.backend_nbagg", "widget", "ipympl"}
+
+
+class _Slider(widgets.FloatSlider):
+    """A FloatSlider that knows when a change comes from the view (a drag) and not from code."""
+
+    from_view = False
+
+    def set_state(self, sync_data: dict[str, Any]) -> None:
+        self.from_view = True
+        try:
+            super().set_state(sync_data)
+        finally:
+            self.from_view = False
+
+
+def _ipympl_active() -> bool:
+    import matplotlib
+
+    try:
+        backend = matplotlib.get_backend(auto_select=False)
+    except TypeError:  # matplotlib < 3.10
+        backend = matplotlib.rcParams["backend"]
+    return str(backend).lower() in IPYMPL_BACKENDS
+
+
+def _running_loop() -> asyncio.AbstractEventLoop | None:
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
+def _step(lo: float, hi: float) -> float:
+    from ._story import nice
+
+    return nice((hi - lo) / 200)
+
+
+class Explorer(widgets.VBox):
+    """Sliders for an oscillator, its figure and a readout, as one ipywidgets container.
+
+    Made by :func:`oscillation.explore.explore` and its stories
+    (:func:`~oscillation.explore.free`, :func:`~oscillation.explore.pulse`,
+    :func:`~oscillation.explore.forced`), not by hand.
+
+    Attributes
+    ----------
+    controls : dict of str to ipywidgets.FloatSlider
+        The sliders by name (``"m"``, ``"r"``, ``"k"``, ``"x0"``, ``"v0"``, ``"t"``,
+        and ``"amplitude"``, ``"omega"`` for a harmonic force, ``"width"`` for a pulse).
+        Their ``min`` and ``max`` bound the values (a value outside is clipped to them)
+        and may be changed. Setting ``.value`` in code updates every panel at once;
+        while a slider is dragged, updates come at most every :attr:`debounce` seconds.
+    figure : matplotlib.figure.Figure
+        The figure (not registered with pyplot unless ipympl is the backend).
+    readout : ipywidgets.HTML
+        The damping case, ``d``, ``ω0``, ``ζ`` and, with forcing, the steady state.
+    frame : Frame
+        What the panels show now, as the package computed it.
+    timings : dict
+        The last update's ``"compute"`` and ``"draw"`` times (s) and whether it
+        redrew the axes (``"full"``).
+    debounce : float
+        Seconds between updates while a slider is dragged.
+    """
+
+    def __init__(self, story: Story, *, num: int = 801, debounce: float = 0.04) -> None:
+        super().__init__()
+        self.story = story
+        self.debounce = float(debounce)
+        self._pyplot = _ipympl_active()
+        if self._pyplot:
+            import matplotlib.pyplot as plt
+
+            with plt.ioff():
+                figure = plt.figure()
+        else:
+            from matplotlib.figure import Figure
+
+            figure = Figure(dpi=80)
+        self.figure = figure
+        self.panels = Panels(figure, story, num=num)
+        self.controls = {name: self._slider(name) for name in story.start}
+        self.readout = widgets.HTML()
+        if self._pyplot:
+            view = figure.canvas
+            view.header_visible = False
+            view.toolbar_position = "right"
+        else:
+            view = widgets.Image(format="jpeg")
+        self.view = view
+        self.timings: dict[str, Any] = {}
+        self._pending: asyncio.TimerHandle | None = None
+        self._dirty: set[str] = set()
+        self.children = [view, self._control_box(), self.readout]
+        for slider in self.controls.values():
+            slider.observe(self._on_change, names="value")
+        self.update()
+
+    def _slider(self, name: str) -> _Slider:
+        lo, hi = self.story.ranges[name]
+        step = _step(lo, hi)
+        decimals = max(0, -int(f"{step:e}".split("e")[1]))
+        symbol, unit = CONTROLS[name]
+        return _Slider(
+            value=self.story.start[name], min=lo, max=hi, step=step,
+            description=f"{symbol} ({unit})", readout_format=f".{decimals}f",
+            continuous_update=True, style={"description_width": "5.5em"},
+            layout=widgets.Layout(width="24em"),
+        )  # fmt: skip
+
+    def _control_box(self) -> widgets.Box:
+        names = list(self.controls)
+        first = [self.controls[n] for n in ("m", "r", "k")]
+        second = [self.controls[n] for n in names if n not in ("m", "r", "k", "t")]
+        time_slider = self.controls["t"]
+        time_slider.layout = widgets.Layout(width="48em")
+        return widgets.VBox(
+            [widgets.HBox([widgets.VBox(first), widgets.VBox(second)]), time_slider]
+        )
+
+    # -- state --------------------------------------------------------------------------
+    @property
+    def values(self) -> dict[str, float]:
+        """The controls' values by name."""
+        return {name: float(slider.value) for name, slider in self.controls.items()}
+
+    @property
+    def frame(self) -> Frame:
+        """What the panels show now."""
+        return self.panels._frame
+
+    # -- updates ------------------------------------------------------------------------
+    def _on_change(self, change: dict[str, Any]) -> None:
+        name = next(n for n, s in self.controls.items() if s is change["owner"])
+        self._dirty.add(name)
+        loop = _running_loop()
+        if change["owner"].from_view and loop is not None and self.debounce > 0:
+            if self._pending is None:
+                self._pending = loop.call_later(self.debounce, self._flush)
+            return
+        self._flush()
+
+    def _flush(self) -> None:
+        if self._pending is not None:
+            self._pending.cancel()
+            self._pending = None
+        changed, self._dirty = self._dirty, set()
+        self.update(changed)
+
+    def update(self, changed: set[str] | None = None) -> None:
+        """Recompute and redraw every panel from the controls (only the time marker
+        when ``changed == {"t"}``)."""
+        values = self.values
+        start = time.perf_counter()
+        if changed == {"t"} and self.frame is not None:
+            self.panels.show_time(values["t"])
+            computed = time.perf_counter()
+        else:
+            frame = self.panels.compute(values)
+            computed = time.perf_counter()
+            self.panels.show(frame)
+            self.readout.value = "<br>".join(html.escape(line) for line in frame.lines)
+        full = self.panels.render()
+        self._publish()
+        end = time.perf_counter()
+        self.timings = {"compute": computed - start, "draw": end - computed, "full": full}
+
+    def _publish(self) -> None:
+        if self._pyplot:
+            self.figure.canvas.blit(self.figure.bbox)
+        else:
+            self.view.value = self.panels.image("jpeg")
+
+    # -- display and closing ------------------------------------------------------------
+    def __repr__(self) -> str:
+        shown = ", ".join(f"{n} = {v:g}" for n, v in self.values.items() if n != "t")
+        return f"Explorer({self.story.kind}: {shown})"
+
+    def _repr_mimebundle_(self, **kwargs: Any) -> dict[str, Any]:
+        """The widget's view, with the figure as a PNG for frontends without widgets."""
+        bundle = super()._repr_mimebundle_(**kwargs)
+        buffer = io.BytesIO()
+        self.figure.savefig(buffer, format="png")
+        self.panels._background = None  # savefig drew over the canvas' buffer
+        bundle["image/png"] = base64.b64encode(buffer.getvalue()).decode("ascii")
+        return bundle
+
+    def close(self) -> None:
+        """Close the widgets and the figure."""
+        if self._pending is not None:
+            self._pending.cancel()
+            self._pending = None
+        if self._pyplot:
+            import matplotlib.pyplot as plt
+
+            plt.close(self.figure)
+        for child in self.children:
+            _close_tree(child)
+        super().close()
+
+
+def _close_tree(widget: Any) -> None:
+    for child in getattr(widget, "children", ()):
+        _close_tree(child)
+    widget.close()
