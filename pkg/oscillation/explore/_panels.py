@@ -261,8 +261,10 @@ class Panels:
         w = np.union1d(w, [p for p in peaks if p is not None and lo < p < hi])
         mag, phase = system.frequency_response(w)
         f0 = float(force.amplitude)
-        frame.omega, frame.amplitude, frame.phase = w, f0 * mag, phase
         mag_w, phase_w = system.frequency_response([float(force.omega)])
+        if f0 == 0:  # no force: no response, even where |H| is infinite
+            mag, mag_w = np.zeros_like(mag), np.zeros_like(mag_w)
+        frame.omega, frame.amplitude, frame.phase = w, f0 * mag, phase
         frame.marker = (float(force.omega), f0 * float(mag_w[0]), float(phase_w[0]))
 
     def at_time(self, frame: Frame, time: float) -> tuple[float, float]:

@@ -288,7 +288,7 @@ def general_story(system: Oscillator, force: Force, x0: Any, v0: Any, t: Any = N
 
 def _g(value: float) -> str:
     """A number in 4 significant digits, with a true minus sign."""
-    return f"{value:.4g}".replace("-", "−")
+    return f"{value + 0.0:.4g}".replace("-", "−")  # + 0.0: no "−0"
 
 
 def readout(
