@@ -134,21 +134,20 @@ def _check_forced(explorer, v, t):
     w_marker, a_marker = (float(c[0]) for c in lines["amplitude_marker"].get_data())
     _, phi_marker = (float(c[0]) for c in lines["phase_marker"].get_data())
     if r == 0 and k - m * w * w == 0:  # undamped resonance: no steady state
-        assert a_marker == (math.copysign(math.inf, f0) if f0 else 0.0)
+        assert a_marker == math.inf
         assert np.isnan(lines["steady"].get_ydata()).all()
         assert explorer.frame.lines[-1].startswith("no steady state")
         return
     h = _h(m, r, k, w)
     assert w_marker == w
-    assert a_marker == pytest.approx(f0 * abs(h), rel=1e-12, abs=1e-15)
+    assert a_marker == pytest.approx(abs(h), rel=1e-12)
     assert phi_marker == pytest.approx(math.atan2(-r * w, k - m * w * w), abs=1e-12)
     ws, amplitude = lines["amplitude"].get_data()
     assert ws[0] == explorer.story.ranges["omega"][0]
     assert ws[-1] == explorer.story.ranges["omega"][1]
     regular = (r > 0) | (k - m * ws**2 != 0)  # |H| is infinite at w0 when undamped
-    expected = np.full_like(ws, 0.0 if f0 == 0 else np.nan)  # no infinite point on the line
-    if f0 != 0:
-        expected[regular] = f0 * np.abs(_h(m, r, k, ws[regular]))
+    expected = np.full_like(ws, np.nan)  # the line leaves the infinite point out
+    expected[regular] = np.abs(_h(m, r, k, ws[regular]))
     np.testing.assert_allclose(amplitude, expected, rtol=1e-12)
     _, phase = lines["phase"].get_data()
     np.testing.assert_allclose(phase[regular], np.angle(_h(m, r, k, ws[regular])), atol=1e-12)

@@ -72,9 +72,10 @@ class Frame:
         ``"x"``: the response; for a harmonic force ``"steady"`` and ``"transient"``
         (NaN when there is no steady state); for a pulse ``"blow"``, the blow's response.
     omega, amplitude, phase : ndarray
-        The resonance curves ``F0 |H(iω)|`` and ``arg H(iω)`` (harmonic force only).
+        The resonance curves ``|H(iω)|`` and ``arg H(iω)`` (harmonic force only): the
+        steady state's amplitude per newton of force and its phase.
     marker : (float, float, float)
-        ``ω``, ``F0 |H(iω)|`` and ``arg H(iω)`` at the force's frequency.
+        ``ω``, ``|H(iω)|`` and ``arg H(iω)`` at the force's frequency.
     lines : list of str
         The readout.
     """
@@ -94,8 +95,9 @@ class Frame:
 def _limits(current: tuple[float, float] | None, lo: float, hi: float) -> tuple[float, float]:
     """Axis limits for data in ``[lo, hi]``: ``current`` while it fits well, else new ones.
 
-    Kept while they contain the data and the data fill at least 40 % of them, so that
-    dragging a slider redraws the axes only now and then.
+    Kept while they contain the data and the data fill at least 20 % of them; new
+    limits leave the data 60 % of the axis, so that a slider dragged across its range
+    redraws the axes only every factor of two or so.
     """
     if not (math.isfinite(lo) and math.isfinite(hi)):
         lo, hi = -1.0, 1.0
@@ -103,9 +105,9 @@ def _limits(current: tuple[float, float] | None, lo: float, hi: float) -> tuple[
         lo, hi = lo - 1.0, hi + 1.0
     if current is not None:
         c0, c1 = current
-        if c0 <= lo and hi <= c1 and (hi - lo) >= 0.4 * (c1 - c0):
+        if c0 <= lo and hi <= c1 and (hi - lo) >= 0.2 * (c1 - c0):
             return current
-    pad = 0.15 * (hi - lo)
+    pad = (hi - lo) / 3
     return (lo - pad, hi + pad)
 
 
@@ -210,7 +212,7 @@ class Panels:
             [r],
             m,
             k,
-            float(force.amplitude),
+            1.0,
             omega=(w_lo, w_hi),
             ax=self.ax_amplitude,
             num=OMEGA_POINTS,
@@ -222,7 +224,7 @@ class Panels:
             (marker,) = ax.plot([], [], "o", color=PALETTE["vermillion"], markersize=8, zorder=5)
             self.lines[f"{key}_marker"] = marker
             self.moving += [self.lines[key], marker]
-        self.ax_amplitude.set_ylabel("A = F₀ |H(iω)| (m)")
+        self.ax_amplitude.set_ylabel("|H(iω)| (m/N)")
         self.ax_amplitude.set_xlabel("")
         self.ax_amplitude.tick_params(labelbottom=False)
 
@@ -260,12 +262,9 @@ class Panels:
         peaks = [system.natural_frequency, system.resonance_frequency]
         w = np.union1d(w, [p for p in peaks if p is not None and lo < p < hi])
         mag, phase = system.frequency_response(w)
-        f0 = float(force.amplitude)
         mag_w, phase_w = system.frequency_response([float(force.omega)])
-        if f0 == 0:  # no force: no response, even where |H| is infinite
-            mag, mag_w = np.zeros_like(mag), np.zeros_like(mag_w)
-        frame.omega, frame.amplitude, frame.phase = w, f0 * mag, phase
-        frame.marker = (float(force.omega), f0 * float(mag_w[0]), float(phase_w[0]))
+        frame.omega, frame.amplitude, frame.phase = w, mag, phase
+        frame.marker = (float(force.omega), float(mag_w[0]), float(phase_w[0]))
 
     def at_time(self, frame: Frame, time: float) -> tuple[float, float]:
         """``x(time)`` from the package, and the force there as a fraction of its largest value."""
@@ -310,19 +309,17 @@ class Panels:
         w, a, phi = frame.marker
         self.lines["amplitude_marker"].set_data([w], [a])
         self.lines["phase_marker"].set_data([w], [phi])
-        static = abs(frame.amplitude[0])
-        top = float(np.nanmax(np.abs(amplitude)))
-        top = min(top, 20 * static) if static > 0 else top
+        # An undamped peak is infinite: show up to 20 times the static response 1/k.
+        top = min(float(np.nanmax(amplitude)), 20 * amplitude[0])
         if math.isfinite(a):
-            top = max(top, abs(a))
-        lo, hi = (0.0, top) if frame.values["amplitude"] >= 0 else (-top, 0.0)
-        self._set_ylim(self.ax_amplitude, lo, hi, floor=True)
+            top = max(top, a)
+        self._set_ylim(self.ax_amplitude, 0.0, top, floor=True)
 
     def _set_ylim(self, ax: Any, lo: float, hi: float, floor: bool = False) -> None:
         current = ax.get_ylim() if self._background is not None else None
         new = _limits(current, lo, hi)
         if floor:  # the amplitude axis starts at 0
-            new = (0.0, new[1]) if hi > 0 else (new[0], 0.0)
+            new = (0.0, new[1])
         if new != current:
             ax.set_ylim(*new)
             self._background = None
