@@ -165,9 +165,12 @@ class Panels:
             self._frequency_axes(system, force, grid)
         ax = self.ax_x
         self.cursor = ax.axvline(0.0, color=PALETTE["grey"], linewidth=1.0, linestyle="--")
-        (self.dot,) = ax.plot([0.0], [0.0], "o", color=PALETTE["vermillion"], markersize=7)
-        # The case as the title: drawn with the axes, so only a change of case redraws them.
-        self.title = ax.set_title("", fontsize=10, loc="left")
+        (self.dot,) = ax.plot(
+            [0.0], [0.0], "o", color=PALETTE["vermillion"], markersize=7, clip_on=False
+        )
+        # The case as the drawing's title: drawn with the axes, so only a change of case
+        # redraws them.
+        self.title = self.ax_drawing.set_title("", fontsize=10, loc="left")
         self.moving += [self.cursor, self.dot]
 
     def _x_axes(self, system: Oscillator, force: Force | None) -> None:
