@@ -242,6 +242,21 @@ def test_ranges_are_settable_and_checked():
         explore.free(ranges={"m": 2})
 
 
+def test_slider_range_set_later_moves_the_axes():
+    explorer = explore.forced()
+    explorer.controls["omega"].max = 10
+    explorer.controls["omega"].value = 9
+    assert explorer.panels.ax_amplitude.get_xlim() == (0.2, 10.0)
+    explorer.controls["t"].max = 80
+    explorer.controls["t"].value = 70
+    assert explorer.panels.ax_x.get_xlim() == (0.0, 80.0)
+    _check_panels(explorer)  # the curves now run over [0, 80] s and [0.2, 10] rad/s
+    assert explorer.panels.lines["x"].get_xdata()[-1] == 80
+    explorer.controls["t"].min = 5  # the curves start at 0: refused
+    assert explorer.controls["t"].min == 0
+    explorer.close()
+
+
 def test_bad_arguments():
     with pytest.raises(TypeError, match="system must be an Oscillator"):
         explore((1, 0.2, 1))

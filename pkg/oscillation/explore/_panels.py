@@ -231,6 +231,23 @@ class Panels:
         self.ax_amplitude.set_xlabel("")
         self.ax_amplitude.tick_params(labelbottom=False)
 
+    def set_range(self, name: str, lo: float, hi: float) -> None:
+        """Follow a new slider range: ``"t"`` sets the time span ``[0, hi]`` of the curves,
+        ``"omega"`` the frequency span of the resonance curves (others change no axis)."""
+        from dataclasses import replace
+
+        ranges = {**self.story.ranges, name: (float(lo), float(hi))}
+        if name == "t":
+            self.story = replace(self.story, span=float(hi), ranges=ranges)
+            self.t = np.linspace(0.0, self.story.span, self.num)
+            self.ax_x.set_xlim(0.0, self.story.span)
+        elif name == "omega" and self.ax_amplitude is not None:
+            self.story = replace(self.story, ranges=ranges)
+            self.ax_amplitude.set_xlim(float(lo), float(hi))
+        else:
+            self.story = replace(self.story, ranges=ranges)
+        self._background = None
+
     # -- compute ----------------------------------------------------------------------
     def compute(self, values: Mapping[str, float]) -> Frame:
         """Everything the controls' ``values`` show, from the package's API."""

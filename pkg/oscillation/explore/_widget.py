@@ -87,11 +87,21 @@ class Explorer(widgets.VBox):
         redrew the axes (``"full"``).
     debounce : float
         Seconds between updates while a slider is dragged.
+
+    Examples
+    --------
+    >>> from oscillation.explore import explore
+    >>> explorer = explore.forced()
+    >>> explorer.controls["omega"].value = 99  # beyond the range: clipped to its max
+    >>> explorer.controls["omega"].value, explorer.frame.marker[0]
+    (6.0, 6.0)
+    >>> sorted(explorer.timings)
+    ['compute', 'draw', 'full']
+    >>> explorer.close()
     """
 
     def __init__(self, story: Story, *, num: int = 801, debounce: float = 0.04) -> None:
         super().__init__()
-        self.story = story
         self.debounce = float(debounce)
         self._pyplot = _ipympl_active()
         if self._pyplot:
@@ -120,6 +130,7 @@ class Explorer(widgets.VBox):
         self.children = [view, self._control_box(), self.readout]
         for slider in self.controls.values():
             slider.observe(self._on_change, names="value")
+            slider.observe(self._on_range, names=["min", "max"])
         self.update()
 
     def _slider(self, name: str) -> _Slider:
@@ -146,8 +157,22 @@ class Explorer(widgets.VBox):
 
     # -- state --------------------------------------------------------------------------
     @property
+    def story(self) -> Story:
+        """What the explorer shows: its kind, time span and ranges (see ``_story.Story``)."""
+        return self.panels.story
+
+    @property
     def values(self) -> dict[str, float]:
-        """The controls' values by name."""
+        """The controls' values by name.
+
+        Examples
+        --------
+        >>> from oscillation.explore import explore
+        >>> explorer = explore.free()
+        >>> explorer.values
+        {'m': 1.0, 'r': 0.2, 'k': 1.0, 'x0': 2.0, 'v0': 0.0, 't': 0.0}
+        >>> explorer.close()
+        """
         return {name: float(slider.value) for name, slider in self.controls.items()}
 
     @property
@@ -166,6 +191,16 @@ class Explorer(widgets.VBox):
             return
         self._flush()
 
+    def _on_range(self, change: dict[str, Any]) -> None:
+        """A slider's ``min`` or ``max`` was set: the time or frequency axis follows it."""
+        name = next(n for n, s in self.controls.items() if s is change["owner"])
+        slider = self.controls[name]
+        if name == "t" and slider.min != 0:
+            slider.min = 0.0  # the curves start at t = 0, from x0 and v0
+            return
+        self.panels.set_range(name, slider.min, slider.max)
+        self.update()
+
     def _flush(self) -> None:
         if self._pending is not None:
             self._pending.cancel()
@@ -174,8 +209,23 @@ class Explorer(widgets.VBox):
         self.update(changed)
 
     def update(self, changed: set[str] | None = None) -> None:
-        """Recompute and redraw every panel from the controls (only the time marker
-        when ``changed == {"t"}``)."""
+        """Recompute and redraw every panel from the controls.
+
+        Parameters
+        ----------
+        changed : set of str, optional
+            The controls that changed; ``{"t"}`` moves only the time marker and the
+            drawing (the curves stay).
+
+        Examples
+        --------
+        >>> from oscillation.explore import explore
+        >>> explorer = explore.free()
+        >>> explorer.update()
+        >>> explorer.timings["full"]  # the axes' limits were kept: only blitted
+        False
+        >>> explorer.close()
+        """
         values = self.values
         start = time.perf_counter()
         if changed == {"t"} and self.frame is not None:
@@ -212,7 +262,17 @@ class Explorer(widgets.VBox):
         return bundle
 
     def close(self) -> None:
-        """Close the widgets and the figure."""
+        """Close the widgets and the figure.
+
+        Examples
+        --------
+        >>> import matplotlib.pyplot as plt
+        >>> from oscillation.explore import explore
+        >>> explorer = explore.pulse()
+        >>> explorer.close()
+        >>> explorer.controls["width"].comm is None, plt.get_fignums()
+        (True, [])
+        """
         if self._pending is not None:
             self._pending.cancel()
             self._pending = None
