@@ -4,10 +4,10 @@ Each of the three stories (``explore.free``, ``explore.pulse``, ``explore.forced
 their default size and 801 time points) has every slider dragged across its whole range
 in 40 steps, as a reader would; each step is one update as a notebook without ipympl
 runs it: compute (the package's ``response``, ``steady_state``, ``frequency_response``),
-then draw (artists moved in place, the moving ones blitted over the cached axes, which
-are redrawn only when their limits or the damping case change, and the canvas encoded
-as the JPEG the view shows). The medians are printed split into compute and draw,
-with the 90th percentile and the share of updates that redrew the axes.
+then draw (artists moved in place, the moving ones blitted over the cached background,
+into which only the axes whose limits or title (the damping case) changed are redrawn,
+and the canvas encoded as the JPEG the view shows). The medians are printed split into
+compute and draw, with the 90th percentile and the share of updates that redrew axes.
 
 The comparison is what ``ipywidgets.interact`` with a plotting function does: a new
 figure per change, drawn in full and encoded as PNG by ``savefig`` (the inline

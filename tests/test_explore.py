@@ -303,15 +303,32 @@ def test_explore_picks_the_story():
 
 
 # -- drawing, display and closing ------------------------------------------------------------
+def _mismatch(explorer):
+    """The share of pixels where the canvas differs from a full redraw of the figure."""
+    shown = np.asarray(explorer.figure.canvas.buffer_rgba()).copy()
+    explorer.panels._background = None
+    assert explorer.panels.render() is True
+    full = np.asarray(explorer.figure.canvas.buffer_rgba())
+    return np.mean(np.any(shown != full, axis=-1))
+
+
 def test_blitted_update_matches_a_full_redraw(explorer):
     """The cached background plus the moving artists is the picture a full draw gives."""
     explorer.controls["r"].value = explorer.controls["r"].value * 1.1 + 0.01
     explorer.controls["t"].value = 0.5 * explorer.controls["t"].max
-    blitted = np.asarray(explorer.figure.canvas.buffer_rgba()).copy()
-    explorer.panels._background = None
-    assert explorer.panels.render() is True
-    full = np.asarray(explorer.figure.canvas.buffer_rgba())
-    assert np.mean(np.any(blitted != full, axis=-1)) < 1e-3
+    assert explorer.timings["full"] is False  # blitted only
+    assert _mismatch(explorer) < 1e-3
+
+
+def test_partly_redrawn_axes_match_a_full_redraw(explorer):
+    """Axes redrawn into the background (new limits, a new case) leave no trace behind."""
+    partly = 0
+    for name, control in explorer.controls.items():
+        for where in (0.02, 1.0, 0.5):
+            control.value = control.min + where * (control.max - control.min)
+            partly += explorer.timings["full"]  # some axes redrawn, not the whole figure
+            assert _mismatch(explorer) < 1e-3, (name, where)
+    assert partly > 0
 
 
 def test_timings_split_compute_and_draw(explorer):

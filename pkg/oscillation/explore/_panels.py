@@ -10,8 +10,9 @@ An update is split in two, to be timed apart:
   :meth:`~oscillation.Oscillator.steady_state`) into a :class:`Frame`;
 - :meth:`Panels.show` puts a frame into the artists (``set_data``, never a new artist)
   and :meth:`Panels.render` draws: the axes, ticks and labels are drawn once into a
-  cached background, which is redrawn only when an axis' limits change; otherwise
-  only the moving artists are drawn over it (blitting).
+  cached background, into which an axes is redrawn only when its limits (or the
+  drawing's title, the damping case) change; the moving artists are drawn over it
+  (blitting).
 
 The moving artists are ordinary (not ``animated``) artists, so ``figure.savefig``
 shows the whole picture too.
@@ -138,6 +139,8 @@ class Panels:
         self.lines: dict[str, Any] = {}
         self.moving: list[Any] = []
         self._background: Any = None
+        self._stale: set[Any] = set()  # axes to redraw into the background
+        self._boxes: dict[Any, Any] = {}  # each axes' extent (pixels) when last drawn
         self._size: tuple[int, int] | None = None
         self._frame: Frame | None = None
         self._layout()
@@ -241,12 +244,13 @@ class Panels:
             self.story = replace(self.story, span=float(hi), ranges=ranges)
             self.t = np.linspace(0.0, self.story.span, self.num)
             self.ax_x.set_xlim(0.0, self.story.span)
+            self._stale.add(self.ax_x)
         elif name == "omega" and self.ax_amplitude is not None:
             self.story = replace(self.story, ranges=ranges)
-            self.ax_amplitude.set_xlim(float(lo), float(hi))
+            self.ax_amplitude.set_xlim(float(lo), float(hi))  # and the phase axes, shared
+            self._stale |= {self.ax_amplitude, self.ax_phase}
         else:
             self.story = replace(self.story, ranges=ranges)
-        self._background = None
 
     # -- compute ----------------------------------------------------------------------
     def compute(self, values: Mapping[str, float]) -> Frame:
@@ -319,7 +323,7 @@ class Panels:
         case = str(frame.system.damping)
         if self.title.get_text() != case:
             self.title.set_text(case)
-            self._background = None
+            self._stale.add(self.ax_drawing)
         self.show_time(frame.values["t"])
 
     def _show_frequency(self, frame: Frame) -> None:
@@ -342,7 +346,7 @@ class Panels:
             new = (0.0, new[1])
         if new != current:
             ax.set_ylim(*new)
-            self._background = None
+            self._stale.add(ax)
 
     def show_time(self, time: float) -> None:
         """Move the drawing, the time marker and the dot to ``time`` (the curves stay)."""
@@ -355,27 +359,73 @@ class Panels:
 
     # -- render -----------------------------------------------------------------------
     def render(self) -> bool:
-        """Draw into the canvas' buffer; ``True`` when the background had to be redrawn."""
+        """Draw into the canvas' buffer; ``True`` when some axes had to be redrawn.
+
+        The first time (or after a resize) the whole figure is drawn without its moving
+        artists and kept as the background; later, only the axes whose limits or title
+        changed are redrawn into it (see :meth:`_redraw_stale`), then the moving artists
+        are drawn over it.
+        """
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
         canvas = self.figure.canvas
         size = canvas.get_width_height()
         full = self._background is None or size != self._size
+        redrawn = full or bool(self._stale)
+        for artist in self.moving:
+            artist.set_visible(not redrawn)
+        renderer = canvas.get_renderer()
         if full:
-            for artist in self.moving:
-                artist.set_visible(False)
             # Agg's own draw: a web canvas (ipympl) would also push this half picture
             FigureCanvasAgg.draw(canvas)
-            self._background = canvas.copy_from_bbox(self.figure.bbox)
+            renderer = canvas.get_renderer()
+            self._boxes = {ax: ax.get_tightbbox(renderer) for ax in self.figure.axes}
             self._size = size
-            for artist in self.moving:
-                artist.set_visible(True)
+        elif self._stale:
+            canvas.restore_region(self._background)
+            self._redraw_stale(renderer)
         else:
             canvas.restore_region(self._background)
-        renderer = canvas.get_renderer()
+        if redrawn:
+            self._background = canvas.copy_from_bbox(self.figure.bbox)
+            self._stale = set()
+            for artist in self.moving:
+                artist.set_visible(True)
         for artist in self.moving:
             artist.draw(renderer)
-        return full
+        return redrawn
+
+    def _redraw_stale(self, renderer: Any) -> None:
+        """Blank the stale axes' old and new extents and redraw every axes reaching into them.
+
+        The blanked rectangle grows until no other axes reaches into it, so that each
+        axes is drawn once onto blank pixels, as a full draw would draw it.
+        """
+        from matplotlib.patches import Rectangle
+        from matplotlib.transforms import Bbox, IdentityTransform
+
+        todo = set(self._stale)
+        while True:
+            boxes = [self._boxes[ax] for ax in todo] + [ax.get_tightbbox(renderer) for ax in todo]
+            box = Bbox.union(boxes)
+            x0, y0 = max(math.floor(box.x0) - 2, 0), max(math.floor(box.y0) - 2, 0)
+            x1, y1 = math.ceil(box.x1) + 2, math.ceil(box.y1) + 2
+            region = Bbox([[x0, y0], [x1, y1]])
+            more = {
+                ax for ax in self._boxes if ax not in todo and self._boxes[ax].overlaps(region)
+            }
+            if not more:
+                break
+            todo |= more
+        blank = Rectangle(
+            (x0, y0), x1 - x0, y1 - y0, transform=IdentityTransform(),
+            facecolor=self.figure.get_facecolor(), edgecolor="none", antialiased=False,
+        )  # fmt: skip
+        blank.set_figure(self.figure)
+        blank.draw(renderer)
+        for ax in sorted(todo, key=lambda a: a.get_zorder()):
+            ax.draw(renderer)
+            self._boxes[ax] = ax.get_tightbbox(renderer)
 
     def image(self, format: str = "jpeg") -> bytes:
         """The canvas' buffer as an image (after :meth:`render`): ``"jpeg"`` or ``"png"``."""
