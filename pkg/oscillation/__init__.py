@@ -52,6 +52,7 @@ _SUBMODULES = {
     "animation",
     "figures",
     "cli",
+    "explore",
 }
 _SYMBOLS = {"t", "s", "omega"}
 
