@@ -5,7 +5,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: check test book bench lint format notebooks clean
+.PHONY: check test book bench lint format notebooks lab clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -47,6 +47,12 @@ notebooks: $(STAMP)
 		$(VENV)/bin/jupytext --quiet --to ipynb -o notebooks/$$(basename $$f .md).ipynb $$f || exit 1; \
 	done
 	@echo "notebooks/: $$(ls notebooks | wc -l) notebooks"
+
+# The chapters in JupyterLab (jupytext opens the .md chapters as notebooks; the
+# sliders of oscillation.explore are live there).
+lab: $(STAMP)
+	$(PY) -m pip install -q -e ".[notebook]"
+	$(VENV)/bin/jupyter lab book/
 
 bench: $(STAMP)
 	$(PY) benchmarks/run.py

@@ -25,7 +25,7 @@ from typing import Any
 
 from .._numbers import check_number
 from ..forcing import Force, Harmonic, Impulse, Pulse
-from ..model import Damping, Oscillator, _check_system
+from ..model import Damping, Oscillator, check_system
 
 __all__ = [
     "CONTROLS",
@@ -196,7 +196,7 @@ def free_story(system: Oscillator, x0: Any, v0: Any, t: Any = None) -> Story:
     >>> list(free_story(osc.Oscillator(1, 0.2, 1), x0=2, v0=0).start)
     ['m', 'r', 'k', 'x0', 'v0', 't']
     """
-    system = _check_system(system)
+    system = check_system(system)
     start = _start(system, x0, v0)
     span = _span(t, nice(3 * 2 * math.pi / system.natural_frequency))
     ranges = _system_ranges(system, start["x0"], start["v0"])
@@ -217,7 +217,7 @@ def pulse_story(
     >>> story.ranges["width"], story.span
     ((0.02, 3.0), 20.0)
     """
-    system = _check_system(system)
+    system = check_system(system)
     force = Pulse(strength=strength, width=width, at=at)  # checks the three numbers
     a, w = float(force.at), float(force.width)
     start = _start(system, x0, v0)
@@ -249,7 +249,7 @@ def forced_story(system: Oscillator, force: Harmonic, x0: Any, v0: Any, t: Any =
     >>> story.ranges["omega"], story.ranges["amplitude"], story.span
     ((0.2, 6.0), (0.0, 4.0), 40.0)
     """
-    system = _check_system(system)
+    system = check_system(system)
     if not isinstance(force, Harmonic):
         raise TypeError(f"force must be a Harmonic, got {force!r} ({type(force).__name__})")
     f0, w = float(force.amplitude), float(force.omega)
