@@ -68,6 +68,15 @@ class Explorer(widgets.VBox):
     (:func:`~oscillation.explore.free`, :func:`~oscillation.explore.pulse`,
     :func:`~oscillation.explore.forced`), not by hand.
 
+    Parameters
+    ----------
+    story : Story
+        What to explore: the system, the force and the sliders' ranges.
+    num : int, keyword-only
+        Points on the x(t) curve.
+    debounce : float, keyword-only
+        Seconds between updates while a slider is dragged.
+
     Attributes
     ----------
     controls : dict of str to ipywidgets.FloatSlider
