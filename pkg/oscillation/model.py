@@ -10,6 +10,7 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
@@ -19,9 +20,11 @@ if TYPE_CHECKING:
     import numpy as np
 
     from .forcing import Force, Harmonic
+    from .energy import Energy
     from .response import SteadyState
+    from .stepinfo import StepInfo
 
-__all__ = ["Damping", "Oscillator"]
+__all__ = ["Damping", "NearCriticalWarning", "Oscillator"]
 
 
 class Damping(enum.Enum):
@@ -40,6 +43,109 @@ class Damping(enum.Enum):
 
     def __str__(self) -> str:
         return self.value
+
+
+def exact_float(value: Fraction | Any) -> float:
+    """An exact value (Fraction, or a sympy number) as the nearest float.
+
+    A Fraction is rounded correctly; a sympy number is evaluated at 30 digits first.
+
+    Examples
+    --------
+    >>> exact_float(Fraction(1, 3))
+    0.3333333333333333
+    """
+    if isinstance(value, (Fraction, int)):
+        return float(value)
+    import sympy
+
+    return float(sympy.N(value, 30))
+
+
+def exact_sqrt(value: Fraction | Any) -> float:
+    """``sqrt(value)`` of an exact value ``>= 0``, correctly rounded for a Fraction.
+
+    The integer square root of the scaled fraction keeps 57 bits and a sticky bit,
+    so the one rounding to a float is the correct one; a sympy number is evaluated
+    at 30 digits.
+
+    Examples
+    --------
+    >>> exact_sqrt(Fraction(4, 9)), exact_sqrt(Fraction(16, 10000))
+    (0.6666666666666666, 0.04)
+    """
+    if not isinstance(value, (Fraction, int)):
+        import sympy
+
+        return float(sympy.N(sympy.sqrt(value), 30))
+    value = Fraction(value)
+    p, q = value.numerator, value.denominator
+    if p == 0:
+        return 0.0
+    if p < 0:
+        raise ValueError(f"cannot take the square root of a negative number, got {value}")
+    e = max(0, (116 - (p.bit_length() - q.bit_length())) // 2 + 1)
+    num, rem = divmod(p << (2 * e), q)
+    root = math.isqrt(num)
+    inexact = rem != 0 or root * root != num
+    return float(Fraction(2 * root + inexact, 1 << (e + 1)))
+
+
+class NearCriticalWarning(UserWarning):
+    """A float system within rounding of critical damping, but not critically damped.
+
+    Raised once when the :class:`Oscillator` is built, for example from
+    ``r = 2*math.sqrt(m*k)`` in floats: the exact discriminant of the numbers as
+    typed is nonzero but below ``8 eps * 4 m k``, so :attr:`Oscillator.damping` says
+    over- or underdamped while :attr:`Oscillator.damping_ratio` may print ``1.0``.
+
+    Examples
+    --------
+    >>> import math, warnings
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     system = Oscillator(1, 2 * math.sqrt(0.1), 0.1)
+    >>> caught[0].category.__name__, system.damping
+    ('NearCriticalWarning', <Damping.OVERDAMPED: 'overdamped'>)
+    """
+
+
+NEAR_CRITICAL = 8 * 2.0**-52
+"""``|d| / (4 m k)`` at or below which a float system warns: rounding of ``2*sqrt(m*k)``."""
+
+
+def _warn_near_critical(system: Oscillator) -> None:
+    """Warn (:class:`NearCriticalWarning`) for a float system next to critical damping."""
+    if all(is_exact(v) for v in (system.m, system.r, system.k)):
+        return
+    values = system.exact
+    if values.sign == 0 or values.r == 0:
+        return
+    ratio = exact_float(abs(values.discriminant) / (4 * values.m * values.k))
+    if ratio > NEAR_CRITICAL:
+        return
+    import warnings
+
+    case = "overdamped" if values.sign > 0 else "underdamped"
+    warnings.warn(
+        f"Oscillator(m={system.m!r}, r={system.r!r}, k={system.k!r}) is {case}: "
+        f"d = r**2 - 4*m*k = {exact_float(values.discriminant):.3g} for the numbers as "
+        f"typed, only {ratio:.2g} of 4*m*k, within float rounding of critical damping. "
+        "For critical damping use Oscillator.critically_damped(m, k) or exact numbers "
+        "(int, fractions.Fraction, sympy).",
+        NearCriticalWarning,
+        stacklevel=4,
+    )
+
+
+def _as_typed(value: Fraction | Any, inputs: tuple[Number, ...]) -> Number:
+    """An exact result in the kind of its inputs: a float if one was, an int if all were."""
+    if not all(is_exact(v) for v in inputs):
+        return exact_float(value)
+    if isinstance(value, Fraction) and value.denominator == 1:
+        if all(isinstance(v, int) for v in inputs):
+            return int(value)
+    return value
 
 
 @dataclass(frozen=True)
@@ -133,6 +239,99 @@ class Oscillator:
         check_number("m", self.m, positive=True)
         check_number("r", self.r, nonnegative=True)
         check_number("k", self.k, positive=True)
+        _warn_near_critical(self)
+
+    # -- other ways to give the parameters -------------------------------------------
+    @classmethod
+    def from_natural(
+        cls, natural_frequency: Number, damping_ratio: Number, m: Number = 1
+    ) -> Oscillator:
+        """The oscillator of natural frequency ``w0`` and damping ratio ``zeta``.
+
+        ``k = m w0^2`` and ``r = 2 zeta m w0``, as python-control and MATLAB users
+        think of the system. Exact inputs (int, Fraction, sympy) give exact ``m, r, k``;
+        with a float among them ``r`` and ``k`` are the floats nearest to the exact
+        results for the numbers as typed. ``zeta == 1`` gives
+        :meth:`critically_damped` (exactly critical).
+
+        Parameters
+        ----------
+        natural_frequency : number
+            ``w0 = sqrt(k/m)`` (rad/s), positive.
+        damping_ratio : number
+            ``zeta = r / (2 sqrt(m k))``, non-negative.
+        m : number
+            The mass (kg), positive.
+
+        Returns
+        -------
+        Oscillator
+
+        Examples
+        --------
+        >>> from fractions import Fraction
+        >>> Oscillator.from_natural(2, Fraction(1, 10))
+        Oscillator(m=1, r=Fraction(2, 5), k=4)
+        >>> Oscillator.from_natural(0.1, 1.0).damping
+        <Damping.CRITICAL: 'critically damped'>
+        >>> Oscillator.from_natural(2.0, 0.05, m=2)
+        Oscillator(m=2, r=0.4, k=8.0)
+        """
+        w0 = check_number("natural_frequency", natural_frequency, positive=True)
+        zeta = check_number("damping_ratio", damping_ratio, nonnegative=True)
+        m = check_number("m", m, positive=True)
+        values = [exact(v) for v in (w0, zeta, m)]
+        if any(is_sympy(v) for v in values):
+            values = [to_sympy(v) for v in values]
+        ew0, ezeta, em = values
+        k = _as_typed(em * ew0**2, (w0, m))
+        if ezeta == 1:
+            return cls.critically_damped(m, k)
+        return cls(m, _as_typed(2 * ezeta * em * ew0, (w0, zeta, m)), k)
+
+    @classmethod
+    def critically_damped(cls, m: Number, k: Number) -> Oscillator:
+        """The critically damped oscillator of mass ``m`` and spring ``k``: ``r = 2 sqrt(m k)``.
+
+        ``r`` is exact: an int or Fraction (a float when ``m`` or ``k`` is one) when
+        ``m k`` is the square of a rational number, else a sympy ``2*sqrt(...)``. So
+        :attr:`damping` is CRITICAL and :meth:`solve` gives the critical form, which
+        ``r = 2*math.sqrt(m*k)`` in floats cannot promise.
+
+        Parameters
+        ----------
+        m : number
+            The mass (kg), positive.
+        k : number
+            The spring constant (N/m), positive.
+
+        Returns
+        -------
+        Oscillator
+
+        Examples
+        --------
+        >>> Oscillator.critically_damped(2, 8)
+        Oscillator(m=2, r=8, k=8)
+        >>> Oscillator.critically_damped(1, 2)
+        Oscillator(m=1, r=2*sqrt(2), k=2)
+        >>> Oscillator.critically_damped(1, 0.1).damping
+        <Damping.CRITICAL: 'critically damped'>
+        """
+        check_number("m", m, positive=True)
+        check_number("k", k, positive=True)
+        em, ek = exact(m), exact(k)
+        if is_sympy(em) or is_sympy(ek):
+            import sympy
+
+            return cls(m, 2 * sympy.sqrt(to_sympy(em) * to_sympy(ek)), k)
+        product = Fraction(em) * ek
+        num, den = math.isqrt(product.numerator), math.isqrt(product.denominator)
+        if num * num == product.numerator and den * den == product.denominator:
+            return cls(m, _as_typed(2 * Fraction(num, den), (m, k)), k)
+        import sympy
+
+        return cls(m, 2 * sympy.sqrt(to_sympy(product)), k)
 
     # -- the internal interface: exact and float numbers -----------------------------
     @cached_property
@@ -146,7 +345,8 @@ class Oscillator:
     @cached_property
     def floats(self) -> tuple[float, float, float]:
         """``(m, r, k)`` as Python floats (internal interface; see the class docstring)."""
-        return float(self.m), float(self.r), float(self.k)
+        values = self.exact
+        return exact_float(values.m), exact_float(values.r), exact_float(values.k)
 
     @property
     def discriminant(self) -> Any:
@@ -184,7 +384,7 @@ class Oscillator:
             self.exact.sign
         ]
 
-    # -- derived numbers (floats) --------------------------------------------------
+    # -- derived numbers (floats, each correctly rounded from the exact values) ------
     @property
     def natural_frequency(self) -> float:
         """``sqrt(k/m)`` (rad/s), the undamped angular frequency.
@@ -194,20 +394,26 @@ class Oscillator:
         >>> Oscillator(1, 0.25, 4).natural_frequency
         2.0
         """
-        m, _, k = self.floats
-        return math.sqrt(k / m)
+        return exact_sqrt(self.exact.k / self.exact.m)
 
     @property
     def damping_ratio(self) -> float:
-        """``zeta = r / (2 sqrt(m k))``: 0 undamped, 1 critical.
+        """``zeta = r / (2 sqrt(m k))``: 0 undamped, exactly 1.0 when critically damped.
+
+        The square root of the exact ``zeta^2 = r^2 / (4 m k)``, correctly rounded, so
+        that ``Oscillator(2, 0.8, 50).damping_ratio`` is ``0.04``.
 
         Examples
         --------
-        >>> Oscillator(1, 2, 1).damping_ratio
-        1.0
+        >>> Oscillator(1, 2, 1).damping_ratio, Oscillator(2, 4, 2).damping_ratio
+        (1.0, 1.0)
+        >>> Oscillator(2, 0.8, 50).damping_ratio
+        0.04
         """
-        m, r, k = self.floats
-        return r / (2.0 * math.sqrt(m) * math.sqrt(k))
+        values = self.exact
+        if values.sign == 0:
+            return 1.0
+        return exact_sqrt(values.r**2 / (4 * values.m * values.k))
 
     @property
     def decay_rate(self) -> float:
@@ -218,14 +424,13 @@ class Oscillator:
         >>> Oscillator(1, 0.2, 1).decay_rate
         0.1
         """
-        m, r, _ = self.floats
-        return r / (2.0 * m)
+        return exact_float(self.exact.r / (2 * self.exact.m))
 
     @property
     def damped_frequency(self) -> float:
         """``sqrt(k/m - r^2/(4 m^2))`` when ``d < 0``, else ``0.0``.
 
-        Computed as ``sqrt(-d) / (2 m)`` from the exact discriminant, so it keeps its
+        Computed as ``sqrt(-d / (4 m^2))`` from the exact discriminant, so it keeps its
         digits next to critical damping.
 
         Examples
@@ -236,7 +441,78 @@ class Oscillator:
         """
         if self.exact.sign >= 0:
             return 0.0
-        return math.sqrt(float(-self.exact.discriminant)) / (2.0 * self.floats[0])
+        return exact_sqrt(-self.exact.discriminant / (4 * self.exact.m**2))
+
+    @property
+    def damped_period(self) -> float:
+        """``T_d = 2 pi / w_d`` (s), the time between successive peaks; ``inf`` unless ``d < 0``.
+
+        Examples
+        --------
+        >>> round(Oscillator(1, 0, 4).damped_period, 12)  # 2 pi / 2
+        3.14159265359
+        >>> Oscillator(1, 2, 1).damped_period
+        inf
+        """
+        if self.exact.sign >= 0:
+            return math.inf
+        return 2.0 * math.pi / self.damped_frequency
+
+    @property
+    def log_decrement(self) -> float:
+        """``delta = a T_d = 2 pi r / sqrt(-d)``: the log of the ratio of successive peaks.
+
+        ``inf`` unless underdamped (0.0 undamped). For small ``zeta`` it is about
+        ``2 pi zeta``.
+
+        Examples
+        --------
+        >>> round(Oscillator(1, 0.4, 4).log_decrement, 12)  # 2 pi 0.1 / sqrt(1 - 0.01)
+        0.631483311078
+        >>> Oscillator(1, 3, 1).log_decrement
+        inf
+        """
+        values = self.exact
+        if values.sign >= 0:
+            return math.inf
+        return 2.0 * math.pi * exact_sqrt(values.r**2 / -values.discriminant)
+
+    @property
+    def poles(self) -> tuple[complex, complex]:
+        """The two roots of ``m s^2 + r s + k``, the slow one (smaller ``|Re|``) first.
+
+        Underdamped ``-a + i w_d`` then ``-a - i w_d``; overdamped the slow root
+        ``-w0^2 / (a + g)`` (no cancellation) then ``-(a + g)``, ``g = sqrt(d) / (2 m)``.
+
+        Examples
+        --------
+        >>> Oscillator(1, 2, 1).poles
+        ((-1+0j), (-1+0j))
+        >>> Oscillator(1, 0, 4).poles
+        (2j, -2j)
+        >>> [round(p.real, 6) for p in Oscillator(1, 3, 1).poles]
+        [-0.381966, -2.618034]
+        """
+        values = self.exact
+        a = self.decay_rate
+        if values.sign < 0:
+            wd = self.damped_frequency
+            return complex(-a, wd), complex(-a, -wd)
+        if values.sign == 0:
+            return complex(-a), complex(-a)
+        sum_ = a + exact_sqrt(values.discriminant / (4 * values.m**2))  # a + g
+        return complex(-self.natural_frequency**2 / sum_), complex(-sum_)
+
+    @property
+    def critical_damping(self) -> float:
+        """``r_c = 2 sqrt(m k)`` (N s/m), the damping constant of critical damping.
+
+        Examples
+        --------
+        >>> Oscillator(1, 0.5, 4).critical_damping
+        4.0
+        """
+        return exact_sqrt(4 * self.exact.m * self.exact.k)
 
     @property
     def resonance_frequency(self) -> float | None:
@@ -252,7 +528,7 @@ class Oscillator:
         margin = self.exact.margin
         if not margin > 0:
             return None
-        return math.sqrt(float(margin) / 2.0) / self.floats[0]
+        return exact_sqrt(margin / (2 * self.exact.m**2))
 
     @property
     def quality_factor(self) -> float:
@@ -263,8 +539,10 @@ class Oscillator:
         >>> Oscillator(1, 0.25, 4).quality_factor
         8.0
         """
-        m, r, k = self.floats
-        return math.inf if r == 0 else math.sqrt(m * k) / r
+        values = self.exact
+        if values.r == 0:
+            return math.inf
+        return exact_sqrt(values.m * values.k / values.r**2)
 
     # -- time responses (numpy, response.py) ----------------------------------------
     def response(
@@ -399,6 +677,82 @@ class Oscillator:
         from .frequency import half_power_band
 
         return half_power_band(self)
+
+    def half_power_bandwidth(self) -> float:
+        """The width ``hi - lo`` of :meth:`half_power_band`, without cancellation.
+
+        See :func:`oscillation.frequency.half_power_bandwidth`; about ``r/m`` for light
+        damping.
+
+        Examples
+        --------
+        >>> Oscillator(1, 0.25, 4).half_power_bandwidth()
+        0.25
+        """
+        from .frequency import half_power_bandwidth
+
+        return half_power_bandwidth(self)
+
+    # -- step-response specifications and energy (numpy) ------------------------------
+    def step_info(
+        self,
+        amplitude: Number = 1,
+        settling: Number = 0.02,
+        rise: tuple[Number, Number] = (0.1, 0.9),
+    ) -> StepInfo:
+        """Rise time, settling time, overshoot, peak... of the step response, exactly.
+
+        python-control's definitions, from the closed-form response (not a grid).
+        See :func:`oscillation.stepinfo.step_info`.
+
+        Parameters
+        ----------
+        amplitude : number
+            The height of the step (N), nonzero.
+        settling : number
+            The settling band as a fraction of the steady state, in ``(0, 1)``.
+        rise : (number, number)
+            The two levels of the rise time, fractions of the steady state.
+
+        Examples
+        --------
+        >>> info = Oscillator(1, 0.4, 4).step_info()
+        >>> round(info.overshoot, 2), round(info.peak_time, 3)  # 100 exp(-0.1 pi / sqrt(0.99))
+        (72.92, 1.579)
+        """
+        from .stepinfo import step_info
+
+        return step_info(self, amplitude=amplitude, settling=settling, rise=rise)
+
+    def energy(
+        self,
+        t: np.typing.ArrayLike,
+        x0: Number = 0,
+        v0: Number = 0,
+        force: Force | None = None,
+    ) -> Energy:
+        """Kinetic, potential and dissipated energy and the work of the force on ``t``.
+
+        See :func:`oscillation.energy.energy`; ``t`` must be sorted and start at 0.
+
+        Parameters
+        ----------
+        t : array_like
+            Times, 1-D, sorted and starting at 0 (s).
+        x0, v0 : number
+            The initial displacement (m) and velocity (m/s).
+        force : Force, optional
+            The driving force (N).
+
+        Examples
+        --------
+        >>> e = Oscillator(1, 0.2, 1).energy([0.0, 1.0], x0=2)
+        >>> e.initial, bool(abs(e.potential[0] - 2.0) < 1e-15)
+        (2.0, True)
+        """
+        from .energy import energy
+
+        return energy(self, t, x0=x0, v0=v0, force=force)
 
     # -- symbolic (sympy, symbolic.py) ------------------------------------------------
     def equation(self, force: Force | Any | None = None) -> Any:
