@@ -16,6 +16,7 @@ import pytest
 import sympy
 
 from oscillation import Damping, Oscillator
+from oscillation.model import NearCriticalWarning
 
 
 @pytest.mark.parametrize(
@@ -58,8 +59,10 @@ def test_floats_are_taken_as_typed_without_tolerance():
     assert system.discriminant == 0.0
     assert system.damped_frequency == 0.0
     # the neighbours on either side, one unit in the last decimal digit away
-    assert Oscillator(1, 0.20000000000000004, 0.01).damping is Damping.OVERDAMPED
-    assert Oscillator(1, 0.19999999999999998, 0.01).damping is Damping.UNDERDAMPED
+    with pytest.warns(NearCriticalWarning, match="is overdamped"):
+        assert Oscillator(1, 0.20000000000000004, 0.01).damping is Damping.OVERDAMPED
+    with pytest.warns(NearCriticalWarning, match="is underdamped"):
+        assert Oscillator(1, 0.19999999999999998, 0.01).damping is Damping.UNDERDAMPED
     # a sympy Float is read by its decimal digits too
     assert Oscillator(1, sympy.Float(0.6), sympy.Float(0.09)).damping is Damping.CRITICAL
 

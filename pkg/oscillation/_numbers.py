@@ -192,12 +192,18 @@ def exact(value: Number) -> Fraction | Any:
     A float is taken at its shortest decimal form, the number that was typed
     (``0.1`` is ``1/10``), so ``Oscillator(1, 0.2, 0.01)`` is critically damped, as
     it is on paper; a sympy Float likewise becomes the Rational of its decimal digits.
-    Every layer (the damping case, the numeric core, ``solve()``) uses this one rule.
+    A numpy float of another width is read by its own shortest decimal form
+    (``numpy.float32(0.1)`` is ``1/10`` too, not its binary value
+    ``0.100000001490116...``). Every layer (the damping case, the numeric core,
+    ``solve()``) uses this one rule.
 
     Examples
     --------
     >>> exact(0.5), exact(3), exact(0.1)
     (Fraction(1, 2), Fraction(3, 1), Fraction(1, 10))
+    >>> import numpy as np
+    >>> exact(np.float32(0.1)), exact(np.float16(0.2))
+    (Fraction(1, 10), Fraction(1, 5))
     """
     if is_sympy(value):
         sympy = sys.modules["sympy"]
@@ -206,6 +212,13 @@ def exact(value: Number) -> Fraction | Any:
         return sympy.nsimplify(value, rational=True) if value.has(sympy.Float) else value
     if isinstance(value, numbers.Rational):
         return Fraction(int(value.numerator), int(value.denominator))
+    if isinstance(value, float):  # also numpy.float64, a subclass of float
+        return Fraction(repr(float(value)))
+    numpy = sys.modules.get("numpy")
+    if numpy is not None and isinstance(value, numpy.floating):
+        # float32, float16, longdouble: their own shortest decimal (str(float32(0.1)) is
+        # '0.1'), the number that was typed, not the binary value 0.100000001490116...
+        return Fraction(str(value))
     return Fraction(repr(float(value)))
 
 

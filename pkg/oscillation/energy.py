@@ -14,18 +14,20 @@ Examples
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .forcing import Impulse
+from ._numbers import check_number
 from .model import check_system
 
 if TYPE_CHECKING:
     from .forcing import Force
     from .model import Oscillator
 
-__all__ = ["energies"]
+__all__ = ["Energy", "energies", "energy"]
 
 
 def _check_times(t: np.typing.ArrayLike) -> np.ndarray:
@@ -158,3 +160,101 @@ def energies(
         "dissipated": dissipated,
         "work": work,
     }
+
+
+@dataclass(frozen=True, eq=False)
+class Energy:
+    """The energies of a motion on the times ``t`` (J), from :func:`energy`.
+
+    Attributes
+    ----------
+    t : ndarray
+        The times (s), sorted, from 0.
+    kinetic, potential : ndarray
+        ``m v^2 / 2`` and ``k x^2 / 2``.
+    dissipated : ndarray
+        ``integral of r v^2 dt`` from 0: the energy the dashpot has turned into heat.
+    work : ndarray
+        ``integral of f v dt`` from 0: the work the force has done (impulses included).
+    initial : float
+        ``m v0^2 / 2 + k x0^2 / 2``, the energy of the state just before ``t = 0``.
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> e = energy(osc.Oscillator(1, 0, 1), [0.0, 1.0], x0=2)
+    >>> e.total.tolist(), e.balance.tolist()
+    ([2.0, 2.0], [0.0, 0.0])
+    """
+
+    t: np.ndarray
+    kinetic: np.ndarray
+    potential: np.ndarray
+    dissipated: np.ndarray
+    work: np.ndarray
+    initial: float
+
+    @property
+    def total(self) -> np.ndarray:
+        """``kinetic + potential``, the mechanical energy."""
+        return self.kinetic + self.potential
+
+    @property
+    def balance(self) -> np.ndarray:
+        """``kinetic + potential + dissipated - work - initial``: zero up to the quadrature."""
+        return self.kinetic + self.potential + self.dissipated - self.work - self.initial
+
+
+def energy(
+    system: Oscillator,
+    t: np.typing.ArrayLike,
+    x0: Any = 0,
+    v0: Any = 0,
+    force: Force | None = None,
+) -> Energy:
+    """The energy budget of the motion on ``t``: :func:`energies` with the initial energy.
+
+    Energy is conserved overall: ``kinetic + potential + dissipated = initial + work``
+    at every time, up to the trapezoidal rule of ``dissipated`` and ``work``
+    (:attr:`Energy.balance` is that difference).
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    t : array_like
+        Times, 1-D, sorted (non-decreasing) and starting at 0 (s).
+    x0, v0 : number
+        The state just before ``t = 0``: displacement (m) and velocity (m/s).
+    force : Force, optional
+        The driving force (N).
+
+    Returns
+    -------
+    Energy
+        The arrays on ``t`` and the initial energy.
+
+    Raises
+    ------
+    TypeError
+        When ``system`` is not an :class:`~oscillation.Oscillator`.
+    ValueError
+        When ``t`` is not 1-D, not sorted, or does not start at 0.
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> t = np.linspace(0, 10, 20001)
+    >>> e = energy(osc.Oscillator(1, 0.2, 1), t, x0=2)
+    >>> e.initial, bool(np.abs(e.balance).max() < 1e-6)
+    (2.0, True)
+    """
+    parts = energies(system, t, x0=x0, v0=v0, force=force)
+    m, _, k = system.floats
+    xf = float(check_number("x0", x0))
+    vf = float(check_number("v0", v0))
+    return Energy(
+        t=_check_times(t),
+        initial=0.5 * m * vf * vf + 0.5 * k * xf * xf,
+        **parts,
+    )

@@ -201,7 +201,17 @@ class Oscillator:
     -----
     Each parameter may be an int, float, ``fractions.Fraction``, numpy scalar or sympy
     number; exact inputs keep :attr:`discriminant` and :meth:`solve` exact. A float is
-    read by its shortest decimal form (``0.1`` is ``1/10``).
+    read by its shortest decimal form (``0.1`` is ``1/10``). A numpy ``float32`` (or
+    ``float16``) is read by its own shortest decimal form, the digits that were typed
+    (``numpy.float32(0.1)`` is ``1/10``, not its binary value ``0.100000001490116...``),
+    so it gives the damping case of the same digits typed as a Python float, and
+    ``system.floats`` holds the float64 values of those decimals.
+
+    A float system whose exact discriminant is nonzero but within float rounding of
+    zero (``r = 2*math.sqrt(m*k)`` typed in floats) emits a
+    :class:`NearCriticalWarning` when built: it is over- or underdamped by a hair,
+    which :attr:`damping` reports. :meth:`critically_damped` builds the exactly
+    critical system, and :meth:`from_natural` takes ``w0`` and ``zeta``.
 
     **Internal interface.** For the package's own layers (numeric core, frequency
     response, symbolic layer, plots); students use the public properties. Both are
@@ -468,7 +478,7 @@ class Oscillator:
         Examples
         --------
         >>> round(Oscillator(1, 0.4, 4).log_decrement, 12)  # 2 pi 0.1 / sqrt(1 - 0.01)
-        0.631483311078
+        0.6314838834
         >>> Oscillator(1, 3, 1).log_decrement
         inf
         """
@@ -494,13 +504,13 @@ class Oscillator:
         [-0.381966, -2.618034]
         """
         values = self.exact
-        a = self.decay_rate
+        a = 0.0 - self.decay_rate  # -a, and 0.0 (not -0.0) when undamped
         if values.sign < 0:
             wd = self.damped_frequency
-            return complex(-a, wd), complex(-a, -wd)
+            return complex(a, wd), complex(a, -wd)
         if values.sign == 0:
-            return complex(-a), complex(-a)
-        sum_ = a + exact_sqrt(values.discriminant / (4 * values.m**2))  # a + g
+            return complex(a), complex(a)
+        sum_ = -a + exact_sqrt(values.discriminant / (4 * values.m**2))  # a + g
         return complex(-self.natural_frequency**2 / sum_), complex(-sum_)
 
     @property

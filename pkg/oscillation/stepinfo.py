@@ -20,7 +20,7 @@ Examples
 >>> from oscillation import Oscillator
 >>> info = step_info(Oscillator(1, 0.4, 4))
 >>> round(info.overshoot, 4), round(info.peak_time, 4)
-(72.9248, 1.5792)
+(72.9248, 1.5787)
 """
 
 from __future__ import annotations
@@ -178,9 +178,9 @@ def step_info(
     >>> from oscillation import Oscillator
     >>> info = step_info(Oscillator(1, 0.4, 4))  # zeta = 0.1
     >>> round(info.overshoot, 6)  # 100 exp(-zeta pi / sqrt(1 - zeta^2))
-    72.924837
-    >>> round(info.settling_time, 6), info.steady_state_value
-    (19.336525, 0.25)
+    72.924761
+    >>> round(info.peak_time, 6), info.steady_state_value  # pi / w_d, amplitude / k
+    (1.57871, 0.25)
     >>> step_info(Oscillator(1, 0, 1)).settling_time
     inf
     """

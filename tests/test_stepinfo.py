@@ -1,0 +1,222 @@
+"""Step-response specifications (stepinfo.py) against an independent mpmath reference.
+
+The reference writes the unit step response ``y = x / x_ss`` in closed form in mpmath
+(30 digits, the parameters read as typed), locates each crossing and extremum on a
+grid and refines it with ``mpmath.findroot``; nothing of the package is used. The
+definitions are python-control's ``step_info``; its grid values are checked to agree
+with ours within their grid spacing.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import mpmath
+import numpy as np
+import pytest
+from mpmath import mpf
+
+from oscillation import Oscillator
+from oscillation.stepinfo import StepInfo, step_info
+
+DPS = 30
+REL = 1e-10
+
+
+def _unit_step(m, r, k):
+    """``y(t) = x(t) / x_ss`` of ``m x'' + r x' + k x = u(t)`` from rest, in mpmath.
+
+    Also the slowest decay rate (the smallest ``|Re|`` of the poles), 0 undamped.
+    """
+    m, r, k = (mpf(str(v)) for v in (m, r, k))
+    a = r / (2 * m)
+    d = r * r - 4 * m * k
+    exp, cos, sin = mpmath.exp, mpmath.cos, mpmath.sin
+    if d < 0:
+        wd = mpmath.sqrt(-d) / (2 * m)
+        return (lambda t: 1 - exp(-a * t) * (cos(wd * t) + a / wd * sin(wd * t))), a
+    if d == 0:
+        return (lambda t: 1 - exp(-a * t) * (1 + a * t)), a
+    g = mpmath.sqrt(d) / (2 * m)
+    s1, s2 = -a + g, -a - g
+    return (lambda t: 1 - (s2 * exp(s1 * t) - s1 * exp(s2 * t)) / (s2 - s1)), -s1
+
+
+def _refine(fn, lo, hi):
+    return mpmath.findroot(fn, (mpf(lo), mpf(hi)), solver="anderson")
+
+
+def _reference(m, r, k, amplitude=1, band=0.02, rise=(0.1, 0.9)):
+    """The specifications from the mpmath closed form: grid, then findroot."""
+    with mpmath.workdps(DPS):
+        y, slow = _unit_step(m, r, k)
+        x_ss = mpf(str(amplitude)) / mpf(str(k))
+        # a grid fine enough to see every crossing and extremum, long enough to settle
+        scale = 1 / mpmath.sqrt(mpf(str(k)) / mpf(str(m)))
+        end = 40 * scale + (10 / slow if slow else 0)
+        ts = mpmath.linspace(0, end, 3001)
+        ys = [y(t) for t in ts]
+
+        def first_at(level):
+            i = next(j for j, v in enumerate(ys) if v >= level)
+            return _refine(lambda t: y(t) - level, ts[i - 1], ts[i])
+
+        lo, hi = (mpf(str(v)) for v in rise)
+        t_lo, t_hi = first_at(lo), first_at(hi)
+        out = [j for j, v in enumerate(ys) if abs(v - 1) >= band]
+        i = out[-1]
+        side = mpmath.sign(ys[i] - 1)
+        t_settle = _refine(lambda t: side * (y(t) - 1) - band, ts[i], ts[i + 1])
+        # extrema: where y' = 0 between grid points around the grid's max and min
+        dy = lambda t: mpmath.diff(y, t)  # noqa: E731
+        j = max(range(len(ys)), key=lambda n: ys[n])
+        if ys[j] > 1 and j + 1 < len(ys):
+            t_peak = _refine(dy, ts[j - 1], ts[j + 1])
+            peak = y(t_peak)
+        else:
+            t_peak, peak = mpmath.inf, mpf(1)
+        after = [n for n in range(len(ys)) if ts[n] >= t_hi]
+        n_min = min(after, key=lambda n: ys[n])
+        y_min = min(hi, y(_refine(dy, ts[n_min - 1], ts[n_min + 1]))) if n_min > after[0] else hi
+        values = [y_min * x_ss, peak * x_ss, x_ss]
+        return {
+            "rise_time": float(t_hi - t_lo),
+            "settling_time": float(t_settle),
+            "settling_min": float(min(values)),
+            "settling_max": float(max(values)),
+            "overshoot": float(100 * (peak - 1)),
+            "peak": float(abs(peak * x_ss)),
+            "peak_time": float(t_peak),
+            "steady_state_value": float(x_ss),
+        }
+
+
+SYSTEMS = [
+    pytest.param((1, 0.4, 4), id="underdamped-issue"),  # zeta = 0.1
+    pytest.param((2, 0.8, 50), id="underdamped-zeta-0.04"),
+    pytest.param((1, 1.2, 1), id="underdamped-zeta-0.6"),
+    pytest.param((1, 1.99, 1), id="underdamped-near-critical"),
+    pytest.param((1, 2, 1), id="critical"),
+    pytest.param((2, 0.8, 0.08), id="critical-decimals"),
+    pytest.param((1, 4, 1), id="overdamped"),
+    pytest.param((0.5, 3, 2), id="overdamped-mild"),
+]
+
+
+@pytest.mark.parametrize("params", SYSTEMS)
+def test_against_mpmath(params):
+    info = step_info(Oscillator(*params))
+    expected = _reference(*params)
+    for name, value in expected.items():
+        got = getattr(info, name)
+        if name == "overshoot" and value == 0:
+            assert got == 0.0
+        elif math.isinf(value):
+            assert got == value, name
+        else:
+            assert got == pytest.approx(value, rel=REL, abs=1e-300), name
+    assert info.undershoot == 0.0
+
+
+@pytest.mark.parametrize(
+    ("params", "amplitude", "band", "rise"),
+    [
+        ((1, 0.4, 4), -3, 0.05, (0.05, 0.95)),
+        ((1, 0.4, 4), Fraction(1, 2), 0.001, (0.2, 1)),
+        ((1, 4, 1), 2.5, 0.1, (0.1, 0.5)),
+        ((1, 1.2, 1), 1, 0.3, (0.1, 0.9)),  # a wide band: settles before the first peak?
+    ],
+)
+def test_options_against_mpmath(params, amplitude, band, rise):
+    info = step_info(Oscillator(*params), amplitude=amplitude, settling=band, rise=rise)
+    expected = _reference(*params, amplitude=abs(amplitude), band=band, rise=rise)
+    sign = 1 if amplitude > 0 else -1
+    assert info.steady_state_value == pytest.approx(sign * expected["steady_state_value"])
+    assert info.rise_time == pytest.approx(expected["rise_time"], rel=REL)
+    assert info.settling_time == pytest.approx(expected["settling_time"], rel=REL)
+    assert info.overshoot == pytest.approx(expected["overshoot"], rel=REL, abs=1e-300)
+    assert info.peak == pytest.approx(expected["peak"], rel=REL)
+    lo, hi = sorted(sign * expected[n] for n in ("settling_min", "settling_max"))
+    assert (info.settling_min, info.settling_max) == pytest.approx((lo, hi), rel=REL)
+
+
+def test_the_issue_example_is_exact_where_python_control_is_grid_limited():
+    """m = 1, r = 0.4, k = 4: zeta = 0.1, w_d = sqrt(3.96).
+
+    Textbook closed forms: overshoot 100 exp(-zeta pi / sqrt(1 - zeta^2)) = 72.92 %
+    (python-control's default grid: 72.50 %), peak time pi / w_d = 1.579 (1.633).
+    """
+    info = Oscillator(1, 0.4, 4).step_info()
+    with mpmath.workdps(DPS):
+        zeta = mpf("0.1")
+        overshoot = 100 * mpmath.exp(-zeta * mpmath.pi / mpmath.sqrt(1 - zeta**2))
+        peak_time = mpmath.pi / mpmath.sqrt(mpf("3.96"))
+    assert info.overshoot == pytest.approx(float(overshoot), rel=1e-13)
+    assert info.peak_time == pytest.approx(float(peak_time), rel=1e-13)
+    assert f"{info.overshoot:.2f} {info.peak_time:.3f}" == "72.92 1.579"
+    assert info.steady_state_value == 0.25
+    assert info.peak == pytest.approx(0.25 * (1 + float(overshoot) / 100), rel=1e-13)
+
+
+@pytest.mark.parametrize("params", [(1, 0.4, 4), (1, 2, 1), (1, 4, 1)])
+def test_python_control_on_a_fine_grid_agrees_within_its_spacing(params):
+    import control
+
+    system = Oscillator(*params)
+    info = system.step_info()
+    end = 60.0
+    t = np.linspace(0, end, 60001)
+    theirs = control.step_info(system.to_control(), T=t)
+    dt = t[1]
+    assert theirs["RiseTime"] == pytest.approx(info.rise_time, abs=2 * dt)
+    assert theirs["SettlingTime"] == pytest.approx(info.settling_time, abs=2 * dt)
+    assert theirs["Overshoot"] == pytest.approx(info.overshoot, abs=1e-3)
+    assert theirs["SteadyStateValue"] == pytest.approx(info.steady_state_value, rel=1e-15)
+    if math.isfinite(info.peak_time):
+        assert theirs["PeakTime"] == pytest.approx(info.peak_time, abs=dt)
+
+
+def test_undamped_never_settles():
+    """1 - cos(w0 t): rise between acos(1 - level)/w0, peak 2 x_ss at pi/w0, trough 0."""
+    info = Oscillator(1, 0, 4).step_info()
+    assert info.settling_time == math.inf
+    assert info.rise_time == pytest.approx((math.acos(0.1) - math.acos(0.9)) / 2, rel=1e-13)
+    assert info.peak_time == pytest.approx(math.pi / 2, rel=1e-15)
+    assert (info.peak, info.overshoot, info.steady_state_value) == (0.5, 100.0, 0.25)
+    assert (info.settling_min, info.settling_max) == (0.0, 0.5)
+
+
+def test_monotone_responses_have_no_peak_time():
+    info = Oscillator(1, 4, 1).step_info(rise=(0.1, 1))
+    assert (info.peak_time, info.peak, info.overshoot) == (math.inf, 1.0, 0.0)
+    assert info.rise_time == math.inf  # x_ss itself is never reached
+
+
+def test_step_info_is_a_frozen_dataclass():
+    info = Oscillator(1, 2, 1).step_info()
+    assert isinstance(info, StepInfo)
+    with pytest.raises(AttributeError):
+        info.overshoot = 1.0
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "error", "words"),
+    [
+        ({"amplitude": 0}, ValueError, "amplitude must be nonzero, got 0"),
+        ({"amplitude": "1"}, TypeError, "amplitude must be a real number"),
+        ({"settling": 0}, ValueError, "settling must be positive, got 0"),
+        ({"settling": 1.5}, ValueError, "settling must be below 1"),
+        ({"rise": (0.9, 0.1)}, ValueError, "rise must satisfy 0 < rise[0] < rise[1] <= 1"),
+        ({"rise": 0.5}, TypeError, "rise must be a pair"),
+    ],
+)
+def test_bad_options_name_the_parameter(kwargs, error, words):
+    with pytest.raises(error) as info:
+        Oscillator(1, 0.4, 4).step_info(**kwargs)
+    assert str(info.value).startswith(words)
+
+
+def test_system_is_checked():
+    with pytest.raises(TypeError, match="system must be an Oscillator"):
+        step_info((1, 2, 3))
