@@ -206,3 +206,204 @@ def test_floats_and_exact_are_cached_and_frozen():
     with pytest.raises(AttributeError):
         system.exact.m = 2
     assert Oscillator(1, Fraction(1, 4), 4).exact == system.exact
+
+
+# -- from_natural and critically_damped ------------------------------------------------------
+def test_from_natural_exact_inputs_stay_exact():
+    """k = m w0^2, r = 2 zeta m w0 (textbook), in exact arithmetic."""
+    system = Oscillator.from_natural(2, Fraction(1, 10))
+    assert (system.m, system.r, system.k) == (1, Fraction(2, 5), 4)
+    assert type(system.k) is int
+    system = Oscillator.from_natural(Fraction(3, 2), Fraction(1, 3), m=Fraction(4))
+    assert (system.m, system.r, system.k) == (4, 4, 9)  # r = 2 (1/3) 4 (3/2), k = 4 (9/4)
+    system = Oscillator.from_natural(sympy.sqrt(2), sympy.Rational(1, 4), m=3)
+    assert (system.r, system.k) == (3 * sympy.sqrt(2) / 2, 6)
+
+
+def test_from_natural_floats_round_trip_against_mpmath():
+    mpmath.mp.dps = 50
+    system = Oscillator.from_natural(3.7, 0.3, m=2.5)
+    assert all(type(v) is float for v in (system.r, system.k))
+    assert system.k == float(mpmath.mpf("2.5") * mpmath.mpf("3.7") ** 2)
+    assert system.r == float(2 * mpmath.mpf("0.3") * mpmath.mpf("2.5") * mpmath.mpf("3.7"))
+    assert system.natural_frequency == pytest.approx(3.7, rel=1e-15)
+    assert system.damping_ratio == pytest.approx(0.3, rel=1e-15)
+
+
+@pytest.mark.parametrize("w0", [0.1, 1 / 3, 2, Fraction(1, 7), math.sqrt(2), sympy.pi])
+def test_from_natural_with_zeta_one_is_exactly_critical(w0):
+    system = Oscillator.from_natural(w0, 1.0)
+    assert system.damping is Damping.CRITICAL
+    assert system.damping_ratio == 1.0
+
+
+@pytest.mark.parametrize(
+    ("m", "k", "r"),
+    [(2, 8, 8), (1, 1, 2), (Fraction(1, 4), Fraction(1, 9), Fraction(1, 3)), (1, 0.01, 0.2)],
+)
+def test_critically_damped_rational_roots(m, k, r):
+    system = Oscillator.critically_damped(m, k)
+    assert system.r == r and type(system.r) is type(r)
+    assert system.damping is Damping.CRITICAL
+
+
+def test_critically_damped_irrational_root_is_a_sympy_square_root():
+    system = Oscillator.critically_damped(1, 2)
+    assert system.r == 2 * sympy.sqrt(2)
+    assert system.damping is Damping.CRITICAL and system.damping_ratio == 1.0
+    # floats give floats, in the critical form (1 + a t) e^{-a t}: checked by sympy
+    system = Oscillator.critically_damped(1, 0.1)
+    sol = system.solve(x0=1).rhs
+    t = sol.free_symbols.pop()
+    a = sympy.sqrt(sympy.Rational(1, 10))
+    expected = (1 + a * t) * sympy.exp(-a * t)
+    for tt in (0.5, 3.0, 20.0):
+        assert float(sol.subs(t, tt)) == pytest.approx(float(expected.subs(t, tt)), rel=1e-13)
+    assert not sol.has(sympy.cos, sympy.cosh, sympy.sin, sympy.sinh)  # not near-critical forms
+    assert len(sol.atoms(sympy.exp)) == 1  # one exponential e^{-a t}: the critical form
+
+
+# -- derived numbers: correctly rounded from the exact values ----------------------------------
+@pytest.mark.parametrize(
+    ("m", "r", "k"), [(2, 4, 2), (1, 0.2, 0.01), (3, 6, 3), (0.5, 2.0, 2.0), (7, 14, 7)]
+)
+def test_damping_ratio_is_exactly_one_when_critical(m, r, k):
+    system = Oscillator(m, r, k)
+    assert system.damping is Damping.CRITICAL
+    assert system.damping_ratio == 1.0
+
+
+@pytest.mark.parametrize(
+    ("m", "r", "k"),
+    [(2, 0.8, 50), (1, 0.4, 4), (3, 0.1, 7), (0.3, 0.7, 1.9), (1e-3, 3e-2, 1e4), (5, 1e-9, 2)],
+)
+def test_derived_numbers_are_correctly_rounded(m, r, k):
+    """mpmath at 50 digits on the numbers as typed, rounded once to a float: equal."""
+    mpmath.mp.dps = 50
+    M, R, K = (mpmath.mpf(str(v)) for v in (m, r, k))
+    system = Oscillator(m, r, k)
+    assert system.damping_ratio == float(R / (2 * mpmath.sqrt(M * K)))
+    assert system.natural_frequency == float(mpmath.sqrt(K / M))
+    assert system.decay_rate == float(R / (2 * M))
+    assert system.quality_factor == float(mpmath.sqrt(M * K) / R)
+    assert system.critical_damping == float(2 * mpmath.sqrt(M * K))
+    wd = mpmath.sqrt(4 * M * K - R**2) / (2 * M)
+    assert system.damped_frequency == float(wd)
+    assert system.damped_period == pytest.approx(float(2 * mpmath.pi / wd), rel=4e-16)
+    delta = R / (2 * M) * 2 * mpmath.pi / wd  # a T_d
+    assert system.log_decrement == pytest.approx(float(delta), rel=4e-16)
+    zeta = R / (2 * mpmath.sqrt(M * K))
+    assert system.log_decrement == pytest.approx(
+        float(2 * mpmath.pi * zeta / mpmath.sqrt(1 - zeta**2)), rel=4e-16
+    )
+
+
+def test_the_issue_damping_ratio_examples():
+    assert Oscillator(2, 4, 2).damping_ratio == 1.0
+    assert Oscillator(2, 0.8, 50).damping_ratio == 0.04
+
+
+def test_log_decrement_is_the_log_of_successive_peak_ratios():
+    """Peaks of e^{-a t} cos(w_d t) one period apart (mpmath): ln x(t)/x(t + T_d)."""
+    mpmath.mp.dps = 30
+    m, r, k = 1, 0.4, 4
+    a, wd = mpmath.mpf("0.2"), mpmath.sqrt(mpmath.mpf("3.96"))
+    x = lambda t: mpmath.exp(-a * t) * mpmath.cos(wd * t)  # noqa: E731
+    t1 = mpmath.findroot(lambda t: mpmath.diff(x, t), 3.0)
+    system = Oscillator(m, r, k)
+    assert system.log_decrement == pytest.approx(
+        float(mpmath.log(x(t1) / x(t1 + 2 * mpmath.pi / wd))), rel=1e-14
+    )
+
+
+def test_period_and_decrement_are_infinite_unless_underdamped():
+    for system in (Oscillator(1, 2, 1), Oscillator(1, 3, 1)):
+        assert system.damped_period == math.inf
+        assert system.log_decrement == math.inf
+    assert Oscillator(1, 0, 4).log_decrement == 0.0
+    assert Oscillator(1, 0, 4).damped_period == pytest.approx(math.pi, rel=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("m", "r", "k"),
+    [(1, 0.4, 4), (1, 0, 4), (1, 2, 1), (1, 3, 1), (2, 1e4, 1e-3), (1, 2.000001, 1)],
+)
+def test_poles_against_mpmath_slow_first(m, r, k):
+    mpmath.mp.dps = 50
+    M, R, K = (mpmath.mpf(str(v)) for v in (m, r, k))
+    disc = mpmath.sqrt(mpmath.mpc(R**2 - 4 * M * K))
+    roots = sorted([(-R + disc) / (2 * M), (-R - disc) / (2 * M)], key=lambda z: abs(z.real))
+    if R**2 > 4 * M * K:  # the slow root without cancellation: 2k / (-r - sqrt(d))
+        roots[0] = 2 * K / (-R - disc)
+    poles = Oscillator(m, r, k).poles
+    assert all(type(p) is complex for p in poles)
+    for got, want in zip(poles, roots, strict=True):
+        assert got.real == pytest.approx(float(want.real), rel=1e-14)
+        assert got.imag == pytest.approx(float(want.imag), rel=1e-14)
+        # each is a root of m s^2 + r s + k
+        z = mpmath.mpc(got)
+        assert abs(M * z**2 + R * z + K) < 1e-12 * (abs(M * z**2) + K)
+    assert abs(poles[0].real) <= abs(poles[1].real)
+
+
+def test_half_power_bandwidth_against_mpmath():
+    """|H|^2 = 1/((k - m u)^2 + r^2 u), u = w^2: at the band edges it is half the peak."""
+    mpmath.mp.dps = 50
+    m, r, k = mpmath.mpf(1), mpmath.mpf("0.25"), mpmath.mpf(4)
+    denom = lambda u: (k - m * u) ** 2 + r**2 * u  # noqa: E731
+    u_peak = (2 * m * k - r**2) / (2 * m**2)
+    lo = mpmath.findroot(lambda u: denom(u) - 2 * denom(u_peak), 3.5)
+    hi = mpmath.findroot(lambda u: denom(u) - 2 * denom(u_peak), 4.5)
+    width = mpmath.sqrt(hi) - mpmath.sqrt(lo)
+    assert Oscillator(1, 0.25, 4).half_power_bandwidth() == pytest.approx(float(width), rel=1e-14)
+
+
+# -- float systems next to critical damping ----------------------------------------------------
+VALUES = (0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 7.0, 10.0)
+
+
+def test_every_float_two_sqrt_mk_is_critical_or_warns():
+    """r = 2*math.sqrt(m*k) for the 66 pairs: exactly critical, or a NearCriticalWarning."""
+    import warnings
+
+    warned = 0
+    for i, m in enumerate(VALUES):
+        for k in VALUES[i:]:
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                system = Oscillator(m, 2 * math.sqrt(m * k), k)
+            d = system.exact.discriminant  # exact for the numbers as typed
+            if d == 0:
+                assert not caught and system.damping is Damping.CRITICAL
+                continue
+            warned += 1
+            assert [w.category for w in caught] == [NearCriticalWarning]
+            message = str(caught[0].message)
+            assert "Oscillator.critically_damped" in message
+            assert str(system.damping) in message
+            assert repr(system.r) in message
+    assert warned > 0
+
+
+def test_near_critical_warning_is_once_and_only_for_floats():
+    import warnings
+
+    with pytest.warns(NearCriticalWarning, match=r"d = r\*\*2 - 4\*m\*k = 4.25e-17"):
+        system = Oscillator(1, 2 * math.sqrt(0.1), 0.1)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert system.damping is Damping.OVERDAMPED  # no second warning
+        Oscillator(1, Fraction(2) + Fraction(1, 10**30), 1)  # exact: as typed, no warning
+        Oscillator(1, 2.000001, 1)  # far enough: no warning
+        Oscillator(1, 0.2, 0.01)  # exactly critical: no warning
+
+
+def test_float32_reads_as_its_shortest_decimal():
+    f32 = np.float32
+    system = Oscillator(f32(1), f32(0.2), f32(0.01))
+    assert system.damping is Damping.CRITICAL is Oscillator(1.0, 0.2, 0.01).damping
+    assert system.exact.r == Fraction(1, 5)
+    assert system.floats == (1.0, 0.2, 0.01)
+    assert Oscillator(np.float16(1), np.float16(0.2), np.float16(0.01)).damping is (
+        Damping.CRITICAL
+    )
