@@ -36,6 +36,7 @@ from sympy import (
 import oscillation as osc
 from oscillation import Damping, Force, Harmonic, Impulse, Oscillator, Pulse, Step, frequency
 from oscillation import symbolic as sym
+from oscillation.model import NearCriticalWarning
 from oscillation.symbolic import k, m, r, s, t, v_0, x, x_0
 
 SYSTEMS = {
@@ -694,29 +695,61 @@ def test_floats_at_critical_damping_give_the_critical_form(mv, rv, kv):
 
 
 @pytest.mark.parametrize(
-    ("system", "damping"),
-    [
-        (Oscillator(1, 2.0000000000000004, 1), Damping.OVERDAMPED),
-        (Oscillator(1, 2 - 2e-16, 1), Damping.UNDERDAMPED),
-    ],
+    ("r_value", "damping"),
+    [(2.0000000000000004, Damping.OVERDAMPED), (2 - 2e-16, Damping.UNDERDAMPED)],
     ids=["just-overdamped", "just-underdamped"],
 )
-def test_floats_next_to_critical_damping(system, damping):
-    # d = r^2 - 4 = +-8.9e-16 in the decimals typed: the case and the form of solve()
-    # follow it (two real exponentials; or a decaying sine and cosine)
+def test_floats_next_to_critical_damping(r_value, damping):
+    # d = r^2 - 4 = +-8.9e-16 in the decimals typed: a NearCriticalWarning, and the case
+    # and the form of solve() follow d: e^{-a t} times cosh/sinh (overdamped, the form
+    # that does not cancel) or cos/sin (underdamped)
+    with pytest.warns(NearCriticalWarning, match="Oscillator.critically_damped"):
+        system = Oscillator(1, r_value, 1)
     assert system.damping is damping
     sol = system.solve(x0=1, v0=0.5).rhs
     assert not sol.has(sympy.nan, sympy.zoo, sympy.oo)
     rates = {f.args[0].coeff(t) for f in sol.atoms(exp)}
+    assert len(rates) == 1
     if damping is Damping.OVERDAMPED:
-        assert len(rates) == 2
+        assert sol.has(sympy.sinh) and sol.has(sympy.cosh)
         assert not sol.has(sin, cos)
     else:
-        assert len(rates) == 1
-        assert sol.has(sin)
-        assert sol.has(cos)
-    # expected: scipy's solve_ivp; the float closed form next to critical damping divides
-    # by s1 - s2 ~ 6e-8 (or w_d), so it keeps only about 8 digits
+        assert sol.has(sin) and sol.has(cos)
+    # expected: scipy's solve_ivp
     ivp = _ivp(system, Harmonic(0, 1), 1.0, 0.5, 10)
     times = np.linspace(0, 10, 21)
-    np.testing.assert_allclose(sym.lambdify_solution(sol)(times), ivp.sol(times)[0], atol=1e-7)
+    np.testing.assert_allclose(sym.lambdify_solution(sol)(times), ivp.sol(times)[0], atol=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("params", "force", "ref_force"),
+    [
+        ((1, 2 * math.sqrt(0.1), 0.1), None, ()),  # the issue's example, just overdamped
+        ((0.1, 2 * math.sqrt(0.05), 0.5), None, ()),  # just underdamped
+        ((1, 2.000001, 1), Step(2), (("step", 0.0, 2.0),)),  # near, no warning
+        ((1, 2.0000000000000004, 1), Harmonic(1, 2), (("harmonic", 1.0, 2.0, "cos"),)),
+        ((2, 4.00002, 2), Impulse(3, at=1), (("impulse", 1.0, 3.0),)),
+    ],
+    ids=["issue", "under", "step", "harmonic", "impulse"],
+)
+def test_solve_next_to_critical_is_well_conditioned(params, force, ref_force):
+    """The printed formula, evaluated with mpmath at 50 digits, against the 50-digit reference.
+
+    In the two exponentials' form the coefficients (about 5e7 here) cancel and leave
+    7 digits; the hyperbolic form keeps every digit the 15-digit floats carry.
+    """
+    import warnings
+
+    import reference as ref
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", NearCriticalWarning)
+        system = Oscillator(*params)
+    x0, v0 = 1.0, 0.3
+    sol = system.solve(x0=x0, v0=v0, force=force).rhs
+    fn = sympy.lambdify(t, sol, modules="mpmath")
+    with mpmath.workdps(50):
+        for when in (0.25, 1.5, 4.0, 12.0, 40.0):
+            got = fn(mpmath.mpf(when))
+            want, _ = ref.state(params, when, x0, v0, ref_force)
+            assert abs(got - want) <= 1e-12 * abs(want), (when, got, want)

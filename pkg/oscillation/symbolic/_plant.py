@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 import sympy
-from sympy import Float, Heaviside, Symbol, cos, exp, sin, sqrt
+from sympy import Float, Heaviside, Symbol, cos, cosh, exp, sin, sinh, sqrt
 
 from .._numbers import is_exact, to_exact_sympy, to_sympy_as_typed
 from ..model import Damping, Oscillator, check_system
@@ -80,8 +80,11 @@ def _tidy(c: Any) -> Any:
 class _Plant:
     """Inverse transforms of ``(a1 s + a0) / (m s^2 + r s + k)``, one closed form per case."""
 
-    def __init__(self, mm: Any, rr: Any, kk: Any, damping: Damping) -> None:
+    def __init__(
+        self, mm: Any, rr: Any, kk: Any, damping: Damping, *, hyperbolic: bool = False
+    ) -> None:
         self.m, self.r, self.k, self.damping = mm, rr, kk, damping
+        self.hyperbolic = hyperbolic and damping is Damping.OVERDAMPED
         disc = rr**2 - 4 * mm * kk
         self.alpha = rr / (2 * mm)
         if damping is Damping.UNDAMPED:
@@ -89,7 +92,7 @@ class _Plant:
         elif damping is Damping.UNDERDAMPED:
             self.beta = sqrt(-disc) / (2 * mm)
         elif damping is Damping.OVERDAMPED:
-            gamma = sqrt(disc) / (2 * mm)
+            self.gamma = gamma = sqrt(disc) / (2 * mm)
             self.s1, self.s2 = -self.alpha + gamma, -self.alpha - gamma
 
     def inverse(self, a1: Any, a0: Any, tau: Any) -> Any:
@@ -106,6 +109,11 @@ class _Plant:
         if self.damping is Damping.CRITICAL:
             decay = exp(-self.alpha * tau)
             return _tidy(a1 / mm) * decay + _tidy((a0 - a1 * self.alpha) / mm) * tau * decay
+        if self.hyperbolic:  # e^{-a t} (A cosh(g t) + B sinh(g t)/g): no cancellation
+            decay, gamma = exp(-self.alpha * tau), self.gamma
+            c1 = _tidy(a1 / mm)
+            c2 = _tidy((a0 - a1 * self.alpha) / (mm * gamma))
+            return c1 * decay * cosh(gamma * tau) + c2 * decay * sinh(gamma * tau)
         s1, s2 = self.s1, self.s2
         c1 = _tidy((a1 * s1 + a0) / (mm * (s1 - s2)))
         c2 = _tidy(-(a1 * s2 + a0) / (mm * (s1 - s2)))
@@ -148,9 +156,24 @@ def _shifted(expr_of_tau: Any, tau: Symbol, at: Any) -> Any:
     return Heaviside(t - at) * expr_of_tau.subs(tau, t - at)
 
 
+NEAR_CRITICAL = sympy.Rational(1, 100)
+"""``d / r^2`` below which a float overdamped system is solved in the hyperbolic form.
+
+There ``g / a < 1/10``: the two exponentials' coefficients, about ``a / (2 g)`` times
+the initial state, would cancel in 15-digit floats.
+"""
+
+
 def _plant(system: Oscillator) -> _Plant:
     system = check_system(system)
-    return _Plant(*_parameters(system, exact=True)[0], system.damping)
+    (mm, rr, kk), exact_in = _parameters(system, exact=True)
+    values = system.exact
+    hyperbolic = (
+        not exact_in
+        and system.damping is Damping.OVERDAMPED
+        and values.discriminant < NEAR_CRITICAL * values.r**2
+    )
+    return _Plant(mm, rr, kk, system.damping, hyperbolic=hyperbolic)
 
 
 def _pulse_response(plant: _Plant, at: Any, width: Any, strength: Any) -> Any:

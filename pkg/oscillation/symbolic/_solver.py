@@ -234,6 +234,10 @@ def solve(system: Oscillator, x0: Any = 0, v0: Any = 0, force: Any = None) -> An
 
     Exact inputs (int, Fraction, sympy numbers) give an exact result; if any input
     is a float the problem is solved in rationals and the result is given in floats.
+    A float system just overdamped (``0 < d < r^2/100``) is written
+    ``exp(-a t) (A cosh(g t) + B sinh(g t))`` with ``g = sqrt(d)/(2m)``, which keeps
+    the digits of its floats, where the two exponentials' coefficients (about
+    ``a/(2g)`` times the initial state) would cancel.
 
     Parameters
     ----------
