@@ -116,3 +116,41 @@ def test_the_numeric_modules_load_numpy_only():
     modules = json.loads(out.stdout.strip().splitlines()[-1])
     heavy = ("sympy", "matplotlib", "scipy", "control")
     assert [m for m in modules if m.split(".")[0] in heavy] == []
+
+
+# -- the Energy result of energy() and Oscillator.energy ---------------------------------------
+def test_energy_balance_from_an_initial_state_under_a_force():
+    # initial energy by hand: m v0^2/2 + k x0^2/2 = 2 * 0.25 / 2 + 3 * 1.5^2 / 2 = 3.625
+    t = np.linspace(0, 20, 40001)
+    system = osc.Oscillator(2, 0.3, 3)
+    e = system.energy(t, x0=1.5, v0=-0.5, force=osc.Harmonic(2, 1.3))
+    assert isinstance(e, osc.energy.Energy)
+    assert e.initial == 3.625
+    assert np.array_equal(e.t, t)
+    assert np.abs(e.balance).max() < 1e-5
+    assert np.array_equal(e.total, e.kinetic + e.potential)
+    parts = energies(system, t, x0=1.5, v0=-0.5, force=osc.Harmonic(2, 1.3))
+    for name, values in parts.items():
+        assert np.array_equal(getattr(e, name), values)
+    with pytest.raises(AttributeError):
+        e.initial = 0.0
+
+
+def test_energy_of_a_blow_at_zero_counts_from_the_state_before_it():
+    # x0 = 1, v0 = 0.5 just before a blow 2 delta(t) (m = 1): it leaves v = 2.5, doing the
+    # work (2.5^2 - 0.5^2)/2 = 3 at once; the initial energy is that of the state before
+    t = np.linspace(0, 10, 20001)
+    e = osc.Oscillator(1, 0.5, 1).energy(t, x0=1, v0=0.5, force=osc.Impulse(2))
+    assert e.initial == 0.5 * 0.5**2 + 0.5 * 1**2
+    assert e.work[0] == pytest.approx(3.0, rel=1e-15)
+    assert e.kinetic[0] == pytest.approx(0.5 * 2.5**2, rel=1e-15)
+    assert np.abs(e.balance).max() < 1e-6
+
+
+def test_energy_checks_its_times_and_system():
+    with pytest.raises(ValueError, match=r"t must start at 0, got t\[0\] = 1.0"):
+        osc.Oscillator(1, 0.5, 1).energy([1.0, 2.0])
+    with pytest.raises(TypeError, match="system must be an Oscillator"):
+        osc.energy.energy((1, 2, 3), [0.0, 1.0])
+    with pytest.raises(TypeError, match="x0 must be a real number"):
+        osc.Oscillator(1, 0.5, 1).energy([0.0, 1.0], x0="1")
