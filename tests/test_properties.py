@@ -12,11 +12,15 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 import reference as ref
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from oscillation import Harmonic, Impulse, Oscillator, Pulse, Step
+
+# systems next to critical damping are built on purpose: their NearCriticalWarning is known
+pytestmark = pytest.mark.filterwarnings("ignore::oscillation.model.NearCriticalWarning")
 
 log_mk = st.floats(-3, 4)  # m, k in [1e-3, 1e4]
 zetas = st.one_of(st.just(0.0), st.just(1.0), st.floats(-6, 3).map(lambda e: 10.0**e))

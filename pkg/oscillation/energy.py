@@ -166,7 +166,7 @@ def energies(
 class Energy:
     """The energies of a motion on the times ``t`` (J), from :func:`energy`.
 
-    Attributes
+    Parameters
     ----------
     t : ndarray
         The times (s), sorted, from 0.

@@ -511,7 +511,7 @@ class Oscillator:
         if values.sign == 0:
             return complex(a), complex(a)
         sum_ = -a + exact_sqrt(values.discriminant / (4 * values.m**2))  # a + g
-        return complex(-self.natural_frequency**2 / sum_), complex(-sum_)
+        return complex(-(self.natural_frequency**2) / sum_), complex(-sum_)
 
     @property
     def critical_damping(self) -> float:

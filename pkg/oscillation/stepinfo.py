@@ -44,7 +44,7 @@ __all__ = ["StepInfo", "step_info"]
 class StepInfo:
     """The specifications of a step response, as :func:`control.step_info` names them.
 
-    Attributes
+    Parameters
     ----------
     rise_time : float
         From the first time ``x`` reaches ``rise[0] x_ss`` to the first time it reaches
