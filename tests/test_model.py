@@ -243,14 +243,16 @@ def test_from_natural_with_zeta_one_is_exactly_critical(w0):
 )
 def test_critically_damped_rational_roots(m, k, r):
     system = Oscillator.critically_damped(m, k)
-    assert system.r == r and type(system.r) is type(r)
+    assert system.r == r
+    assert type(system.r) is type(r)
     assert system.damping is Damping.CRITICAL
 
 
 def test_critically_damped_irrational_root_is_a_sympy_square_root():
     system = Oscillator.critically_damped(1, 2)
     assert system.r == 2 * sympy.sqrt(2)
-    assert system.damping is Damping.CRITICAL and system.damping_ratio == 1.0
+    assert system.damping is Damping.CRITICAL
+    assert system.damping_ratio == 1.0
     # floats give floats, in the critical form (1 + a t) e^{-a t}: checked by sympy
     system = Oscillator.critically_damped(1, 0.1)
     sol = system.solve(x0=1).rhs
@@ -374,7 +376,8 @@ def test_every_float_two_sqrt_mk_is_critical_or_warns():
                 system = Oscillator(m, 2 * math.sqrt(m * k), k)
             d = system.exact.discriminant  # exact for the numbers as typed
             if d == 0:
-                assert not caught and system.damping is Damping.CRITICAL
+                assert not caught
+                assert system.damping is Damping.CRITICAL
                 continue
             warned += 1
             assert [w.category for w in caught] == [NearCriticalWarning]

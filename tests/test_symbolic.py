@@ -711,10 +711,12 @@ def test_floats_next_to_critical_damping(r_value, damping):
     rates = {f.args[0].coeff(t) for f in sol.atoms(exp)}
     assert len(rates) == 1
     if damping is Damping.OVERDAMPED:
-        assert sol.has(sympy.sinh) and sol.has(sympy.cosh)
+        assert sol.has(sympy.sinh)
+        assert sol.has(sympy.cosh)
         assert not sol.has(sin, cos)
     else:
-        assert sol.has(sin) and sol.has(cos)
+        assert sol.has(sin)
+        assert sol.has(cos)
     # expected: scipy's solve_ivp
     ivp = _ivp(system, Harmonic(0, 1), 1.0, 0.5, 10)
     times = np.linspace(0, 10, 21)

@@ -19,8 +19,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .forcing import Impulse
 from ._numbers import check_number
+from .forcing import Impulse
 from .model import check_system
 
 if TYPE_CHECKING:

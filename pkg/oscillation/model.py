@@ -19,8 +19,8 @@ from ._numbers import Number, check_number, exact, is_exact, is_sympy, sign, to_
 if TYPE_CHECKING:
     import numpy as np
 
-    from .forcing import Force, Harmonic
     from .energy import Energy
+    from .forcing import Force, Harmonic
     from .response import SteadyState
     from .stepinfo import StepInfo
 
@@ -142,9 +142,9 @@ def _as_typed(value: Fraction | Any, inputs: tuple[Number, ...]) -> Number:
     """An exact result in the kind of its inputs: a float if one was, an int if all were."""
     if not all(is_exact(v) for v in inputs):
         return exact_float(value)
-    if isinstance(value, Fraction) and value.denominator == 1:
-        if all(isinstance(v, int) for v in inputs):
-            return int(value)
+    whole = isinstance(value, Fraction) and value.denominator == 1
+    if whole and all(isinstance(v, int) for v in inputs):
+        return int(value)
     return value
 
 
