@@ -97,6 +97,8 @@ SYSTEMS = [
     pytest.param((2, 0.8, 50), id="underdamped-zeta-0.04"),
     pytest.param((1, 1.2, 1), id="underdamped-zeta-0.6"),
     pytest.param((1, 1.99, 1), id="underdamped-near-critical"),
+    pytest.param((1, 1.9999999, 1), id="underdamped-nearer-critical"),
+    pytest.param((1, 2.0000001, 1), id="overdamped-near-critical"),
     pytest.param((1, 2, 1), id="critical"),
     pytest.param((2, 0.8, 0.08), id="critical-decimals"),
     pytest.param((1, 4, 1), id="overdamped"),
@@ -112,6 +114,19 @@ def test_against_mpmath(params):
         got = getattr(info, name)
         if name == "overshoot" and value == 0:
             assert got == 0.0
+        elif (
+            math.isinf(value)
+            and name == "peak_time"
+            and params[1] ** 2 < 4 * params[0] * params[2]
+        ):
+            # underdamped, but the first peak (at pi / w_d) is past the grid: its overshoot
+            # exp(-a pi / w_d) underflows to 0
+            m, r, k = (mpf(str(v)) for v in params)
+            with mpmath.workdps(DPS):
+                assert got == pytest.approx(
+                    float(2 * m * mpmath.pi / mpmath.sqrt(4 * m * k - r * r))
+                )
+            assert info.overshoot == 0.0
         elif math.isinf(value):
             assert got == value, name
         else:

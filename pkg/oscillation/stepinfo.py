@@ -63,7 +63,8 @@ class StepInfo:
     peak : float
         The largest ``|x|``; without overshoot the supremum ``|x_ss|``, never reached.
     peak_time : float
-        The first time of :attr:`peak` (s); ``inf`` without overshoot.
+        The first time of :attr:`peak` (s): ``pi / w_d`` for every underdamped system
+        (also where the overshoot underflows to 0), ``inf`` critically and overdamped.
     steady_state_value : float
         ``x_ss = amplitude / k`` (m).
 
