@@ -16,8 +16,11 @@ from typing import Any
 __all__ = [
     "Number",
     "as_array",
+    "as_typed",
     "check_number",
     "exact",
+    "exact_float",
+    "exact_sqrt",
     "is_exact",
     "is_sympy",
     "sign",
@@ -294,3 +297,65 @@ def to_sympy_as_typed(value: Number) -> Any:
     if isinstance(value, numbers.Rational):
         return sympy.Rational(int(value.numerator), int(value.denominator))
     return sympy.Float(float(value))
+
+
+def exact_float(value: Fraction | Any) -> float:
+    """An exact value (Fraction, or a sympy number) as the nearest float.
+
+    A Fraction is rounded correctly; a sympy number is evaluated at 30 digits first.
+
+    Examples
+    --------
+    >>> exact_float(Fraction(1, 3))
+    0.3333333333333333
+    """
+    if isinstance(value, (Fraction, int)):
+        return float(value)
+    import sympy
+
+    return float(sympy.N(value, 30))
+
+
+def exact_sqrt(value: Fraction | Any) -> float:
+    """``sqrt(value)`` of an exact value ``>= 0``, correctly rounded for a Fraction.
+
+    The integer square root of the scaled fraction keeps 57 bits and a sticky bit,
+    so the one rounding to a float is the correct one; a sympy number is evaluated
+    at 30 digits.
+
+    Examples
+    --------
+    >>> exact_sqrt(Fraction(4, 9)), exact_sqrt(Fraction(16, 10000))
+    (0.6666666666666666, 0.04)
+    """
+    if not isinstance(value, (Fraction, int)):
+        import sympy
+
+        return float(sympy.N(sympy.sqrt(value), 30))
+    value = Fraction(value)
+    p, q = value.numerator, value.denominator
+    if p == 0:
+        return 0.0
+    if p < 0:
+        raise ValueError(f"cannot take the square root of a negative number, got {value}")
+    e = max(0, (116 - (p.bit_length() - q.bit_length())) // 2 + 1)
+    num, rem = divmod(p << (2 * e), q)
+    root = math.isqrt(num)
+    inexact = rem != 0 or root * root != num
+    return float(Fraction(2 * root + inexact, 1 << (e + 1)))
+
+
+def as_typed(value: Fraction | Any, inputs: tuple[Number, ...]) -> Number:
+    """An exact result in the kind of its inputs: a float if one was, an int if all were.
+
+    Examples
+    --------
+    >>> as_typed(Fraction(4), (2, 3)), as_typed(Fraction(1, 5), (0.5,))
+    (4, 0.2)
+    """
+    if not all(is_exact(v) for v in inputs):
+        return exact_float(value)
+    whole = isinstance(value, Fraction) and value.denominator == 1
+    if whole and all(isinstance(v, int) for v in inputs):
+        return int(value)
+    return value

@@ -14,7 +14,18 @@ from fractions import Fraction
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
-from ._numbers import Number, check_number, exact, is_exact, is_sympy, sign, to_sympy
+from ._numbers import (
+    Number,
+    as_typed,
+    check_number,
+    exact,
+    exact_float,
+    exact_sqrt,
+    is_exact,
+    is_sympy,
+    sign,
+    to_sympy,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -45,59 +56,13 @@ class Damping(enum.Enum):
         return self.value
 
 
-def exact_float(value: Fraction | Any) -> float:
-    """An exact value (Fraction, or a sympy number) as the nearest float.
-
-    A Fraction is rounded correctly; a sympy number is evaluated at 30 digits first.
-
-    Examples
-    --------
-    >>> exact_float(Fraction(1, 3))
-    0.3333333333333333
-    """
-    if isinstance(value, (Fraction, int)):
-        return float(value)
-    import sympy
-
-    return float(sympy.N(value, 30))
-
-
-def exact_sqrt(value: Fraction | Any) -> float:
-    """``sqrt(value)`` of an exact value ``>= 0``, correctly rounded for a Fraction.
-
-    The integer square root of the scaled fraction keeps 57 bits and a sticky bit,
-    so the one rounding to a float is the correct one; a sympy number is evaluated
-    at 30 digits.
-
-    Examples
-    --------
-    >>> exact_sqrt(Fraction(4, 9)), exact_sqrt(Fraction(16, 10000))
-    (0.6666666666666666, 0.04)
-    """
-    if not isinstance(value, (Fraction, int)):
-        import sympy
-
-        return float(sympy.N(sympy.sqrt(value), 30))
-    value = Fraction(value)
-    p, q = value.numerator, value.denominator
-    if p == 0:
-        return 0.0
-    if p < 0:
-        raise ValueError(f"cannot take the square root of a negative number, got {value}")
-    e = max(0, (116 - (p.bit_length() - q.bit_length())) // 2 + 1)
-    num, rem = divmod(p << (2 * e), q)
-    root = math.isqrt(num)
-    inexact = rem != 0 or root * root != num
-    return float(Fraction(2 * root + inexact, 1 << (e + 1)))
-
-
 class NearCriticalWarning(UserWarning):
     """A float system within rounding of critical damping, but not critically damped.
 
-    Raised once when the :class:`Oscillator` is built, for example from
-    ``r = 2*math.sqrt(m*k)`` in floats: the exact discriminant of the numbers as
-    typed is nonzero but below ``8 eps * 4 m k``, so :attr:`Oscillator.damping` says
-    over- or underdamped while :attr:`Oscillator.damping_ratio` may print ``1.0``.
+    Emitted once when the :class:`Oscillator` is built, e.g. from ``r = 2*math.sqrt(m*k)``
+    in floats: the exact discriminant of the numbers as typed is nonzero but below
+    ``8 eps * 4 m k``, so :attr:`Oscillator.damping` says over- or underdamped while
+    :attr:`Oscillator.damping_ratio` may print ``1.0``.
 
     Examples
     --------
@@ -136,16 +101,6 @@ def _warn_near_critical(system: Oscillator) -> None:
         NearCriticalWarning,
         stacklevel=4,
     )
-
-
-def _as_typed(value: Fraction | Any, inputs: tuple[Number, ...]) -> Number:
-    """An exact result in the kind of its inputs: a float if one was, an int if all were."""
-    if not all(is_exact(v) for v in inputs):
-        return exact_float(value)
-    whole = isinstance(value, Fraction) and value.denominator == 1
-    if whole and all(isinstance(v, int) for v in inputs):
-        return int(value)
-    return value
 
 
 @dataclass(frozen=True)
@@ -294,10 +249,10 @@ class Oscillator:
         if any(is_sympy(v) for v in values):
             values = [to_sympy(v) for v in values]
         ew0, ezeta, em = values
-        k = _as_typed(em * ew0**2, (w0, m))
+        k = as_typed(em * ew0**2, (w0, m))
         if ezeta == 1:
             return cls.critically_damped(m, k)
-        return cls(m, _as_typed(2 * ezeta * em * ew0, (w0, zeta, m)), k)
+        return cls(m, as_typed(2 * ezeta * em * ew0, (w0, zeta, m)), k)
 
     @classmethod
     def critically_damped(cls, m: Number, k: Number) -> Oscillator:
@@ -338,7 +293,7 @@ class Oscillator:
         product = Fraction(em) * ek
         num, den = math.isqrt(product.numerator), math.isqrt(product.denominator)
         if num * num == product.numerator and den * den == product.denominator:
-            return cls(m, _as_typed(2 * Fraction(num, den), (m, k)), k)
+            return cls(m, as_typed(2 * Fraction(num, den), (m, k)), k)
         import sympy
 
         return cls(m, 2 * sympy.sqrt(to_sympy(product)), k)
@@ -472,8 +427,7 @@ class Oscillator:
     def log_decrement(self) -> float:
         """``delta = a T_d = 2 pi r / sqrt(-d)``: the log of the ratio of successive peaks.
 
-        ``inf`` unless underdamped (0.0 undamped). For small ``zeta`` it is about
-        ``2 pi zeta``.
+        ``inf`` unless underdamped (0.0 undamped); about ``2 pi zeta`` for small ``zeta``.
 
         Examples
         --------
@@ -491,8 +445,8 @@ class Oscillator:
     def poles(self) -> tuple[complex, complex]:
         """The two roots of ``m s^2 + r s + k``, the slow one (smaller ``|Re|``) first.
 
-        Underdamped ``-a + i w_d`` then ``-a - i w_d``; overdamped the slow root
-        ``-w0^2 / (a + g)`` (no cancellation) then ``-(a + g)``, ``g = sqrt(d) / (2 m)``.
+        Underdamped ``-a +- i w_d``; overdamped the slow root ``-w0^2 / (a + g)`` (no
+        cancellation) then ``-(a + g)``, ``g = sqrt(d) / (2 m)``.
 
         Examples
         --------

@@ -31,8 +31,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import TYPE_CHECKING
 
-from ._numbers import Number, check_number, exact, is_sympy, to_sympy
-from .model import Damping, check_system, exact_float
+from ._numbers import Number, check_number, exact, exact_float, is_sympy, to_sympy
+from .model import Damping, check_system
 
 if TYPE_CHECKING:
     from .model import Oscillator
