@@ -410,3 +410,17 @@ def test_float32_reads_as_its_shortest_decimal():
     assert Oscillator(np.float16(1), np.float16(0.2), np.float16(0.01)).damping is (
         Damping.CRITICAL
     )
+
+
+def test_exact_sqrt_is_correctly_rounded():
+    """Against mpmath at 60 digits, rounded once; also huge, tiny and square fractions."""
+    from oscillation._numbers import exact_sqrt
+
+    rng = np.random.default_rng(5)
+    cases = [Fraction(int(p), int(q)) for p, q in rng.integers(1, 10**18, size=(300, 2))]
+    cases += [Fraction(10**300, 3), Fraction(1, 7 * 10**300), Fraction(49, 100), Fraction(2)]
+    with mpmath.workdps(60):
+        for q in cases:
+            expected = float(mpmath.sqrt(mpmath.mpf(q.numerator) / q.denominator))
+            assert exact_sqrt(q) == expected, q
+    assert exact_sqrt(Fraction(0)) == 0.0
