@@ -61,7 +61,9 @@ def test_heavy_packages_load_on_first_use():
 # statement, also those inside functions, which is how heavy packages load on use).
 PARAMETERS = {"model", "forcing", "_numbers"}
 NUMERIC = {"response", "frequency", "energy", "convergence"}
-PICTURES = {"style", "_format", "drawing", "plots", "player", "animation", "figures", "cli"}
+PICTURES = {
+    "style", "_format", "drawing", "plots", "player", "animation", "sweeps", "figures", "cli"
+}  # fmt: skip
 PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"
 
 

@@ -4,7 +4,8 @@ Every builder here returns an :class:`~oscillation.player.Animation` (a subclass
 handles on what it draws): a matplotlib figure (never shown by pyplot, so a notebook
 shows no stray static image), the artists that move, and a function that puts them in
 the state of frame ``i``. The player itself (blitted frames, embedded videos, file
-export) is :mod:`oscillation.player`; its names stay importable from here.
+export) is :mod:`oscillation.player`, the frequency sweeps are :mod:`oscillation.sweeps`;
+their names stay importable from here.
 
 :func:`mass_spring` is composed of panels: the mechanism, the ``x(t)`` curve, the
 ``f(t)`` force and the energy bar. Each panel builder takes its Axes and the
@@ -25,7 +26,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, NamedTuple
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -34,7 +35,8 @@ from .convergence import PulseResponses, pulse_responses
 from .forcing import Force, Impulse
 from .model import check_system
 from .player import VIDEO_OPTIONS, Animation, Panel, compose, find_ffmpeg
-from .style import PALETTE, PAPER_R, SWEEP_R, frame_count, new_figure, omega_grid, phase_axis
+from .style import PALETTE, SWEEP_R, frame_count, new_figure, text_size
+from .sweeps import SweepAnimation, phase_sweep, resonance_sweep
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -149,43 +151,6 @@ class PulseAnimation(Animation):
         self.errors = np.asarray(errors, dtype=float)
 
 
-class SweepAnimation(Animation):
-    """What :func:`resonance_sweep` and :func:`phase_sweep` return: an :class:`Animation`.
-
-    Parameters
-    ----------
-    figure, update, moving, times
-        As for :class:`Animation`.
-    omega : array_like
-        The frequency grid.
-    curves : list of ndarray
-        The curve of each frame, on ``omega``.
-    line : matplotlib.lines.Line2D
-        The moving curve.
-    **options
-        The keywords of :class:`Animation` (``fps``, ``caption``, ``number``, ...).
-
-    Each keyword parameter is kept as the attribute of the same name.
-    """
-
-    def __init__(
-        self,
-        figure: Figure,
-        update: Callable[[int], None],
-        moving: Sequence[Any],
-        times: np.typing.ArrayLike,
-        *,
-        omega: np.typing.ArrayLike,
-        curves: list[np.ndarray],
-        line: Line2D,
-        **options: Any,
-    ) -> None:
-        super().__init__(figure, update, moving, times, **options)
-        self.omega = np.asarray(omega, dtype=float)
-        self.curves = curves
-        self.line = line
-
-
 # -- the mass-spring animation ---------------------------------------------------------------
 @dataclass(frozen=True)
 class _Motion:
@@ -264,7 +229,7 @@ def _mechanism_panel(
     if drawing.scale != 1.0:
         ax.text(
             0.0, 1.0, f"displacement drawn ×{drawing.scale:.2g}", transform=ax.transAxes,
-            fontsize=7, color=PALETTE["grey"], va="bottom",
+            fontsize=text_size(0.7), color=PALETTE["grey"], va="bottom",
         )  # fmt: skip
     x, f, times = motion.x, motion.f, motion.times
     dt = motion.duration / max(len(times) - 1, 1)
@@ -292,7 +257,7 @@ def _curve_panel(ax: Axes, motion: _Motion, *, xlabel: bool) -> Panel:
         ax.annotate(
             f"{describe_force(blow)}", (float(blow.at), 1.0),
             xycoords=("data", "axes fraction"), xytext=(3, -3), textcoords="offset points",
-            ha="left", va="top", fontsize=8, color=PALETTE["vermillion"],
+            ha="left", va="top", fontsize=text_size(0.8), color=PALETTE["vermillion"],
         )  # fmt: skip
     times, x = motion.times, motion.x
     (marker,) = ax.plot(
@@ -300,7 +265,14 @@ def _curve_panel(ax: Axes, motion: _Motion, *, xlabel: bool) -> Panel:
         color=PALETTE["vermillion"], markeredgecolor="black", zorder=20,
     )  # fmt: skip
     clock = ax.text(
-        1.0, 1.02, "", transform=ax.transAxes, ha="right", va="bottom", fontsize=9, zorder=20.1
+        1.0,
+        1.02,
+        "",
+        transform=ax.transAxes,
+        ha="right",
+        va="bottom",
+        fontsize=text_size(0.9),
+        zorder=20.1,
     )
     if xlabel:
         ax.set_xlabel("t (s)")
@@ -343,8 +315,8 @@ def _energy_panel(ax: Axes, parts: Sequence[np.ndarray]) -> Panel:
     ax.set_xlim(0.0, 1.02 * total if total > 0 else 1.0)
     ax.set_ylim(0.0, 1.0)
     ax.set_yticks([])
-    ax.tick_params(axis="x", labelsize=7, pad=1)
-    ax.set_ylabel("E (J)", fontsize=7, rotation=0, ha="right", va="center")
+    ax.tick_params(axis="x", labelsize=text_size(0.7), pad=1)
+    ax.set_ylabel("E (J)", fontsize=text_size(0.7), rotation=0, ha="right", va="center")
     styles = [
         ("kinetic", PALETTE["vermillion"], ""),
         ("potential", PALETTE["sky"], "////"),
@@ -359,7 +331,7 @@ def _energy_panel(ax: Axes, parts: Sequence[np.ndarray]) -> Panel:
         ax.add_patch(bar)
         bars.append(bar)
     ax.legend(
-        handles=bars, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, fontsize=7,
+        handles=bars, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, fontsize=text_size(0.7),
         frameon=False, borderaxespad=0.1, handlelength=1.2,
     )  # fmt: skip
 
@@ -462,7 +434,7 @@ def mass_spring(
     fig, grid, ax_m, ax_e, ax_x = _mass_spring_axes(dpi, energy, forced)
     drawing, mechanism = _mechanism_panel(ax_m, motion, damped=float(system.r) > 0)
     under = f" under f(t) = {describe_force(force)}" if force is not None else ""
-    fig.suptitle(title or f"{system_text(system)}{under}", fontsize=10)
+    fig.suptitle(title or f"{system_text(system)}{under}", fontsize=text_size(1))
     curve = _curve_panel(ax_x, motion, xlabel=not forced)
     f_panel = _force_panel(fig.add_subplot(grid[-1], sharex=ax_x), motion) if forced else None
     e_panel = None
@@ -548,7 +520,7 @@ def pulse_convergence(
     fig.suptitle(
         title
         or f"Response to {fmt(strength)} δ_ε(t − {fmt(at)}) as ε → 0 ({system_text(system)})",
-        fontsize=10,
+        fontsize=text_size(1),
     )
     curves = _pulse_curves_panel(ax, data, widths, at, strength)
     whole = compose([curves, _pulse_shape_panel(ax_p, widths, at, strength)])
@@ -591,9 +563,16 @@ def _pulse_curves_panel(
         t, x_pulses[0], color=PALETTE["vermillion"], linestyle="--", linewidth=2.0,
         label=f"{fmt(strength)} δ_ε(t − {fmt(at)})", zorder=10,
     )  # fmt: skip
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="upper right", fontsize=text_size(0.8))
     label = ax.text(
-        0.98, 0.6, "", transform=ax.transAxes, ha="right", va="top", fontsize=10, zorder=10.1
+        0.98,
+        0.6,
+        "",
+        transform=ax.transAxes,
+        ha="right",
+        va="top",
+        fontsize=text_size(1),
+        zorder=10.1,
     )
 
     def update(i: int) -> None:
@@ -624,217 +603,3 @@ def _pulse_shape_panel(ax: Axes, widths: np.ndarray, at: float, strength: float)
         shape.set_xy([[at, floor], [at, hgt], [at + w, hgt], [at + w, floor]])
 
     return Panel([shape], update)
-
-
-# -- frequency response sweeps (paper Figs. 16 and 18) ----------------------------------------
-class _SweepCurves(NamedTuple):
-    omega: np.ndarray
-    curves: list[np.ndarray]  # one per damping constant
-    dots: list[tuple[list[float], list[float]]]  # where each frame's dot goes
-
-
-def _sweep_curves(
-    kind: str,
-    r_values: np.ndarray,
-    m: float,
-    k: float,
-    amplitude: float,
-    omega_range: tuple[float, float],
-) -> _SweepCurves:
-    """The amplitude (or phase) curve of each damping constant, and its dot."""
-    from .model import Oscillator
-
-    w = omega_grid(omega_range, 601, m, k)
-    w0 = math.sqrt(float(k) / float(m))
-
-    def peak(system: Oscillator) -> tuple[list[float], list[float]]:
-        """The resonance peak, or -π/2 at w0 for the phase."""
-        if kind != "amplitude":
-            return [w0], [-math.pi / 2]
-        wr = system.resonance_frequency
-        if system.r == 0 or wr is None or not w[0] <= wr <= w[-1]:
-            return [], []
-        return [wr], [system.peak_amplitude(amplitude)]
-
-    systems = [Oscillator(m, float(r), k) for r in r_values]
-    curves = [_sweep_curve(kind, s, w, amplitude) for s in systems]
-    return _SweepCurves(w, curves, [peak(s) for s in systems])
-
-
-def _sweep_curve(kind: str, system: Oscillator, w: np.ndarray, amplitude: float) -> np.ndarray:
-    mag, phase = system.frequency_response(w)
-    return amplitude * mag if kind == "amplitude" else phase
-
-
-def _sweep_axes(
-    kind: str, ax: Axes, data: _SweepCurves, m: float, k: float, amplitude: float
-) -> str:
-    """The static part: the paper's six curves in grey, the axes; returns the default title."""
-    from .model import Oscillator
-
-    w = data.omega
-    for r in PAPER_R:
-        ax.plot(w, _sweep_curve(kind, Oscillator(m, r, k), w, amplitude), color="#c8c8c8",
-                linewidth=1.0, zorder=1)  # fmt: skip
-    ax.set_xlim(w[0], w[-1])
-    ax.set_xlabel("ω (rad/s)")
-    if kind == "amplitude":
-        top = max(float(np.max(c[np.isfinite(c)])) for c in data.curves)
-        ax.set_ylim(0.0, 1.05 * top)
-        ax.set_ylabel(f"A = {fmt(amplitude)} |H(iω)| (m)")
-        default = f"Displacement resonance: A(ω) as r varies (m = {fmt(m)}, k = {fmt(k)})"
-    else:
-        phase_axis(ax)
-        default = f"Phase shift φ(ω) as r varies (m = {fmt(m)}, k = {fmt(k)})"
-    w0 = math.sqrt(float(k) / float(m))
-    ax.axvline(w0, color=PALETTE["grey"], linestyle=":", linewidth=1.0)
-    return default
-
-
-def _sweep_panel(ax: Axes, data: _SweepCurves, r_values: np.ndarray) -> Panel:
-    """The current curve, its dot and the current r."""
-    (line,) = ax.plot(data.omega, data.curves[0], color=PALETTE["blue"], linewidth=2.2, zorder=10)
-    (dot,) = ax.plot(
-        [], [], marker="o", linestyle="none", color=PALETTE["vermillion"],
-        markeredgecolor="black", zorder=10.1,
-    )  # fmt: skip
-    label = ax.text(
-        0.97, 0.95, "", transform=ax.transAxes, ha="right", va="top", fontsize=11, zorder=10.2
-    )
-    labels = [f"r = {r:.2f} N s/m" for r in r_values]
-
-    def update(i: int) -> None:
-        line.set_ydata(data.curves[i])
-        dot.set_data(*data.dots[i])
-        label.set_text(labels[i])
-
-    return Panel([line, dot, label], update)
-
-
-def _sweep(
-    kind: str,
-    r_values: Sequence[float],
-    m: float,
-    k: float,
-    amplitude: float,
-    omega_range: tuple[float, float],
-    options: dict[str, Any],
-) -> SweepAnimation:
-    r_values = np.asarray(r_values, dtype=float)
-    if r_values.ndim != 1 or r_values.size == 0 or not np.all(r_values >= 0):
-        raise ValueError(f"r_values must be a non-empty sequence of numbers >= 0, got {r_values}")
-    data = _sweep_curves(kind, r_values, m, k, amplitude, omega_range)
-    fps, title, caption = options["fps"], options.pop("title"), options.pop("caption")
-    fig = new_figure((6.4, 4.0), options.pop("dpi"))
-    ax = fig.add_axes((0.12, 0.13, 0.84, 0.75))
-    default = _sweep_axes(kind, ax, data, m, k, amplitude)
-    ax.set_title(title or default, fontsize=10)
-    panel = _sweep_panel(ax, data, r_values)
-    panel.update(0)
-    what = "amplitude A = F0 |H(iω)|" if kind == "amplitude" else "phase shift arg H(iω)"
-    if caption is None:
-        w = data.omega
-        caption = (
-            f"Animation of the {what} against ω from {w[0]:g} to {w[-1]:g} rad/s for "
-            f"m = {fmt(m)}, k = {fmt(k)}, as the damping constant r runs from "
-            f"{r_values[0]:g} to {r_values[-1]:g} N s/m; the paper's six curves stay in grey."
-        )
-    return SweepAnimation(
-        fig, panel.update, panel.moving, np.arange(len(r_values)) / fps, parameter=r_values,
-        parameter_name="r", caption=caption, omega=data.omega, curves=data.curves,
-        line=panel.moving[0], **options,
-    )  # fmt: skip
-
-
-def resonance_sweep(
-    r_values: Sequence[float] = SWEEP_R,
-    m: float = 1,
-    k: float = 4,
-    amplitude: float = 2,
-    omega_range: tuple[float, float] = (1.0, 3.0),
-    *,
-    fps: float = 8.0,
-    dpi: float = 100,
-    title: str | None = None,
-    caption: str | None = None,
-    number: int | None = None,
-) -> SweepAnimation:
-    """The amplitude ``A(ω) = amplitude * |H(iω)|`` as the damping constant r varies.
-
-    The paper's Fig. 16: ``m = 1``, ``k = 4``, ``F0 = 2``, ``r = 0.05 i`` for
-    ``i = 1..28``. The current ``r`` is printed and its resonance peak marked;
-    the paper's six curves of Fig. 15 stay in grey behind.
-
-    Parameters
-    ----------
-    r_values : sequence of float
-        One damping constant per frame.
-    m, k : float
-        Mass and spring constant.
-    amplitude : float
-        ``F0``, the amplitude of the driving force.
-    omega_range : (float, float)
-        The ω axis.
-    fps, dpi : float
-        Playback rate and resolution.
-    title : str, optional
-        Axes title (default: what is swept, with m and k).
-    caption : str, optional
-        Alternative text.
-    number : int, optional
-        The paper's figure number, when this is one of its figures.
-
-    Returns
-    -------
-    SweepAnimation
-        ``parameter`` holds the r values.
-
-    Examples
-    --------
-    >>> anim = resonance_sweep([0.1, 1.41], dpi=30)
-    >>> anim.set_frame(0)
-    >>> round(float(anim.line.get_ydata().max()), 2)  # F0 / (r sqrt(k/m - r^2/4))
-    10.01
-    """
-    options = {"fps": fps, "dpi": dpi, "title": title, "caption": caption, "number": number}
-    return _sweep("amplitude", r_values, m, k, amplitude, omega_range, options)
-
-
-def phase_sweep(
-    r_values: Sequence[float] = SWEEP_R,
-    m: float = 1,
-    k: float = 4,
-    omega_range: tuple[float, float] = (1.0, 3.0),
-    *,
-    fps: float = 8.0,
-    dpi: float = 100,
-    title: str | None = None,
-    caption: str | None = None,
-    number: int | None = None,
-) -> SweepAnimation:
-    """The phase shift ``arg H(iω)`` as the damping constant runs through ``r_values``.
-
-    The paper's Fig. 18 (``m = 1``, ``k = 4``, ``r = 0.05 i``, ``i = 1..28``): every
-    curve passes through ``-π/2`` at ``ω = sqrt(k/m)``, and the drop from 0 to
-    ``-π`` sharpens as ``r`` decreases.
-
-    Parameters
-    ----------
-    r_values, m, k, omega_range, fps, dpi, title, caption, number
-        As for :func:`resonance_sweep`.
-
-    Returns
-    -------
-    SweepAnimation
-        ``parameter`` holds the r values.
-
-    Examples
-    --------
-    >>> anim = phase_sweep([0.5], dpi=30)
-    >>> anim.set_frame(0)
-    >>> i = int(np.argmin(abs(anim.omega - 2.0)))
-    >>> round(float(anim.line.get_ydata()[i]), 6)
-    -1.570796
-    """
-    options = {"fps": fps, "dpi": dpi, "title": title, "caption": caption, "number": number}
-    return _sweep("phase", r_values, m, k, 1.0, omega_range, options)

@@ -37,7 +37,7 @@ from . import animation, plots
 from .forcing import Harmonic, Impulse, Pulse
 from .model import Oscillator
 from .player import Animation
-from .style import PAPER_R, SWEEP_R, frame_count, new_figure
+from .style import PAPER_R, SWEEP_R, frame_count, new_figure, text_size
 
 __all__ = [
     "ANIMATED",
@@ -327,7 +327,7 @@ def _static(n: int, dpi: float) -> PaperFigure:
         plots.plot_amplitude(PAPER_R, m=1, k=4, amplitude=2, omega=(1.0, 3.0), ax=ax)
     elif n == 17:
         plots.plot_phase(PAPER_R, m=1, k=4, omega=(1.0, 3.0), ax=ax)
-    ax.set_title(f"Fig. {n}. {FIGURES[n].title}", fontsize=11)
+    ax.set_title(f"Fig. {n}. {FIGURES[n].title}", fontsize=text_size(1.1))
     fig.subplots_adjust(left=0.12, right=0.96, top=0.9, bottom=0.13)
     return fig
 

@@ -34,6 +34,7 @@ from .style import (
     line_style,
     omega_grid,
     phase_axis,
+    text_size,
     time_grid,
 )
 
@@ -130,7 +131,7 @@ def plot_displacement(
                 (label_at, xa),
                 xytext=(4, 4),
                 textcoords="offset points",
-                fontsize=9,
+                fontsize=text_size(0.9),
                 color=line_style(i)["color"],
             )
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
@@ -138,7 +139,7 @@ def plot_displacement(
     ax.set_xlabel("t (s)")
     ax.set_ylabel("x(t) (m)")
     if len(systems) > 1:
-        ax.legend(fontsize=9)
+        ax.legend(fontsize=text_size(0.9))
     return ax
 
 
@@ -231,9 +232,11 @@ def plot_pulse(
         f"area = {fmt(pulse.strength)}",
         ha="center",
         va="bottom",
-        fontsize=9,
+        fontsize=text_size(0.9),
     )
-    ax.text(a + w, height, f"  height {fmt(pulse.strength)}/ε", va="center", fontsize=9)
+    ax.text(
+        a + w, height, f"  height {fmt(pulse.strength)}/ε", va="center", fontsize=text_size(0.9)
+    )
     ax.set_xlim(t0, t1)
     ax.set_ylim(0.0, 1.25 * height)
     ax.set_xticks([t0, a, a + w, t1])
@@ -291,7 +294,7 @@ def plot_forced_response(
     if steady:
         ss = system.steady_state(force)
         ax.plot(tt, ss(tt), linewidth=1.4, label="steady state", **line_style(1))
-        ax.legend(fontsize=9, loc="lower right")
+        ax.legend(fontsize=text_size(0.9), loc="lower right")
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlim(tt[0], tt[-1])
     ax.set_xlabel("t (s)")
@@ -362,7 +365,7 @@ def plot_steady_state(
     ax.set_xlim(tt[0], tt[-1])
     ax.set_xlabel("t (s)")
     ax.set_ylabel("x(t) (m),  f(t) (N)")
-    ax.legend(fontsize=9, loc="lower right")
+    ax.legend(fontsize=text_size(0.9), loc="lower right")
     return ax
 
 
@@ -413,7 +416,7 @@ def plot_amplitude(
     ax.set_ylim(bottom=0.0)
     ax.set_xlabel("ω (rad/s)")
     ax.set_ylabel(f"A = {fmt(amplitude)} |H(iω)| (m)")
-    ax.legend(fontsize=9, title="N s/m", title_fontsize=8)
+    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
     return ax
 
 
@@ -460,7 +463,7 @@ def plot_phase(
     phase_axis(ax)
     ax.set_xlim(w[0], w[-1])
     ax.set_xlabel("ω (rad/s)")
-    ax.legend(fontsize=9, title="N s/m", title_fontsize=8)
+    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
     return ax
 
 
@@ -522,7 +525,7 @@ def plot_energy(
     ax.set_ylim(bottom=0.0)
     ax.set_xlabel("t (s)")
     ax.set_ylabel("energy (J)")
-    ax.legend(fontsize=8, loc="center right")
+    ax.legend(fontsize=text_size(0.8), loc="center right")
     return ax
 
 
@@ -581,7 +584,7 @@ def plot_phase_portrait(
     ax.axvline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("v = x' (m/s)")
-    ax.legend(fontsize=9)
+    ax.legend(fontsize=text_size(0.9))
     return ax
 
 
@@ -641,7 +644,7 @@ def plot_pulse_error(
     ax.set_ylabel("largest difference (m)")
     ax.set_title(
         f"{system_text(system)}: {fmt(strength)} δ_ε vs {fmt(strength)} δ at t = {fmt(at)}",
-        fontsize=10,
+        fontsize=text_size(1),
     )
-    ax.legend(fontsize=9)
+    ax.legend(fontsize=text_size(0.9))
     return ax

@@ -36,6 +36,7 @@ __all__ = [
     "new_figure",
     "omega_grid",
     "phase_axis",
+    "text_size",
     "time_grid",
 ]
 
@@ -85,6 +86,30 @@ def line_style(i: int) -> dict[str, Any]:
     """
     color, dash = STYLES[i % len(STYLES)]
     return {"color": color, "linestyle": dash}
+
+
+def text_size(scale: float = 1.0) -> float:
+    """``scale`` times ``rcParams["font.size"]``: every size of text in the pictures.
+
+    No picture hard-codes a size in points, so a lecturer's ``font.size = 16`` makes
+    every label, legend and title larger in proportion (at matplotlib's default of 10
+    points, ``text_size(0.9)`` is 9 points).
+
+    Parameters
+    ----------
+    scale : float
+        The size relative to ``rcParams["font.size"]``.
+
+    Examples
+    --------
+    >>> import matplotlib as mpl
+    >>> with mpl.rc_context({"font.size": 16}):
+    ...     text_size(0.5)
+    8.0
+    """
+    import matplotlib as mpl
+
+    return round(float(scale) * float(mpl.rcParams["font.size"]), 6)
 
 
 def time_grid(t: tuple[float, float] | np.typing.ArrayLike, num: int) -> np.ndarray:
