@@ -196,3 +196,137 @@ def test_pulse_error_is_first_order_in_eps():
     ax = plots.plot_pulse_error(system, math.pi, widths, 5)
     assert ax.get_xscale() == "log"
     assert ax.get_yscale() == "log"
+
+
+# -- Bode plots, amplitude and phase of Oscillators, log axes ---------------------------------
+@pytest.mark.parametrize(("m", "r", "k"), [(1, 0.2, 1), (2, 0.8, 50), (1, 101, 100), (1, 2, 1)])
+def test_bode_data_agree_with_python_control(m, r, k):
+    import control
+
+    mag_ax, phase_ax = plots.plot_bode(osc.Oscillator(m, r, k))
+    w, db = curves(mag_ax)[0].get_data()
+    resp = control.frequency_response(control.tf([1], [m, r, k]), w)
+    mag, phase = np.squeeze(resp.magnitude), np.squeeze(resp.phase)
+    np.testing.assert_allclose(10 ** (db / 20), mag, rtol=1e-12)
+    np.testing.assert_allclose(np.radians(curves(phase_ax)[0].get_ydata()), phase, rtol=1e-12)
+    assert mag_ax.get_xscale() == phase_ax.get_xscale() == "log"
+    assert mag_ax.get_ylabel() == "magnitude (dB)"
+    assert phase_ax.get_ylabel() == "phase (deg)"
+
+
+def test_bode_range_from_the_poles():
+    # A decade below the slowest pole to a decade above the fastest, whole decades.
+    assert plots.bode_range(osc.Oscillator(1, 0.2, 4)) == (0.1, 100.0)  # |s| = 2
+    assert plots.bode_range(osc.Oscillator(1, 1001, 1000)) == (0.1, 10000.0)  # s = -1, -1000
+    w, _ = curves(plots.plot_bode(osc.Oscillator(1, 0.2, 4))[0])[0].get_data()
+    assert w[0] == pytest.approx(0.1)
+    assert w[-1] == pytest.approx(100.0)
+    assert 2.0 in w  # the natural frequency is on the grid: the peak is not missed
+
+
+def test_bode_options_hz_linear_magnitude_radians_and_given_axes():
+    _fig, axes = plt.subplots(2, 1)
+    system = osc.Oscillator(1, 0.5, 4)
+    out = plots.plot_bode(
+        [system, osc.Oscillator(1, 2, 4)], omega=(0.1, 10), dB=False, Hz=True, deg=False, ax=axes
+    )
+    assert tuple(out) == tuple(axes)
+    f, mag = curves(axes[0])[0].get_data()
+    w = 2 * np.pi * f
+    np.testing.assert_allclose(mag, 1 / np.abs(4 - w**2 + 0.5j * w), rtol=1e-12)
+    assert axes[0].get_yscale() == "log"
+    assert axes[1].get_xlabel() == "frequency (Hz)"
+    assert f[0] == pytest.approx(0.1 / (2 * np.pi))
+    _, phase = curves(axes[1])[0].get_data()
+    assert phase.min() >= -np.pi
+    assert phase.max() <= 0
+    assert [t.get_text() for t in axes[0].get_legend().get_texts()] == ["r = 0.5", "r = 2"]
+    with pytest.raises(TypeError, match="ax must be a pair"):
+        plots.plot_bode(system, ax=axes[0])
+    with pytest.raises(TypeError, match="systems"):
+        plots.plot_bode((1, 2, 3))
+
+
+def test_amplitude_and_phase_take_oscillators():
+    systems = [osc.Oscillator(1, 0.5, 4), osc.Oscillator(2, 1, 2)]
+    ax = plots.plot_amplitude(systems, amplitude=1, omega=(0.1, 5))
+    for (m, r, k), line in zip([(1, 0.5, 4), (2, 1, 2)], curves(ax), strict=True):
+        w, a = line.get_data()
+        np.testing.assert_allclose(a, 1 / np.abs(k - m * w**2 + 1j * r * w), rtol=1e-12)
+    assert [line.get_label() for line in curves(ax)] == [
+        "m = 1, r = 0.5, k = 4",
+        "m = 2, r = 1, k = 2",
+    ]
+    w, phi = curves(plots.plot_phase(osc.Oscillator(1, 0.5, 4)))[0].get_data()
+    np.testing.assert_allclose(phi, np.angle(1 / (4 - w**2 + 0.5j * w)), atol=1e-12)
+    with pytest.raises(TypeError, match="m and k go with damping constants"):
+        plots.plot_amplitude(systems, m=1)
+    with pytest.raises(TypeError, match="systems"):
+        plots.plot_phase("abc")
+
+
+def test_amplitude_and_phase_on_a_log_axis():
+    _, ax = plt.subplots()
+    ax.set_xscale("log")
+    system = osc.Oscillator(1, 0.1, 4)
+    w, a = curves(plots.plot_amplitude(system, ax=ax))[0].get_data()
+    assert w[0] == pytest.approx(0.1)
+    assert w[-1] == pytest.approx(100.0)
+    assert np.all(np.diff(np.log(w)) < 0.1)  # evenly spread on the log axis
+    assert 2.0 in w
+    assert a.max() == pytest.approx(system.peak_amplitude(2), rel=1e-3)
+    _, ax = plt.subplots()
+    ax.set_xscale("log")
+    w, phi = curves(plots.plot_phase([0.5, 1.0], omega=(0.5, 8), ax=ax))[0].get_data()
+    assert w[0] == 0.5
+    assert phi[w == 2.0] == pytest.approx(-np.pi / 2)
+    with pytest.raises(ValueError, match="omega must be positive on a log axis"):
+        plots.plot_phase([0.5], omega=(0, 3), ax=ax)
+
+
+def test_undamped_amplitude_is_not_drawn_at_resonance():
+    w, a = curves(plots.plot_amplitude(osc.Oscillator(1, 0, 4), omega=(1, 3)))[0].get_data()
+    assert np.isnan(a[w == 2.0]).all()
+    assert np.isfinite(a[w != 2.0]).all()
+
+
+# -- text follows rcParams["font.size"] and is never clipped ----------------------------------
+def _outside(fig):
+    """How far (pixels) what the figure draws reaches out of it, at each side."""
+    fig.canvas.draw()
+    tight, box = fig.get_tightbbox().transformed(fig.dpi_scale_trans), fig.bbox
+    return [box.x0 - tight.x0, box.y0 - tight.y0, tight.x1 - box.x1, tight.y1 - box.y1]
+
+
+SLIDE_PLOTS = {
+    "displacement": lambda: plots.plot_displacement(
+        [osc.Oscillator(1, r, 1) for r in (0.5, 2)], x0=2, label_at=3
+    ),
+    "comparison": lambda: plots.plot_comparison(),
+    "pulse": lambda: plots.plot_pulse(osc.Pulse(1, width=3, at=math.pi)),
+    "forced": lambda: plots.plot_forced_response(
+        osc.Oscillator(1, 0.25, 4), osc.Harmonic(2, 2), steady=True
+    ),
+    "steady": lambda: plots.plot_steady_state(osc.Oscillator(1, 0.25, 4), osc.Harmonic(2, 2)),
+    "amplitude": lambda: plots.plot_amplitude(),
+    "phase": lambda: plots.plot_phase(),
+    "energy": lambda: plots.plot_energy(osc.Oscillator(1, 0.2, 1), x0=2),
+    "portrait": lambda: plots.plot_phase_portrait(osc.Oscillator(1, 0.2, 1), x0=2),
+    "pulse_error": lambda: plots.plot_pulse_error(osc.Oscillator(1, 3, 1), 1.0, [0.1, 1.0]),
+    "bode": lambda: plots.plot_bode([osc.Oscillator(1, 0.2, 1), osc.Oscillator(1, 3, 1)])[0],
+}
+
+
+@pytest.mark.parametrize("name", sorted(SLIDE_PLOTS))
+def test_text_follows_font_size_and_is_not_clipped(name, tmp_path):
+    import matplotlib as mpl
+
+    with mpl.rc_context({"font.size": 16}):
+        ax = SLIDE_PLOTS[name]()
+        fig = ax.figure
+        fig.savefig(tmp_path / "slide.png")
+        assert max(_outside(fig)) <= 0.5
+        assert ax.xaxis.label.get_fontsize() == 16
+        legend = ax.get_legend()
+        if legend is not None:
+            assert legend.get_texts()[0].get_fontsize() >= 0.8 * 16

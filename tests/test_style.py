@@ -50,3 +50,28 @@ def test_new_figure_is_outside_pyplot():
     fig = style.new_figure((6.4, 4.0), 10)
     assert fig.canvas.get_width_height() == (64, 40)
     assert plt.get_fignums() == []
+
+
+def test_no_picture_module_hard_codes_a_text_size():
+    import re
+    from pathlib import Path
+
+    package = Path(style.__file__).parent
+    names = ["plots", "style", "animation", "sweeps", "drawing", "figures", "player"]
+    pattern = re.compile(r"\b(fontsize|labelsize|title_fontsize|size)\s*=\s*[\d'\"]")
+    hits = [
+        f"{name}.py: {line.strip()}"
+        for name in names
+        for line in (package / f"{name}.py").read_text().splitlines()
+        if pattern.search(line)
+    ]
+    assert hits == []
+
+
+def test_text_size_scales_with_rcparams():
+    import matplotlib as mpl
+
+    assert style.text_size(0.7) == 7.0  # at the default 10 points: no rounding residue
+    with mpl.rc_context({"font.size": 16}):
+        assert style.text_size() == 16.0
+        assert style.text_size(0.9) == pytest.approx(14.4)

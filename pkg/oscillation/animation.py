@@ -369,12 +369,12 @@ def _mass_spring_caption(
 
 def mass_spring(
     system: Oscillator,
+    *,
     x0: Any = 0,
     v0: Any = 0,
     force: Force | None = None,
     duration: float = 14.0,
     frames: int = 100,
-    *,
     fps: float = 15.0,
     dpi: float = 100,
     energy: bool = False,

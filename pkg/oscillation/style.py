@@ -91,7 +91,7 @@ def line_style(i: int) -> dict[str, Any]:
 def text_size(scale: float = 1.0) -> float:
     """``scale`` times ``rcParams["font.size"]``: every size of text in the pictures.
 
-    No picture hard-codes a size in points, so a lecturer's ``font.size = 16`` makes
+    No picture hard-codes a size in points, so a lecturer's font size of 16 points makes
     every label, legend and title larger in proportion (at matplotlib's default of 10
     points, ``text_size(0.9)`` is 9 points).
 
@@ -133,7 +133,9 @@ def time_grid(t: tuple[float, float] | np.typing.ArrayLike, num: int) -> np.ndar
     return arr
 
 
-def omega_grid(omega: tuple[float, float], num: int, m: Any, k: Any) -> np.ndarray:
+def omega_grid(
+    omega: tuple[float, float], num: int, m: Any, k: Any, *, log: bool = False
+) -> np.ndarray:
     """``num`` frequencies over ``omega``, plus ``sqrt(k/m)`` when it lies inside.
 
     With the natural frequency on the grid, a phase curve passes exactly through
@@ -142,18 +144,23 @@ def omega_grid(omega: tuple[float, float], num: int, m: Any, k: Any) -> np.ndarr
     Parameters
     ----------
     omega : (float, float)
-        The span ``(low, high)`` (rad/s).
+        The span ``(low, high)`` (rad/s; ``low > 0`` when ``log``).
     num : int
         How many frequencies, before ``sqrt(k/m)`` is added.
     m, k : number
         The mass and the spring constant.
+    log : bool
+        Space the frequencies evenly in log (for a log frequency axis).
 
     Examples
     --------
     >>> omega_grid((1.0, 3.0), 2, m=1, k=4).tolist()
     [1.0, 2.0, 3.0]
+    >>> omega_grid((0.1, 10.0), 3, m=1, k=4, log=True).tolist()
+    [0.1, 1.0, 2.0, 10.0]
     """
-    w = np.linspace(float(omega[0]), float(omega[1]), num)
+    lo, hi = float(omega[0]), float(omega[1])
+    w = np.geomspace(lo, hi, num) if log else np.linspace(lo, hi, num)
     w0 = math.sqrt(float(k) / float(m))
     if w[0] < w0 < w[-1]:
         w = np.union1d(w, [w0])
@@ -214,6 +221,9 @@ def new_figure(
 def axes_or_new(ax: Axes | None) -> Axes:
     """``ax`` itself, or the Axes of a new pyplot figure (which a notebook shows).
 
+    The new figure has the constrained layout, so that no label is clipped, also
+    with a larger ``rcParams["font.size"]``.
+
     Parameters
     ----------
     ax : matplotlib.axes.Axes or None
@@ -229,7 +239,7 @@ def axes_or_new(ax: Axes | None) -> Axes:
         return ax
     import matplotlib.pyplot as plt
 
-    return plt.figure().add_subplot()
+    return plt.figure(layout="constrained").add_subplot()
 
 
 def frame_count(frames: Any, name: str = "frames") -> int:

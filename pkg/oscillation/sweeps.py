@@ -204,6 +204,7 @@ def resonance_sweep(
     amplitude: float = 2,
     omega_range: tuple[float, float] = (1.0, 3.0),
     *,
+    omega: tuple[float, float] | None = None,
     fps: float = 8.0,
     dpi: float = 100,
     title: str | None = None,
@@ -226,6 +227,8 @@ def resonance_sweep(
         ``F0``, the amplitude of the driving force.
     omega_range : (float, float)
         The ω axis.
+    omega : (float, float), optional
+        The ω axis by the name every plotting function uses (wins over ``omega_range``).
     fps, dpi : float
         Playback rate and resolution.
     title : str, optional
@@ -248,7 +251,7 @@ def resonance_sweep(
     10.01
     """
     options = {"fps": fps, "dpi": dpi, "title": title, "caption": caption, "number": number}
-    return _sweep("amplitude", r_values, m, k, amplitude, omega_range, options)
+    return _sweep("amplitude", r_values, m, k, amplitude, omega or omega_range, options)
 
 
 def phase_sweep(
@@ -257,6 +260,7 @@ def phase_sweep(
     k: float = 4,
     omega_range: tuple[float, float] = (1.0, 3.0),
     *,
+    omega: tuple[float, float] | None = None,
     fps: float = 8.0,
     dpi: float = 100,
     title: str | None = None,
@@ -271,7 +275,7 @@ def phase_sweep(
 
     Parameters
     ----------
-    r_values, m, k, omega_range, fps, dpi, title, caption, number
+    r_values, m, k, omega_range, omega, fps, dpi, title, caption, number
         As for :func:`resonance_sweep`.
 
     Returns
@@ -288,4 +292,4 @@ def phase_sweep(
     -1.570796
     """
     options = {"fps": fps, "dpi": dpi, "title": title, "caption": caption, "number": number}
-    return _sweep("phase", r_values, m, k, 1.0, omega_range, options)
+    return _sweep("phase", r_values, m, k, 1.0, omega or omega_range, options)
