@@ -358,3 +358,14 @@ def test_handles_come_through_the_constructor():
     assert line.get_ydata().tolist() == [2.0, 3.0]
     assert np.array_equal(anim.frame(1), anim.redraw_frame(1))
     assert mass_spring(osc.Oscillator(1, 1, 1), frames=2, dpi=DPI, number=4).number == 4
+
+
+def test_save_shows_a_progress_bar_when_asked(tmp_path, capsys):
+    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=4, dpi=DPI)
+    anim.save(tmp_path / "a.gif", progress=True)
+    assert "/4 [" in capsys.readouterr().err
+    anim.save(tmp_path / "b.gif")  # 4 frames, and stderr is not a terminal: no bar
+    anim.save(tmp_path / "c.gif", progress=False)
+    assert capsys.readouterr().err == ""
+    with pytest.raises(ValueError, match="unsupported animation format"):
+        anim.save(tmp_path / "d.avi")

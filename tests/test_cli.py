@@ -7,10 +7,11 @@ import subprocess
 import sys
 from fractions import Fraction
 
+import numpy as np
 import pytest
 from PIL import Image
 
-from oscillation.cli import main, parse_figure_list, parse_number
+from oscillation.cli import build_parser, main, parse_figure_list, parse_number
 from oscillation.figures import ANIMATED, STATIC
 
 
@@ -103,6 +104,33 @@ def test_animate_writes_a_video(tmp_path, capsys):
         (["figures", "out", "--frames", "0"], "frames must be a positive integer, got 0"),
         (["figures", "out", "--format", "avi"], "invalid choice"),
         (["frobnicate"], "invalid choice"),
+        (["animate", "--m", "1", "--k", "1", "--dpi", "0", "--out", "x.gif"], "argument --dpi"),
+        (["animate", "--m", "1", "--k", "1", "--dpi", "-5", "--out", "x.gif"], "argument --dpi"),
+        (["plot", "--m", "1", "--k", "1", "--dpi", "2001", "--out", "x.png"], "argument --dpi"),
+        (["figures", "out", "--dpi", "1e6"], "argument --dpi"),
+        (
+            ["animate", "--m", "1", "--k", "1", "--frames", "10001", "--out", "x.gif"],
+            "argument --frames: at most 10000 frames",
+        ),
+        (["plot", "--m", "1", "--k", "1", "--out", "."], "--out names a folder"),
+        (["animate", "--m", "1", "--k", "1", "--out", "/"], "--out names a folder"),
+        (["plot", "--m", "1", "--k", "1", "--out", "x.gif"], "--out must end in .png, .svg"),
+        (["plot", "--m", "1", "--k", "1", "--out", "nowhere/x.png"], "folder of --out"),
+        (["plot", "--m", "1", "--k", "1", "--out", "/proc/x.png"], "--out cannot be written"),
+        (
+            ["animate", "--m", "1", "--k", "1", "--frames", "2", "--out", "/proc/x.gif"],
+            "--out cannot be written",
+        ),
+        (["plot", "nyquist", "--m", "1", "--k", "1", "--out", "x.png"], "invalid choice"),
+        (["plot", "--m", "1", "--k", "1", "--sin", "--out", "x.png"], "--sin needs --harmonic"),
+        (
+            ["plot", "--m", "1", "--k", "1", "--pulse", "1", "0", "1", "--out", "x.png"],
+            "width must be positive",
+        ),
+        (
+            ["plot", "bode", "--m", "1", "--k", "1", "--omega", "0", "10", "--out", "x.png"],
+            "omega must be positive on a log axis",
+        ),
     ],
 )
 def test_bad_arguments_are_usage_errors(argv, message, capsys):
@@ -121,3 +149,72 @@ def test_module_entry_point_exit_status():
     assert proc.returncode == 2
     assert "m must be positive, got -1" in proc.stderr
     assert "Traceback" not in proc.stderr
+
+
+def test_version(capsys):
+    import oscillation
+
+    with pytest.raises(SystemExit) as exc:
+        build_parser().parse_args(["--version"])
+    assert exc.value.code == 0
+    assert capsys.readouterr().out.strip() == f"python -m oscillation {oscillation.__version__}"
+    assert main(["--version"]) == 0
+
+
+@pytest.mark.parametrize("suffix", [".png", ".svg", ".pdf"])
+def test_plot_formats(tmp_path, suffix, capsys):
+    out = tmp_path / f"x{suffix}"
+    assert (
+        main(["plot", "--m", "1", "--r", "0.2", "--k", "1", "--x0", "2", "--out", str(out)]) == 0
+    )
+    head = out.read_bytes()[:200]
+    assert {".png": b"\x89PNG", ".svg": b"<svg", ".pdf": b"%PDF"}[suffix] in head
+    assert f"wrote {out}" in capsys.readouterr().out
+
+
+def test_plot_kinds_draw_the_system(tmp_path, monkeypatch):
+    import matplotlib.figure
+
+    drawn = []
+    monkeypatch.setattr(
+        matplotlib.figure.Figure, "savefig", lambda fig, *a, **k: drawn.append(fig.axes)
+    )
+    base = ["--m", "2", "--r", "1", "--k", "8", "--out", str(tmp_path / "x.png")]
+    forces = ["--x0", "1", "--impulse", "1", "2", "--step", "3", "1", "--pulse", "5", "1/2", "1",
+              "--harmonic", "1", "2", "--sin"]  # fmt: skip
+    for kind in ("displacement", "bode", "amplitude", "phase"):
+        assert main(["plot", kind, *base, *forces]) == 0
+    displacement, bode, amplitude, phase = drawn
+    # x(t) under the four forces, against the superposed closed forms (scipy's solve_ivp)
+    from scipy.integrate import solve_ivp
+
+    t, x = displacement[0].get_lines()[0].get_data()
+    assert t[-1] == 20
+
+    def rhs(time, y, m=2.0, r=1.0, k=8.0):
+        f = (time >= 3) + (5 <= time < 5.5) * 2.0 + np.sin(2 * time)
+        return [y[1], (f - r * y[1] - k * y[0]) / m]
+
+    y0 = solve_ivp(rhs, (0, 1), [1.0, 0.0], rtol=1e-11, atol=1e-12, max_step=0.01).y[:, -1]
+    y0[1] += 2 / 2  # the blow of strength 2 at t = 1 adds 2/m to the velocity
+    late = t >= 1
+    ref = solve_ivp(rhs, (1, 20), y0, t_eval=t[late], rtol=1e-11, atol=1e-12, max_step=0.01)
+    np.testing.assert_allclose(x[late], ref.y[0], atol=1e-6)
+    assert "f(t) = " in displacement[0].get_title()
+    assert len(bode) == 2
+    assert bode[0].get_xscale() == "log"
+    w, a = amplitude[0].get_lines()[0].get_data()
+    np.testing.assert_allclose(a, 1 / np.abs(8 - 2 * w**2 + 1j * w), rtol=1e-12)
+    assert phase[0].get_ylabel().startswith("φ")
+
+
+def test_animate_progress_bar_on_a_terminal_only(tmp_path, capsys, monkeypatch):
+    argv = ["animate", "--m", "1", "--k", "1", "--x0", "1", "--frames", "25", "--dpi", "20",
+            "--out", str(tmp_path / "a.gif")]  # fmt: skip
+    assert main(argv) == 0
+    assert "frame" not in capsys.readouterr().err  # not a terminal: no bar
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    assert main(argv) == 0
+    assert "/25 [" in capsys.readouterr().err  # tqdm's bar, erased when done
+    assert main([*argv, "--quiet"]) == 0
+    assert capsys.readouterr().err == ""

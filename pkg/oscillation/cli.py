@@ -1,16 +1,22 @@
 """``python -m oscillation``: export the paper's figures, or animate any mass-spring system.
 
-Two commands::
+Three commands (and ``--version``)::
 
     python -m oscillation figures OUTDIR [--format mp4|gif|webp|png] [--only 3,11]
     python -m oscillation animate --m 1 --r 0.2 --k 1 --x0 2 --out motion.mp4
+    python -m oscillation plot bode --m 1 --r 0.2 --k 1 --out bode.svg
 
 ``figures`` writes each static figure as ``figNN.png`` and each animation in the
 chosen format (``png`` gives a sheet of four frames, as the printed paper shows
-them), with a progress bar. Numbers on the command line are read as numbers only:
-integers, decimals or fractions such as ``1/5`` (never evaluated as code). Bad
-input, including impossible physics such as ``--m 0``, ends with a usage message
-and exit status 2.
+them), with a progress bar. ``animate`` renders one system (with a progress bar on a
+terminal), ``plot`` draws its displacement, Bode plot, amplitude or phase to PNG, SVG
+or PDF (by the suffix of ``--out``). Both take the forces ``--impulse AT STRENGTH``,
+``--step AT AMPLITUDE``, ``--pulse AT WIDTH STRENGTH`` and ``--harmonic F0 OMEGA``
+(``--sin`` for a sine), added together. Numbers on the command line are read as
+numbers only: integers, decimals or fractions such as ``1/5`` (never evaluated as
+code). Bad input, including impossible physics such as ``--m 0``, an ``--out`` that
+cannot be written, or an absurd ``--dpi`` or ``--frames``, ends with a usage message
+naming the option and exit status 2.
 
 Examples
 --------
@@ -22,17 +28,26 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import re
 import sys
 from collections.abc import Sequence
 from fractions import Fraction
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .forcing import Force
+    from .model import Oscillator
 
 __all__ = ["build_parser", "main", "parse_figure_list", "parse_number"]
 
 _INT = re.compile(r"[+-]?\d+")
 _FLOAT = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
 FORMATS = ("mp4", "gif", "webp", "png")
+KINDS = ("displacement", "bode", "amplitude", "phase")
+MAX_DPI = 2000
+MAX_FRAMES = 10_000
 
 
 def parse_number(text: str) -> int | float | Fraction:
@@ -84,9 +99,12 @@ def _frames(text: str) -> int:
     from .style import frame_count
 
     try:
-        return frame_count(parse_number(text))
+        count = frame_count(parse_number(text))
     except (TypeError, ValueError) as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
+    if count > MAX_FRAMES:
+        raise argparse.ArgumentTypeError(f"at most {MAX_FRAMES} frames, got {text!r}")
+    return count
 
 
 def _positive(text: str) -> int | float | Fraction:
@@ -94,6 +112,16 @@ def _positive(text: str) -> int | float | Fraction:
     if not value > 0:
         raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
     return value
+
+
+def _dpi(text: str) -> float:
+    """``--dpi``: a resolution in ``(0, MAX_DPI]``."""
+    value = parse_number(text)
+    if not 0 < value <= MAX_DPI:
+        raise argparse.ArgumentTypeError(
+            f"expected a resolution above 0 and at most {MAX_DPI}, got {text!r}"
+        )
+    return float(value)
 
 
 def parse_figure_list(text: str) -> list[int]:
@@ -145,15 +173,41 @@ def parse_figure_list(text: str) -> list[int]:
     return out
 
 
+def _system_arguments(parser: argparse.ArgumentParser) -> None:
+    """The oscillator, its initial state and the forces, shared by ``animate`` and ``plot``."""
+    parser.add_argument("--m", type=parse_number, required=True, help="mass (kg), > 0")
+    parser.add_argument("--r", type=parse_number, default=0, help="damping constant, >= 0")
+    parser.add_argument("--k", type=parse_number, required=True, help="spring constant, > 0")
+    parser.add_argument("--x0", type=parse_number, default=0, help="initial displacement")
+    parser.add_argument("--v0", type=parse_number, default=0, help="initial velocity")
+    parser.add_argument(
+        "--impulse", type=parse_number, nargs=2, metavar=("AT", "STRENGTH"),
+        help="a hammer blow STRENGTH*delta(t-AT)",
+    )  # fmt: skip
+    parser.add_argument(
+        "--step", type=parse_number, nargs=2, metavar=("AT", "AMPLITUDE"),
+        help="a constant force AMPLITUDE switched on at t = AT",
+    )  # fmt: skip
+    parser.add_argument(
+        "--pulse", type=parse_number, nargs=3, metavar=("AT", "WIDTH", "STRENGTH"),
+        help="a rectangular pulse of area STRENGTH from AT to AT+WIDTH",
+    )  # fmt: skip
+    parser.add_argument(
+        "--harmonic", type=parse_number, nargs=2, metavar=("F0", "OMEGA"),
+        help="a driving force F0*cos(OMEGA t) (with --sin: F0*sin(OMEGA t))",
+    )  # fmt: skip
+    parser.add_argument("--sin", action="store_true", help="use sine for --harmonic")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``python -m oscillation``.
 
     Returns
     -------
     argparse.ArgumentParser
-        With the subcommands ``figures`` and ``animate``; each parsed namespace
-        carries ``command`` and ``subparser`` (the subcommand's parser, for its
-        usage errors).
+        With ``--version`` and the subcommands ``figures``, ``animate`` and ``plot``;
+        each parsed namespace carries ``command`` and ``subparser`` (the subcommand's
+        parser, for its usage errors).
 
     Examples
     --------
@@ -165,6 +219,9 @@ def build_parser() -> argparse.ArgumentParser:
         prog="python -m oscillation",
         description="Figures and animations of free and forced harmonic oscillations.",
     )
+    from . import __version__
+
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     fig = sub.add_parser("figures", help="write the paper's twenty figures to a folder")
@@ -176,32 +233,35 @@ def build_parser() -> argparse.ArgumentParser:
     )  # fmt: skip
     fig.add_argument("--only", type=parse_figure_list, help="figure numbers, e.g. 3,11 or 1-5")
     fig.add_argument("--frames", type=_frames, help="frames per animation")
-    fig.add_argument("--dpi", type=_positive, default=100, help="resolution (default 100)")
+    fig.add_argument("--dpi", type=_dpi, default=100, help="resolution (default 100)")
     fig.add_argument("--quiet", action="store_true", help="no progress bar")
     fig.set_defaults(subparser=fig)
 
     ani = sub.add_parser("animate", help="animate one mass-spring system")
-    ani.add_argument("--m", type=parse_number, required=True, help="mass (kg), > 0")
-    ani.add_argument("--r", type=parse_number, default=0, help="damping constant, >= 0")
-    ani.add_argument("--k", type=parse_number, required=True, help="spring constant, > 0")
-    ani.add_argument("--x0", type=parse_number, default=0, help="initial displacement")
-    ani.add_argument("--v0", type=parse_number, default=0, help="initial velocity")
-    ani.add_argument(
-        "--impulse", type=parse_number, nargs=2, metavar=("AT", "STRENGTH"),
-        help="a hammer blow STRENGTH*delta(t-AT)",
-    )  # fmt: skip
-    ani.add_argument(
-        "--harmonic", type=parse_number, nargs=2, metavar=("F0", "OMEGA"),
-        help="a driving force F0*cos(OMEGA t) (with --sin: F0*sin(OMEGA t))",
-    )  # fmt: skip
-    ani.add_argument("--sin", action="store_true", help="use sine for --harmonic")
+    _system_arguments(ani)
     ani.add_argument("--duration", type=_positive, default=14, help="seconds simulated")
     ani.add_argument("--frames", type=_frames, default=150, help="number of frames")
     ani.add_argument("--fps", type=_positive, default=15, help="frames per second")
-    ani.add_argument("--dpi", type=_positive, default=100, help="resolution")
+    ani.add_argument("--dpi", type=_dpi, default=100, help="resolution")
     ani.add_argument("--energy", action="store_true", help="add the energy bar")
+    ani.add_argument("--quiet", action="store_true", help="no progress bar")
     ani.add_argument("--out", type=Path, required=True, help="output file: .mp4, .gif or .webp")
     ani.set_defaults(subparser=ani)
+
+    plot = sub.add_parser("plot", help="plot one mass-spring system to PNG, SVG or PDF")
+    plot.add_argument(
+        "kind", nargs="?", choices=KINDS, default="displacement",
+        help="what to plot (default displacement)",
+    )  # fmt: skip
+    _system_arguments(plot)
+    plot.add_argument("--duration", type=_positive, default=20, help="seconds plotted")
+    plot.add_argument(
+        "--omega", type=parse_number, nargs=2, metavar=("LOW", "HIGH"),
+        help="frequency span (rad/s) of bode, amplitude and phase",
+    )  # fmt: skip
+    plot.add_argument("--dpi", type=_dpi, default=100, help="resolution of a PNG")
+    plot.add_argument("--out", type=Path, required=True, help="output file: .png, .svg or .pdf")
+    plot.set_defaults(subparser=plot)
     return parser
 
 
@@ -237,7 +297,7 @@ def _figures(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     bar = tqdm(numbers, desc="figures", unit="fig", disable=args.quiet, file=sys.stderr)
     for n in bar:
         bar.set_postfix_str(f"Fig. {n}")
-        obj = figure(n, frames=args.frames, dpi=float(args.dpi))
+        obj = figure(n, frames=args.frames, dpi=args.dpi)
         if not FIGURES[n].animated:
             obj.savefig(args.outdir / f"fig{n:02d}.png")
         elif args.format == "png":
@@ -247,38 +307,103 @@ def _figures(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     return 0
 
 
-def _animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
-    from .animation import mass_spring
-    from .forcing import Harmonic, Impulse
+def _system_and_force(
+    args: argparse.Namespace, parser: argparse.ArgumentParser
+) -> tuple[Oscillator, Force | None]:
+    """The Oscillator and the sum of the forces given (None for none); a usage error else."""
+    from .forcing import Harmonic, Impulse, Pulse, Step
     from .model import Oscillator
-    from .player import find_ffmpeg
 
-    suffix = args.out.suffix.lower()
-    if suffix not in (".mp4", ".gif", ".webp"):
-        parser.error(f"--out must end in .mp4, .gif or .webp, got {args.out.name!r}")
-    if suffix == ".mp4" and find_ffmpeg() is None:
-        parser.error("no ffmpeg found to write .mp4: use a .gif or .webp file")
     if args.sin and args.harmonic is None:
         parser.error("--sin needs --harmonic F0 OMEGA")
     try:
         system = Oscillator(args.m, args.r, args.k)
-        terms = []
+        terms: list[Force] = []
         if args.impulse is not None:
             terms.append(Impulse(args.impulse[1], at=args.impulse[0]))
+        if args.step is not None:
+            terms.append(Step(args.step[1], at=args.step[0]))
+        if args.pulse is not None:
+            at, width, strength = args.pulse
+            terms.append(Pulse(strength, width=width, at=at))
         if args.harmonic is not None:
             kind = "sin" if args.sin else "cos"
             terms.append(Harmonic(args.harmonic[0], args.harmonic[1], kind=kind))
-        force = sum(terms) if terms else None
     except (ValueError, TypeError) as exc:
         parser.error(str(exc))
-    if not args.out.parent.exists():
-        parser.error(f"the folder of --out does not exist: {args.out.parent}")
+    force = terms[0] if len(terms) == 1 else (sum(terms[1:], terms[0]) if terms else None)
+    return system, force
+
+
+def _check_out(path: Path, suffixes: Sequence[str], parser: argparse.ArgumentParser) -> str:
+    """The lower-case suffix of ``--out``; a usage error when it cannot be written."""
+    suffix = path.suffix.lower()
+    if path.is_dir():
+        parser.error(f"--out names a folder, not a file: {path}")
+    if suffix not in suffixes:
+        parser.error(f"--out must end in {', '.join(suffixes)}, got {path.name!r}")
+    folder = path.parent
+    if not folder.is_dir():
+        parser.error(f"the folder of --out does not exist: {folder}")
+    if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        parser.error(f"--out cannot be written (no permission): {path}")
+    return suffix
+
+
+def _animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    from .animation import mass_spring
+    from .player import find_ffmpeg
+
+    suffix = _check_out(args.out, (".mp4", ".gif", ".webp"), parser)
+    if suffix == ".mp4" and find_ffmpeg() is None:
+        parser.error("no ffmpeg found to write .mp4: use a .gif or .webp file")
+    system, force = _system_and_force(args, parser)
     anim = mass_spring(
         system, x0=args.x0, v0=args.v0, force=force, duration=float(args.duration),
-        frames=args.frames, fps=float(args.fps), dpi=float(args.dpi), energy=args.energy,
+        frames=args.frames, fps=float(args.fps), dpi=args.dpi, energy=args.energy,
     )  # fmt: skip
-    anim.save(args.out)
+    show = not args.quiet and sys.stderr is not None and sys.stderr.isatty()
+    try:
+        anim.save(args.out, progress=show)
+    except OSError as exc:
+        parser.error(f"--out cannot be written: {args.out}: {exc.strerror or exc}")
     print(f"wrote {args.out} ({anim.frame_count} frames)")
+    return 0
+
+
+def _plot(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    import matplotlib.pyplot as plt
+
+    from . import plots
+    from ._format import describe_force, system_text
+
+    _check_out(args.out, (".png", ".svg", ".pdf"), parser)
+    system, force = _system_and_force(args, parser)
+    omega = None if args.omega is None else (float(args.omega[0]), float(args.omega[1]))
+    try:
+        if args.kind == "bode":
+            ax = plots.plot_bode(system, omega)[0]
+        elif args.kind == "amplitude":
+            amplitude = 1 if args.harmonic is None else args.harmonic[0]
+            ax = plots.plot_amplitude(system, amplitude=amplitude, omega=omega)
+        elif args.kind == "phase":
+            ax = plots.plot_phase(system, omega=omega)
+        else:
+            span = (0.0, float(args.duration))
+            ax = plots.plot_displacement(system, x0=args.x0, v0=args.v0, force=force, t=span)
+    except ValueError as exc:
+        parser.error(str(exc))
+    title = system_text(system)
+    if args.kind == "displacement":
+        title += f", x(0) = {args.x0}, v(0) = {args.v0}, f(t) = {describe_force(force)}"
+    ax.set_title(title)
+    try:
+        ax.figure.savefig(args.out, dpi=args.dpi)
+    except OSError as exc:
+        parser.error(f"--out cannot be written: {args.out}: {exc.strerror or exc}")
+    finally:
+        plt.close(ax.figure)
+    print(f"wrote {args.out}")
     return 0
 
 
@@ -306,9 +431,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
-        if args.command == "figures":
-            return _figures(args, args.subparser)
-        return _animate(args, args.subparser)
+        run = {"figures": _figures, "animate": _animate, "plot": _plot}[args.command]
+        return run(args, args.subparser)
     except SystemExit as exc:
         code = exc.code
         return code if isinstance(code, int) else (0 if code is None else 2)

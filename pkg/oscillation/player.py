@@ -32,8 +32,9 @@ import contextlib
 import html
 import os
 import subprocess
+import sys
 import tempfile
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NamedTuple
 
@@ -43,7 +44,7 @@ if TYPE_CHECKING:
     from matplotlib.animation import FuncAnimation
     from matplotlib.figure import Figure
 
-__all__ = ["VIDEO_OPTIONS", "Animation", "Panel", "compose", "find_ffmpeg"]
+__all__ = ["PROGRESS_FRAMES", "VIDEO_OPTIONS", "Animation", "Panel", "compose", "find_ffmpeg"]
 
 #: Embedded videos are encoded with these ffmpeg settings (H.264, 4:2:0, web-friendly).
 VIDEO_OPTIONS = ("-c:v", "libx264", "-preset", "veryfast", "-crf", "30", "-pix_fmt", "yuv420p")
@@ -345,7 +346,9 @@ class Animation:
         )
 
     # -- encoding -----------------------------------------------------------------------
-    def _encode(self, path: Path, options: Sequence[str], fps: float) -> None:
+    def _encode(
+        self, path: Path, options: Sequence[str], fps: float, order: Iterable[int] | None = None
+    ) -> None:
         ffmpeg = find_ffmpeg()
         if ffmpeg is None:
             raise RuntimeError(
@@ -382,7 +385,7 @@ class Animation:
             assert proc.stdin is not None
             assert proc.stderr is not None
             try:
-                for i in range(self.frame_count):
+                for i in range(self.frame_count) if order is None else order:
                     proc.stdin.write(self._frames[i] if cached else self._blit(i))
             except BrokenPipeError:
                 pass
@@ -487,7 +490,13 @@ class Animation:
             self._html = self.to_html5_video() if find_ffmpeg() else self.to_jshtml()
         return self._html
 
-    def save(self, path: str | os.PathLike[str], fps: float | None = None) -> Path:
+    def save(
+        self,
+        path: str | os.PathLike[str],
+        fps: float | None = None,
+        *,
+        progress: bool | None = None,
+    ) -> Path:
         """Write the animation to ``path``: ``.mp4`` (H.264), ``.gif`` or ``.webp``.
 
         Parameters
@@ -496,6 +505,9 @@ class Animation:
             Output file; the suffix chooses the format.
         fps : float, optional
             Playback rate (default :attr:`fps`).
+        progress : bool, optional
+            Show a progress bar (tqdm, on standard error). By default it is shown for
+            more than :data:`PROGRESS_FRAMES` frames when standard error is a terminal.
 
         Returns
         -------
@@ -514,12 +526,17 @@ class Animation:
         path = Path(path)
         fps = float(fps or self.fps)
         suffix = path.suffix.lower()
+        if suffix not in (".mp4", ".gif", ".webp"):
+            raise ValueError(
+                f"unsupported animation format {path.suffix!r}: use .mp4, .gif or .webp"
+            )
+        order = _progress(self.frame_count, progress, path.name)
         if suffix == ".mp4":
-            self._encode(path, VIDEO_OPTIONS, fps)
-        elif suffix in (".gif", ".webp"):
+            self._encode(path, VIDEO_OPTIONS, fps, order)
+        else:
             from PIL import Image
 
-            images = [Image.fromarray(f) for f in self.iter_frames()]
+            images = [Image.fromarray(self.frame(i)) for i in order]
             duration = round(1000.0 / fps)
             if suffix == ".gif":
                 images = [im.convert("P", palette=Image.Palette.ADAPTIVE) for im in images]
@@ -529,11 +546,23 @@ class Animation:
             images[0].save(
                 path, save_all=True, append_images=images[1:], duration=duration, loop=0, **extra
             )
-        else:
-            raise ValueError(
-                f"unsupported animation format {path.suffix!r}: use .mp4, .gif or .webp"
-            )
         return path
+
+
+#: :meth:`Animation.save` shows a progress bar (on a terminal) above this many frames.
+PROGRESS_FRAMES = 20
+
+
+def _progress(count: int, show: bool | None, name: str) -> Iterable[int]:
+    """``range(count)``, wrapped in a tqdm bar on stderr when ``show`` (default: a long
+    animation written from a terminal)."""
+    if show is None:
+        show = count > PROGRESS_FRAMES and sys.stderr is not None and sys.stderr.isatty()
+    if not show:
+        return range(count)
+    from tqdm import tqdm
+
+    return tqdm(range(count), desc=name, unit="frame", file=sys.stderr, leave=False)
 
 
 class Panel(NamedTuple):
