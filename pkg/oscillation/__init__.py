@@ -22,7 +22,7 @@ from typing import Any
 from .forcing import Force, ForceSum, Harmonic, Impulse, Pulse, Step
 from .model import Damping, Oscillator
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 __all__ = [
     "Damping",

@@ -11,7 +11,7 @@ import math
 import numbers
 import sys
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 __all__ = [
     "Number",
@@ -26,7 +26,19 @@ __all__ = [
     "to_sympy_as_typed",
 ]
 
-Number = Any  # int | float | Fraction | numpy scalar | sympy number
+if TYPE_CHECKING:
+    from typing import TypeAlias
+
+    import numpy
+    import sympy
+
+    #: What the API takes as a number: for type checkers, the real union.
+    Number: TypeAlias = (
+        int | float | Fraction | numpy.floating[Any] | numpy.integer[Any] | sympy.Expr
+    )
+else:
+    # At run time a readable stand-in that imports neither numpy nor sympy.
+    Number = int | float | Fraction | numbers.Real
 
 
 def is_sympy(value: object) -> bool:
