@@ -59,7 +59,7 @@ def test_heavy_packages_load_on_first_use():
 # The layers of CONTRIBUTING.md, lowest first. A module may import from its own layer
 # and the layers below; the rules below are checked on the source (every import
 # statement, also those inside functions, which is how heavy packages load on use).
-PARAMETERS = {"model", "forcing", "_numbers"}
+PARAMETERS = {"model", "forcing", "_numbers", "_optional"}
 NUMERIC = {"response", "frequency", "energy", "convergence"}
 PICTURES = {
     "style", "_format", "drawing", "plots", "player", "animation", "sweeps", "figures", "cli"

@@ -268,7 +268,10 @@ def build_parser() -> argparse.ArgumentParser:
 def _contact_sheet(anim: object, path: Path) -> None:
     """Four evenly spaced frames in a 2 x 2 grid, as the printed paper shows animations."""
     import numpy as np
-    from PIL import Image
+
+    from ._optional import require
+
+    Image = require("PIL.Image", purpose="the contact sheet")
 
     n = anim.frame_count  # type: ignore[attr-defined]
     picks = sorted({round(i * (n - 1) / 3) for i in range(4)})
@@ -282,7 +285,9 @@ def _contact_sheet(anim: object, path: Path) -> None:
 
 
 def _figures(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
-    from tqdm import tqdm
+    from ._optional import require
+
+    tqdm = require("tqdm", purpose="the progress bar").tqdm
 
     from .figures import FIGURES, figure
     from .player import find_ffmpeg

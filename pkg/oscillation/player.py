@@ -40,6 +40,8 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
+from ._optional import require
+
 if TYPE_CHECKING:
     from matplotlib.animation import FuncAnimation
     from matplotlib.figure import Figure
@@ -534,8 +536,7 @@ class Animation:
         if suffix == ".mp4":
             self._encode(path, VIDEO_OPTIONS, fps, order)
         else:
-            from PIL import Image
-
+            Image = require("PIL.Image", purpose="writing .gif and .webp")
             images = [Image.fromarray(self.frame(i)) for i in order]
             duration = round(1000.0 / fps)
             if suffix == ".gif":
@@ -560,8 +561,7 @@ def _progress(count: int, show: bool | None, name: str) -> Iterable[int]:
         show = count > PROGRESS_FRAMES and sys.stderr is not None and sys.stderr.isatty()
     if not show:
         return range(count)
-    from tqdm import tqdm
-
+    tqdm = require("tqdm", purpose="the progress bar").tqdm
     return tqdm(range(count), desc=name, unit="frame", file=sys.stderr, leave=False)
 
 

@@ -21,6 +21,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ._optional import require
+
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
@@ -210,6 +212,7 @@ def new_figure(
     >>> new_figure((6.4, 4.0), 10).canvas.get_width_height()
     (64, 40)
     """
+    require("matplotlib", purpose="the pictures")
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -237,8 +240,7 @@ def axes_or_new(ax: Axes | None) -> Axes:
     """
     if ax is not None:
         return ax
-    import matplotlib.pyplot as plt
-
+    plt = require("matplotlib.pyplot", purpose="the plots")
     return plt.figure(layout="constrained").add_subplot()
 
 
