@@ -62,7 +62,8 @@ def test_heavy_packages_load_on_first_use():
 PARAMETERS = {"model", "forcing", "_numbers", "_optional"}
 NUMERIC = {"response", "frequency", "energy", "convergence"}
 PICTURES = {
-    "style", "_format", "drawing", "plots", "player", "animation", "sweeps", "figures", "cli"
+    "style", "_format", "drawing", "plots", "frequency_plots", "player", "animation", "sweeps",
+    "figures", "cli",
 }  # fmt: skip
 PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"
 

@@ -15,7 +15,6 @@ Examples
 
 from __future__ import annotations
 
-import functools
 import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
@@ -26,15 +25,15 @@ from ._format import fmt, system_text
 from .convergence import pulse_errors
 from .energy import energies
 from .forcing import Force, Harmonic, Pulse
+from .frequency_plots import bode_range, plot_amplitude, plot_bode, plot_phase
 from .model import Oscillator, check_system
 from .style import (
     PALETTE,
     PAPER_R,
     STYLES,
+    as_systems,
     axes_or_new,
     line_style,
-    omega_grid,
-    phase_axis,
     text_size,
     time_grid,
 )
@@ -59,21 +58,10 @@ __all__ = [
     "plot_steady_state",
 ]
 
+# plot_amplitude, plot_phase, plot_bode and bode_range live in oscillation.frequency_plots.
 # energies and pulse_errors moved to the numeric layer (oscillation.energy and
 # oscillation.convergence); they stay importable from here, where the book finds them.
 # PAPER_R and STYLES live in oscillation.style and stay importable from here too.
-
-
-def _systems(systems: Any) -> list[Oscillator]:
-    """One Oscillator or a sequence of them, as a list; a TypeError naming ``systems``."""
-    if isinstance(systems, Oscillator):
-        return [systems]
-    items = list(systems) if isinstance(systems, Sequence) and not isinstance(systems, str) else []
-    if not items or not all(isinstance(s, Oscillator) for s in items):
-        raise TypeError(
-            f"systems must be an Oscillator or a non-empty sequence of them, got {systems!r}"
-        )
-    return items
 
 
 def plot_displacement(
@@ -120,7 +108,7 @@ def plot_displacement(
     >>> float(ax.get_lines()[0].get_ydata()[0])
     2.0
     """
-    systems = _systems(systems)
+    systems = as_systems(systems)
     ax = axes_or_new(ax)
     tt = time_grid(t, num)
     for i, system in enumerate(systems):
@@ -372,313 +360,6 @@ def plot_steady_state(
     return ax
 
 
-def _frequency_systems(systems: Any, m: Any, k: Any) -> list[Oscillator]:
-    """Oscillators, or damping constants with ``m`` and ``k`` (the paper's way), as a list."""
-    if isinstance(systems, Oscillator) or (
-        isinstance(systems, Sequence) and systems and isinstance(systems[0], Oscillator)
-    ):
-        if m is not None or k is not None:
-            raise TypeError(
-                f"m and k go with damping constants, not with Oscillators: got m={m!r}, k={k!r}"
-            )
-        return _systems(systems)
-    if isinstance(systems, str) or not isinstance(systems, Sequence | np.ndarray):
-        raise TypeError(
-            "systems must be an Oscillator, a sequence of them or a sequence of damping "
-            f"constants, got {systems!r}"
-        )
-    return [Oscillator(1 if m is None else m, r, 4 if k is None else k) for r in systems]
-
-
-def _omega(
-    omega: Any, systems: Sequence[Oscillator], num: int, *, log: bool, paper: bool
-) -> np.ndarray:
-    """The frequency grid: ``omega`` itself (an array), a span, or one chosen from the poles.
-
-    A span gets ``num`` points (evenly spaced in log on a log axis) plus the natural
-    frequencies inside it; without ``omega`` the span is the paper's ``(1, 3)`` for its
-    damping constants, else :func:`bode_range` on a log axis and ``[0, 3 w0]`` otherwise.
-    """
-    if omega is None:
-        if paper:
-            omega = (1.0, 3.0)
-        elif log:
-            omega = bode_range(systems)
-        else:
-            omega = (0.0, 3.0 * max(s.natural_frequency for s in systems))
-    arr = np.asarray(omega, dtype=float)
-    if arr.ndim != 1 or arr.size < 2 or not np.all(np.isfinite(arr)) or np.any(arr < 0):
-        raise ValueError(f"omega must be a span (low, high) or frequencies >= 0, got {omega!r}")
-    if log and arr[0] <= 0:
-        raise ValueError(f"omega must be positive on a log axis, got {omega!r}")
-    if arr.size > 2:
-        return arr
-    lo, hi = float(arr[0]), float(arr[1])
-    if not hi > lo:
-        raise ValueError(f"omega must be a span (low, high) with low < high, got {omega!r}")
-    grids = [omega_grid((lo, hi), num, *s.floats[0::2], log=log) for s in systems]
-    return functools.reduce(np.union1d, grids)
-
-
-def bode_range(systems: Oscillator | Sequence[Oscillator]) -> tuple[float, float]:
-    """A frequency span for a Bode plot: a decade either side of the poles, whole decades.
-
-    The magnitudes of the poles ``|s|`` of ``m s^2 + r s + k`` (both ``sqrt(k/m)`` unless
-    overdamped, then spread apart: the span widens with heavy damping), as
-    python-control chooses its default frequencies.
-
-    Parameters
-    ----------
-    systems : Oscillator or sequence of Oscillator
-        The systems to cover.
-
-    Returns
-    -------
-    (float, float)
-        ``(low, high)`` in rad/s, powers of ten.
-
-    Examples
-    --------
-    >>> import oscillation as osc
-    >>> bode_range(osc.Oscillator(1, 0.2, 1))
-    (0.1, 10.0)
-    >>> bode_range(osc.Oscillator(1, 101, 100))  # poles at -1 and -100
-    (0.1, 1000.0)
-    """
-    corners = []
-    for s in _systems(systems):
-        m, r, k = s.floats
-        disc = r * r - 4 * m * k
-        if disc > 0:  # two real poles; the slow one without cancellation
-            root = math.sqrt(disc)
-            corners += [2 * k / (r + root), (r + root) / (2 * m)]
-        else:
-            corners.append(math.sqrt(k / m))
-    lo = math.floor(math.log10(min(corners)) + 1e-9) - 1
-    hi = math.ceil(math.log10(max(corners)) - 1e-9) + 1
-    return 10.0**lo, 10.0**hi
-
-
-def _label(system: Oscillator, systems: Sequence[Oscillator]) -> str:
-    """``"r = ..."`` when the systems differ only in ``r``, else all three parameters."""
-    same = all(s.floats[0::2] == system.floats[0::2] for s in systems)
-    return f"r = {fmt(system.r)}" if same else system_text(system)
-
-
-def _paper(systems: Any) -> bool:
-    """Whether ``systems`` are damping constants (the paper's way), not Oscillators."""
-    return not isinstance(systems, Oscillator) and not isinstance(systems[0], Oscillator)
-
-
-def _is_log(ax: Axes | None) -> bool:
-    return ax is not None and ax.get_xscale() == "log"
-
-
-def plot_amplitude(
-    systems: Oscillator | Sequence[Oscillator] | Sequence[float] = PAPER_R,
-    m: Any = None,
-    k: Any = None,
-    amplitude: float = 2,
-    *,
-    omega: tuple[float, float] | np.typing.ArrayLike | None = None,
-    ax: Axes | None = None,
-    num: int = 801,
-) -> Axes:
-    """The steady-state amplitude ``A(ω) = amplitude |H(iω)|``, one curve per system.
-
-    Works on a linear or a log frequency axis (``ax.set_xscale("log")`` before the call
-    gives a grid evenly spaced in log).
-
-    Parameters
-    ----------
-    systems : Oscillator, sequence of Oscillator, or sequence of float
-        The systems; or damping constants (the paper's Fig. 15 values by default) with
-        ``m`` and ``k``.
-    m, k : number, optional
-        Mass and spring constant for damping constants (default 1 and 4).
-    amplitude : float
-        ``F0`` of the driving force.
-    omega : (low, high) or array_like, optional
-        The frequency span (rad/s), or the frequencies themselves (default ``(1, 3)``
-        for damping constants, else ``(0, 3 w0)``, or :func:`bode_range` on a log axis).
-    ax : Axes, optional
-        Where to draw.
-    num : int
-        Points per curve when ``omega`` is a span.
-
-    Returns
-    -------
-    Axes
-
-    Examples
-    --------
-    >>> ax = plot_amplitude([1.0])
-    >>> w, a = ax.get_lines()[0].get_data()
-    >>> round(float(a[abs(w - 2).argmin()]), 6)  # 2 / (r w) at w = 2
-    1.0
-    >>> import oscillation as osc
-    >>> ax = plot_amplitude(osc.Oscillator(1, 0.5, 4), amplitude=1, omega=(0.1, 10))
-    >>> round(float(ax.get_lines()[0].get_ydata()[0]), 2)  # about 1/k at low frequency
-    0.25
-    """
-    items = _frequency_systems(systems, m, k)
-    ax = axes_or_new(ax)
-    log = _is_log(ax)
-    w = _omega(omega, items, num, log=log, paper=_paper(systems))
-    for i, system in enumerate(items):
-        mag, _ = system.frequency_response(w)
-        mag = np.where(np.isfinite(mag), mag, np.nan)  # r = 0: infinite at w0
-        ax.plot(w, amplitude * mag, linewidth=1.8, label=_label(system, items), **line_style(i))
-    ax.set_xlim(w[0], w[-1])
-    if ax.get_yscale() == "linear":
-        ax.set_ylim(bottom=0.0)
-    ax.set_xlabel("ω (rad/s)")
-    ax.set_ylabel(f"A = {fmt(amplitude)} |H(iω)| (m)")
-    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
-    return ax
-
-
-def plot_phase(
-    systems: Oscillator | Sequence[Oscillator] | Sequence[float] = PAPER_R,
-    m: Any = None,
-    k: Any = None,
-    *,
-    omega: tuple[float, float] | np.typing.ArrayLike | None = None,
-    ax: Axes | None = None,
-    num: int = 801,
-) -> Axes:
-    """The phase shift ``φ(ω) = arg H(iω)`` (in ``[-π, 0]``), one curve per system.
-
-    Works on a linear or a log frequency axis, as :func:`plot_amplitude` does.
-
-    Parameters
-    ----------
-    systems : Oscillator, sequence of Oscillator, or sequence of float
-        The systems; or damping constants (the paper's Fig. 17 values by default) with
-        ``m`` and ``k``.
-    m, k : number, optional
-        Mass and spring constant for damping constants (default 1 and 4).
-    omega : (low, high) or array_like, optional
-        The frequency span (rad/s) or the frequencies, as for :func:`plot_amplitude`.
-    ax : Axes, optional
-        Where to draw.
-    num : int
-        Points per curve when ``omega`` is a span.
-
-    Returns
-    -------
-    Axes
-
-    Examples
-    --------
-    >>> ax = plot_phase([0.5])
-    >>> w, phi = ax.get_lines()[0].get_data()
-    >>> round(float(phi[abs(w - 2).argmin()]), 6)  # -π/2 at the natural frequency
-    -1.570796
-    """
-    items = _frequency_systems(systems, m, k)
-    ax = axes_or_new(ax)
-    w = _omega(omega, items, num, log=_is_log(ax), paper=_paper(systems))
-    for i, system in enumerate(items):
-        _, phase = system.frequency_response(w)
-        ax.plot(w, phase, linewidth=1.8, label=_label(system, items), **line_style(i))
-    phase_axis(ax)
-    ax.set_xlim(w[0], w[-1])
-    ax.set_xlabel("ω (rad/s)")
-    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
-    return ax
-
-
-def plot_bode(
-    systems: Oscillator | Sequence[Oscillator],
-    omega: tuple[float, float] | np.typing.ArrayLike | None = None,
-    *,
-    dB: bool = True,
-    Hz: bool = False,
-    deg: bool = True,
-    ax: Sequence[Axes] | None = None,
-    num: int = 1000,
-) -> tuple[Axes, Axes]:
-    """The Bode plot of ``H(s) = 1 / (m s^2 + r s + k)``: magnitude and phase on log frequency.
-
-    python-control's and MATLAB's conventions: the magnitude in dB (``20 log10 |H|``),
-    the phase in degrees (from 0 down to -180), a log frequency axis in rad/s (or Hz).
-
-    Parameters
-    ----------
-    systems : Oscillator or sequence of Oscillator
-        One curve each.
-    omega : (low, high) or array_like, optional
-        The frequency span or the frequencies, in rad/s even when ``Hz`` (as in
-        python-control); default :func:`bode_range` of the systems (``num`` points,
-        evenly spaced in log, with each natural frequency added).
-    dB : bool
-        Magnitude in decibels (else ``|H|`` on a log axis).
-    Hz : bool
-        Frequency axis in hertz, ``ω / 2π``.
-    deg : bool
-        Phase in degrees (else radians).
-    ax : (Axes, Axes), optional
-        The magnitude and the phase axes (default: a new figure with two panels).
-    num : int
-        Points per curve when ``omega`` is a span.
-
-    Returns
-    -------
-    (Axes, Axes)
-        The magnitude and the phase axes.
-
-    Examples
-    --------
-    >>> import oscillation as osc
-    >>> mag_ax, phase_ax = plot_bode(osc.Oscillator(1, 0.2, 1))
-    >>> w, db = mag_ax.get_lines()[0].get_data()
-    >>> round(float(db[0]), 3), mag_ax.get_xscale()  # 20 log10(1/k) far below resonance
-    (0.0, 'log')
-    >>> round(float(phase_ax.get_lines()[0].get_ydata()[-1]))  # -> -180 degrees
-    -179
-    """
-    items = _systems(systems)
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        fig = plt.figure(layout="constrained")
-        mag_ax, phase_ax = fig.subplots(2, 1, sharex=True)
-    else:
-        try:
-            mag_ax, phase_ax = ax
-        except (TypeError, ValueError):
-            raise TypeError(f"ax must be a pair of Axes (magnitude, phase), got {ax!r}") from None
-    w = _omega(omega, items, num, log=True, paper=False)
-    f = w / (2 * math.pi) if Hz else w
-    for i, system in enumerate(items):
-        mag, phase = system.frequency_response(w)
-        mag = np.where(np.isfinite(mag), mag, np.nan)
-        label = _label(system, items)
-        y = 20 * np.log10(mag) if dB else mag
-        mag_ax.plot(f, y, linewidth=1.8, label=label, **line_style(i))
-        phase_ax.plot(
-            f, np.degrees(phase) if deg else phase, linewidth=1.8, label=label, **line_style(i)
-        )
-    for a in (mag_ax, phase_ax):
-        a.set_xscale("log")
-        a.set_xlim(f[0], f[-1])
-        a.grid(True, which="both", linewidth=0.4, alpha=0.5)
-    if not dB:
-        mag_ax.set_yscale("log")
-    mag_ax.set_ylabel("magnitude (dB)" if dB else "|H(iω)| (m/N)")
-    if deg:
-        phase_ax.set_ylim(-185.0, 5.0)
-        phase_ax.set_yticks([-180, -135, -90, -45, 0])
-        phase_ax.set_ylabel("phase (deg)")
-    else:
-        phase_axis(phase_ax)
-    phase_ax.set_xlabel("frequency (Hz)" if Hz else "ω (rad/s)")
-    if len(items) > 1:
-        mag_ax.legend(fontsize=text_size(0.9))
-    return mag_ax, phase_ax
-
-
 def plot_energy(
     system: Oscillator,
     *,
@@ -783,7 +464,7 @@ def plot_phase_portrait(
     >>> bool(np.allclose(x**2 + v**2, 4.0))  # a circle of radius 2
     True
     """
-    systems = _systems(systems)
+    systems = as_systems(systems)
     ax = axes_or_new(ax)
     tt = time_grid(t, num)
     for i, system in enumerate(systems):

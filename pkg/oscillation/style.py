@@ -27,11 +27,14 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
+    from .model import Oscillator
+
 __all__ = [
     "PALETTE",
     "PAPER_R",
     "STYLES",
     "SWEEP_R",
+    "as_systems",
     "axes_or_new",
     "frame_count",
     "line_style",
@@ -219,6 +222,38 @@ def new_figure(
     fig = (figure_class or Figure)(figsize=figsize, dpi=dpi)
     FigureCanvasAgg(fig)
     return fig
+
+
+def as_systems(systems: Any) -> list[Oscillator]:
+    """One Oscillator or a sequence of them, as a list; a TypeError naming ``systems``.
+
+    Parameters
+    ----------
+    systems : Oscillator or sequence of Oscillator
+        What a plotting function was given.
+
+    Examples
+    --------
+    >>> from oscillation import Oscillator
+    >>> len(as_systems(Oscillator(1, 2, 1))), len(as_systems([Oscillator(1, 2, 1)] * 2))
+    (1, 2)
+    >>> as_systems((1, 2, 3))
+    Traceback (most recent call last):
+    ...
+    TypeError: systems must be an Oscillator or a non-empty sequence of them, got (1, 2, 3)
+    """
+    from collections.abc import Sequence
+
+    from .model import Oscillator
+
+    if isinstance(systems, Oscillator):
+        return [systems]
+    items = list(systems) if isinstance(systems, Sequence) and not isinstance(systems, str) else []
+    if not items or not all(isinstance(s, Oscillator) for s in items):
+        raise TypeError(
+            f"systems must be an Oscillator or a non-empty sequence of them, got {systems!r}"
+        )
+    return items
 
 
 def axes_or_new(ax: Axes | None) -> Axes:
