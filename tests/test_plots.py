@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import inspect
 import math
 from fractions import Fraction
 
@@ -330,3 +331,46 @@ def test_text_follows_font_size_and_is_not_clipped(name, tmp_path):
         legend = ax.get_legend()
         if legend is not None:
             assert legend.get_texts()[0].get_fontsize() >= 0.8 * 16
+
+
+# -- one vocabulary: the system(s) first, then the same keyword-only names everywhere --------
+def _public_functions():
+    from oscillation import animation, frequency_plots, sweeps
+
+    for module in (plots, frequency_plots, animation, sweeps):
+        for name in module.__all__:
+            obj = getattr(module, name)
+            if inspect.isfunction(obj) and obj.__module__ == module.__name__:
+                yield obj
+
+
+def test_plotting_options_are_keyword_only_with_the_same_names():
+    shared = {"x0", "v0", "force", "t", "ax"}
+    seen = set()
+    for func in _public_functions():
+        params = inspect.signature(func).parameters
+        for name in shared & set(params):
+            seen.add(name)
+            required = params[name].default is inspect.Parameter.empty
+            kind = params[name].kind
+            # a required force (the forced response, the steady state) may come second
+            assert kind is inspect.Parameter.KEYWORD_ONLY or required, (func.__name__, name)
+        assert not {"x_0", "v_0", "f", "times", "axes"} & set(params), func.__name__
+        if "omega_range" in params:  # the sweeps' old name, kept beside omega
+            assert params["omega"].kind is inspect.Parameter.KEYWORD_ONLY
+    assert seen == shared
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: plots.plot_pulse((1, 2)),
+        lambda: plots.plot_displacement((1, 2, 3)),
+        lambda: plots.plot_phase_portrait((1, 2, 3)),
+        lambda: plots.plot_bode([osc.Oscillator(1, 1, 1), (1, 2, 3)]),
+        lambda: plots.plot_amplitude([]),
+    ],
+)
+def test_bad_systems_are_type_errors(call):
+    with pytest.raises(TypeError, match=r"systems|pulse"):
+        call()

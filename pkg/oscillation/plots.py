@@ -203,6 +203,8 @@ def plot_pulse(
     >>> round(float(max(ax.get_lines()[0].get_ydata())), 6)
     0.333333
     """
+    if not isinstance(pulse, Pulse):
+        raise TypeError(f"pulse must be a Pulse, got {pulse!r}")
     ax = axes_or_new(ax)
     a, w, height = float(pulse.at), float(pulse.width), pulse.height
     t0, t1 = float(t[0]), float(t[1])
