@@ -15,22 +15,32 @@ PACKAGE = ROOT / "pkg" / "oscillation"
 HOMEWORK = """\
 from __future__ import annotations
 
+import math
+from fractions import Fraction
+
 import numpy as np
 
 import oscillation as osc
 from oscillation import plots
+from oscillation.animation import mass_spring
 
-system = osc.Oscillator(m=1, r=0.25, k=4)
-t = np.linspace(0, 40, 801)
-x = system.response(t, x0=1, force=osc.Harmonic(2, 2))
-peak: float = float(np.max(np.abs(x)))
+system = osc.Oscillator(m=Fraction(1, 2), r=0.25, k=4)
+blow = osc.Impulse(5, at=math.pi) + osc.Step(2, at=1) + osc.Pulse(1, width=0.1, at=2)
+x = system.response(np.linspace(0, 10, 101), x0=1, v0=np.float64(0.5), force=blow)
+v = system.velocity([0.0, 1.0], force=osc.Harmonic(2, 2, kind="sin"))
+ss = system.steady_state(osc.Harmonic(2, 2))
+print(ss.amplitude, ss.phase, system.peak_amplitude(2), system.half_power_band())
+print(system.quality_factor, system.decay_rate, system.damped_frequency, x[0], v[0])
+print(system.solve(x0=2), system.equation(), system.transfer_function())
+ax = plots.plot_amplitude(system, omega=(0.1, 10))
+ax2 = plots.plot_phase([system, osc.Oscillator(1, 1, 4)])
+ax3 = plots.plot_forced_response(system, osc.Harmonic(2, 2), t=(0, 20), steady=True)
+anim = mass_spring(system, x0=2, frames=3, dpi=30)
+print(anim.frame_count, ax.get_title(), ax2.get_title(), ax3.get_title())
+mag_ax, phase_ax = plots.plot_bode(system)
 wr = system.resonance_frequency
 if wr is not None:
-    print(wr + 1.0)
-print(system.damping, system.damping_ratio, system.natural_frequency, peak)
-mag_ax, phase_ax = plots.plot_bode(system)
-ax = plots.plot_displacement([system, osc.Oscillator(1, 2, 4)], x0=2, t=(0, 20))
-print(ax.get_xlabel(), mag_ax.get_ylabel(), phase_ax.get_ylabel())
+    print(wr + 1.0, mag_ax.get_ylabel(), phase_ax.get_ylabel())
 """
 
 CARELESS = """\
