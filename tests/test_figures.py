@@ -278,3 +278,19 @@ def test_sweep_damping_constants_are_the_papers_rounded_values():
     for sweep in (resonance_sweep, phase_sweep):
         assert tuple(sweep(dpi=20).parameter) == SWEEP_R
     assert tuple(figure(16, dpi=20).parameter) == SWEEP_R
+
+
+@pytest.mark.parametrize("size", [10, 16])
+def test_static_figures_keep_their_text_inside_at_any_font_size(size, tmp_path):
+    import matplotlib as mpl
+
+    with mpl.rc_context({"font.size": size}):
+        for n in STATIC:
+            fig = figure(n, dpi=40)
+            fig.savefig(tmp_path / f"fig{n}.png")
+            tight, box = fig.get_tightbbox().transformed(fig.dpi_scale_trans), fig.bbox
+            assert tight.x0 >= box.x0 - 0.5, n
+            assert tight.y0 >= box.y0 - 0.5, n
+            assert tight.x1 <= box.x1 + 0.5, n
+            assert tight.y1 <= box.y1 + 0.5, n
+            assert fig.axes[0].title.get_fontsize() == pytest.approx(1.1 * size)

@@ -401,7 +401,7 @@ def _plot(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     title = system_text(system)
     if args.kind == "displacement":
         title += f", x(0) = {args.x0}, v(0) = {args.v0}, f(t) = {describe_force(force)}"
-    ax.set_title(title)
+    ax.set_title(title, wrap=True)
     try:
         ax.figure.savefig(args.out, dpi=args.dpi)
     except OSError as exc:
