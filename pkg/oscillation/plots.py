@@ -25,15 +25,16 @@ from ._format import fmt, system_text
 from .convergence import pulse_errors
 from .energy import energies
 from .forcing import Force, Harmonic, Pulse
+from .frequency_plots import bode_range, plot_amplitude, plot_bode, plot_phase
 from .model import Oscillator, check_system
 from .style import (
     PALETTE,
     PAPER_R,
     STYLES,
+    as_systems,
     axes_or_new,
     line_style,
-    omega_grid,
-    phase_axis,
+    text_size,
     time_grid,
 )
 
@@ -43,7 +44,9 @@ if TYPE_CHECKING:
 __all__ = [
     "PAPER_R",
     "STYLES",
+    "bode_range",
     "plot_amplitude",
+    "plot_bode",
     "plot_comparison",
     "plot_displacement",
     "plot_energy",
@@ -55,30 +58,19 @@ __all__ = [
     "plot_steady_state",
 ]
 
+# plot_amplitude, plot_phase, plot_bode and bode_range live in oscillation.frequency_plots.
 # energies and pulse_errors moved to the numeric layer (oscillation.energy and
 # oscillation.convergence); they stay importable from here, where the book finds them.
 # PAPER_R and STYLES live in oscillation.style and stay importable from here too.
 
 
-def _systems(systems: Any) -> list[Oscillator]:
-    """One Oscillator or a sequence of them, as a list; a TypeError naming ``systems``."""
-    if isinstance(systems, Oscillator):
-        return [systems]
-    items = list(systems) if isinstance(systems, Sequence) and not isinstance(systems, str) else []
-    if not items or not all(isinstance(s, Oscillator) for s in items):
-        raise TypeError(
-            f"systems must be an Oscillator or a non-empty sequence of them, got {systems!r}"
-        )
-    return items
-
-
 def plot_displacement(
     systems: Oscillator | Sequence[Oscillator],
+    *,
     x0: Any = 0,
     v0: Any = 0,
     force: Force | None = None,
     t: tuple[float, float] | np.typing.ArrayLike = (0.0, 20.0),
-    *,
     labels: Sequence[str] | None = None,
     label_at: float | None = None,
     ax: Axes | None = None,
@@ -116,7 +108,7 @@ def plot_displacement(
     >>> float(ax.get_lines()[0].get_ydata()[0])
     2.0
     """
-    systems = _systems(systems)
+    systems = as_systems(systems)
     ax = axes_or_new(ax)
     tt = time_grid(t, num)
     for i, system in enumerate(systems):
@@ -130,7 +122,7 @@ def plot_displacement(
                 (label_at, xa),
                 xytext=(4, 4),
                 textcoords="offset points",
-                fontsize=9,
+                fontsize=text_size(0.9),
                 color=line_style(i)["color"],
             )
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
@@ -138,17 +130,17 @@ def plot_displacement(
     ax.set_xlabel("t (s)")
     ax.set_ylabel("x(t) (m)")
     if len(systems) > 1:
-        ax.legend(fontsize=9)
+        ax.legend(fontsize=text_size(0.9))
     return ax
 
 
 def plot_comparison(
     r_values: Sequence[Any] = (7, 2, 0.5, 0.2),
+    *,
     m: Any = 1,
     k: Any = 1,
     x0: Any = 2,
     t: tuple[float, float] = (0.0, 20.0),
-    *,
     ax: Axes | None = None,
 ) -> Axes:
     """Overdamped, critically damped and underdamped motion on one set of axes (Fig. 9).
@@ -185,8 +177,8 @@ def plot_comparison(
 
 def plot_pulse(
     pulse: Pulse,
-    t: tuple[float, float] = (0.0, 10.0),
     *,
+    t: tuple[float, float] = (0.0, 10.0),
     ax: Axes | None = None,
 ) -> Axes:
     """The rectangular pulse ``strength * delta_eps(t - at)``, its width and area marked.
@@ -211,6 +203,8 @@ def plot_pulse(
     >>> round(float(max(ax.get_lines()[0].get_ydata())), 6)
     0.333333
     """
+    if not isinstance(pulse, Pulse):
+        raise TypeError(f"pulse must be a Pulse, got {pulse!r}")
     ax = axes_or_new(ax)
     a, w, height = float(pulse.at), float(pulse.width), pulse.height
     t0, t1 = float(t[0]), float(t[1])
@@ -231,9 +225,11 @@ def plot_pulse(
         f"area = {fmt(pulse.strength)}",
         ha="center",
         va="bottom",
-        fontsize=9,
+        fontsize=text_size(0.9),
     )
-    ax.text(a + w, height, f"  height {fmt(pulse.strength)}/ε", va="center", fontsize=9)
+    ax.text(
+        a + w, height, f"  height {fmt(pulse.strength)}/ε", va="center", fontsize=text_size(0.9)
+    )
     ax.set_xlim(t0, t1)
     ax.set_ylim(0.0, 1.25 * height)
     ax.set_xticks([t0, a, a + w, t1])
@@ -246,10 +242,10 @@ def plot_pulse(
 def plot_forced_response(
     system: Oscillator,
     force: Force,
+    *,
     t: tuple[float, float] = (0.0, 40.0),
     x0: Any = 0,
     v0: Any = 0,
-    *,
     steady: bool = False,
     ax: Axes | None = None,
     num: int = 2001,
@@ -291,7 +287,7 @@ def plot_forced_response(
     if steady:
         ss = system.steady_state(force)
         ax.plot(tt, ss(tt), linewidth=1.4, label="steady state", **line_style(1))
-        ax.legend(fontsize=9, loc="lower right")
+        ax.legend(fontsize=text_size(0.9), loc="lower right")
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlim(tt[0], tt[-1])
     ax.set_xlabel("t (s)")
@@ -302,8 +298,8 @@ def plot_forced_response(
 def plot_steady_state(
     system: Oscillator,
     force: Harmonic,
-    t: tuple[float, float] = (30.0, 39.0),
     *,
+    t: tuple[float, float] = (30.0, 39.0),
     ax: Axes | None = None,
     num: int = 1001,
 ) -> Axes:
@@ -362,115 +358,17 @@ def plot_steady_state(
     ax.set_xlim(tt[0], tt[-1])
     ax.set_xlabel("t (s)")
     ax.set_ylabel("x(t) (m),  f(t) (N)")
-    ax.legend(fontsize=9, loc="lower right")
-    return ax
-
-
-def plot_amplitude(
-    r_values: Sequence[float] = PAPER_R,
-    m: float = 1,
-    k: float = 4,
-    amplitude: float = 2,
-    omega: tuple[float, float] = (1.0, 3.0),
-    *,
-    ax: Axes | None = None,
-    num: int = 801,
-) -> Axes:
-    """The steady-state amplitude ``A(ω) = amplitude |H(iω)|`` for several damping constants.
-
-    Parameters
-    ----------
-    r_values : sequence of float
-        One curve per damping constant (the paper's Fig. 15 values by default).
-    m, k : float
-        Mass and spring constant.
-    amplitude : float
-        ``F0`` of the driving force.
-    omega : (start, stop)
-        The frequency span.
-    ax : Axes, optional
-        Where to draw.
-    num : int
-        Points per curve.
-
-    Returns
-    -------
-    Axes
-
-    Examples
-    --------
-    >>> ax = plot_amplitude([1.0])
-    >>> w, a = ax.get_lines()[0].get_data()
-    >>> round(float(a[abs(w - 2).argmin()]), 6)  # 2 / (r w) at w = 2
-    1.0
-    """
-    ax = axes_or_new(ax)
-    w = np.linspace(float(omega[0]), float(omega[1]), num)
-    for i, r in enumerate(r_values):
-        mag, _ = Oscillator(m, r, k).frequency_response(w)
-        ax.plot(w, amplitude * mag, linewidth=1.8, label=f"r = {fmt(r)}", **line_style(i))
-    ax.set_xlim(w[0], w[-1])
-    ax.set_ylim(bottom=0.0)
-    ax.set_xlabel("ω (rad/s)")
-    ax.set_ylabel(f"A = {fmt(amplitude)} |H(iω)| (m)")
-    ax.legend(fontsize=9, title="N s/m", title_fontsize=8)
-    return ax
-
-
-def plot_phase(
-    r_values: Sequence[float] = PAPER_R,
-    m: float = 1,
-    k: float = 4,
-    omega: tuple[float, float] = (1.0, 3.0),
-    *,
-    ax: Axes | None = None,
-    num: int = 801,
-) -> Axes:
-    """The phase shift ``φ(ω) = arg H(iω)`` (in ``[-π, 0]``) for several damping constants.
-
-    Parameters
-    ----------
-    r_values : sequence of float
-        One curve per damping constant (the paper's Fig. 17 values by default).
-    m, k : float
-        Mass and spring constant.
-    omega : (start, stop)
-        The frequency span.
-    ax : Axes, optional
-        Where to draw.
-    num : int
-        Points per curve.
-
-    Returns
-    -------
-    Axes
-
-    Examples
-    --------
-    >>> ax = plot_phase([0.5])
-    >>> w, phi = ax.get_lines()[0].get_data()
-    >>> round(float(phi[abs(w - 2).argmin()]), 6)  # -π/2 at the natural frequency
-    -1.570796
-    """
-    ax = axes_or_new(ax)
-    w = omega_grid(omega, num, m, k)
-    for i, r in enumerate(r_values):
-        _, phase = Oscillator(m, r, k).frequency_response(w)
-        ax.plot(w, phase, linewidth=1.8, label=f"r = {fmt(r)}", **line_style(i))
-    phase_axis(ax)
-    ax.set_xlim(w[0], w[-1])
-    ax.set_xlabel("ω (rad/s)")
-    ax.legend(fontsize=9, title="N s/m", title_fontsize=8)
+    ax.legend(fontsize=text_size(0.9), loc="lower right")
     return ax
 
 
 def plot_energy(
     system: Oscillator,
+    *,
     x0: Any = 0,
     v0: Any = 0,
     force: Force | None = None,
     t: tuple[float, float] = (0.0, 20.0),
-    *,
     ax: Axes | None = None,
     num: int = 4001,
 ) -> Axes:
@@ -522,17 +420,17 @@ def plot_energy(
     ax.set_ylim(bottom=0.0)
     ax.set_xlabel("t (s)")
     ax.set_ylabel("energy (J)")
-    ax.legend(fontsize=8, loc="center right")
+    ax.legend(fontsize=text_size(0.8), loc="center right")
     return ax
 
 
 def plot_phase_portrait(
     systems: Oscillator | Sequence[Oscillator],
+    *,
     x0: Any = 0,
     v0: Any = 0,
     force: Force | None = None,
     t: tuple[float, float] = (0.0, 20.0),
-    *,
     labels: Sequence[str] | None = None,
     ax: Axes | None = None,
     num: int = 2001,
@@ -568,7 +466,7 @@ def plot_phase_portrait(
     >>> bool(np.allclose(x**2 + v**2, 4.0))  # a circle of radius 2
     True
     """
-    systems = _systems(systems)
+    systems = as_systems(systems)
     ax = axes_or_new(ax)
     tt = time_grid(t, num)
     for i, system in enumerate(systems):
@@ -581,7 +479,7 @@ def plot_phase_portrait(
     ax.axvline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("v = x' (m/s)")
-    ax.legend(fontsize=9)
+    ax.legend(fontsize=text_size(0.9))
     return ax
 
 
@@ -641,7 +539,7 @@ def plot_pulse_error(
     ax.set_ylabel("largest difference (m)")
     ax.set_title(
         f"{system_text(system)}: {fmt(strength)} δ_ε vs {fmt(strength)} δ at t = {fmt(at)}",
-        fontsize=10,
+        fontsize=text_size(1),
     )
-    ax.legend(fontsize=9)
+    ax.legend(fontsize=text_size(0.9))
     return ax

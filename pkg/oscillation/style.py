@@ -21,21 +21,27 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ._optional import require
+
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
+
+    from .model import Oscillator
 
 __all__ = [
     "PALETTE",
     "PAPER_R",
     "STYLES",
     "SWEEP_R",
+    "as_systems",
     "axes_or_new",
     "frame_count",
     "line_style",
     "new_figure",
     "omega_grid",
     "phase_axis",
+    "text_size",
     "time_grid",
 ]
 
@@ -87,6 +93,30 @@ def line_style(i: int) -> dict[str, Any]:
     return {"color": color, "linestyle": dash}
 
 
+def text_size(scale: float = 1.0) -> float:
+    """``scale`` times ``rcParams["font.size"]``: every size of text in the pictures.
+
+    No picture hard-codes a size in points, so a lecturer's font size of 16 points makes
+    every label, legend and title larger in proportion (at matplotlib's default of 10
+    points, ``text_size(0.9)`` is 9 points).
+
+    Parameters
+    ----------
+    scale : float
+        The size relative to ``rcParams["font.size"]``.
+
+    Examples
+    --------
+    >>> import matplotlib as mpl
+    >>> with mpl.rc_context({"font.size": 16}):
+    ...     text_size(0.5)
+    8.0
+    """
+    import matplotlib as mpl
+
+    return round(float(scale) * float(mpl.rcParams["font.size"]), 6)
+
+
 def time_grid(t: tuple[float, float] | np.typing.ArrayLike, num: int) -> np.ndarray:
     """``num`` times over the span ``t = (start, stop)``, or the times ``t`` themselves.
 
@@ -108,7 +138,9 @@ def time_grid(t: tuple[float, float] | np.typing.ArrayLike, num: int) -> np.ndar
     return arr
 
 
-def omega_grid(omega: tuple[float, float], num: int, m: Any, k: Any) -> np.ndarray:
+def omega_grid(
+    omega: tuple[float, float], num: int, m: Any, k: Any, *, log: bool = False
+) -> np.ndarray:
     """``num`` frequencies over ``omega``, plus ``sqrt(k/m)`` when it lies inside.
 
     With the natural frequency on the grid, a phase curve passes exactly through
@@ -117,18 +149,23 @@ def omega_grid(omega: tuple[float, float], num: int, m: Any, k: Any) -> np.ndarr
     Parameters
     ----------
     omega : (float, float)
-        The span ``(low, high)`` (rad/s).
+        The span ``(low, high)`` (rad/s; ``low > 0`` when ``log``).
     num : int
         How many frequencies, before ``sqrt(k/m)`` is added.
     m, k : number
         The mass and the spring constant.
+    log : bool
+        Space the frequencies evenly in log (for a log frequency axis).
 
     Examples
     --------
     >>> omega_grid((1.0, 3.0), 2, m=1, k=4).tolist()
     [1.0, 2.0, 3.0]
+    >>> omega_grid((0.1, 10.0), 3, m=1, k=4, log=True).tolist()
+    [0.1, 1.0, 2.0, 10.0]
     """
-    w = np.linspace(float(omega[0]), float(omega[1]), num)
+    lo, hi = float(omega[0]), float(omega[1])
+    w = np.geomspace(lo, hi, num) if log else np.linspace(lo, hi, num)
     w0 = math.sqrt(float(k) / float(m))
     if w[0] < w0 < w[-1]:
         w = np.union1d(w, [w0])
@@ -178,6 +215,7 @@ def new_figure(
     >>> new_figure((6.4, 4.0), 10).canvas.get_width_height()
     (64, 40)
     """
+    require("matplotlib", purpose="the pictures")
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -186,8 +224,43 @@ def new_figure(
     return fig
 
 
+def as_systems(systems: Any) -> list[Oscillator]:
+    """One Oscillator or a sequence of them, as a list; a TypeError naming ``systems``.
+
+    Parameters
+    ----------
+    systems : Oscillator or sequence of Oscillator
+        What a plotting function was given.
+
+    Examples
+    --------
+    >>> from oscillation import Oscillator
+    >>> len(as_systems(Oscillator(1, 2, 1))), len(as_systems([Oscillator(1, 2, 1)] * 2))
+    (1, 2)
+    >>> as_systems((1, 2, 3))
+    Traceback (most recent call last):
+    ...
+    TypeError: systems must be an Oscillator or a non-empty sequence of them, got (1, 2, 3)
+    """
+    from collections.abc import Sequence
+
+    from .model import Oscillator
+
+    if isinstance(systems, Oscillator):
+        return [systems]
+    items = list(systems) if isinstance(systems, Sequence) and not isinstance(systems, str) else []
+    if not items or not all(isinstance(s, Oscillator) for s in items):
+        raise TypeError(
+            f"systems must be an Oscillator or a non-empty sequence of them, got {systems!r}"
+        )
+    return items
+
+
 def axes_or_new(ax: Axes | None) -> Axes:
     """``ax`` itself, or the Axes of a new pyplot figure (which a notebook shows).
+
+    The new figure has the constrained layout, so that no label is clipped, also
+    with a larger ``rcParams["font.size"]``.
 
     Parameters
     ----------
@@ -202,9 +275,8 @@ def axes_or_new(ax: Axes | None) -> Axes:
     """
     if ax is not None:
         return ax
-    import matplotlib.pyplot as plt
-
-    return plt.figure().add_subplot()
+    plt = require("matplotlib.pyplot", purpose="the plots")
+    return plt.figure(layout="constrained").add_subplot()
 
 
 def frame_count(frames: Any, name: str = "frames") -> int:
