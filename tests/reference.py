@@ -119,3 +119,55 @@ def states(params, times, x0=0.0, v0=0.0, force=()) -> tuple[list[float], list[f
         xs.append(float(x))
         vs.append(float(v))
     return xs, vs
+
+
+def sampled_states(
+    params: tuple[float, float, float], times, values, out_times
+) -> tuple[list[float], list[float]]:
+    """``(xs, vs)`` at ``out_times`` under the piecewise-linear force through the samples.
+
+    The force is ``values`` interpolated linearly on ``[times[0], times[-1]]`` and zero
+    outside; the system starts from rest. Each piece ``f_j + s_j tau`` is two more
+    states, ``f' = s``, ``s' = 0``: ``expm(M h)`` of the 4x4 matrix
+    ``[[A, (b, 0)], [0, [[0, 1], [0, 0]]]]`` carries ``(x, v, f_j, s_j)`` across it,
+    at 50 digits (one matrix exponential per distinct piece length).
+    """
+    with mp.workdps(DPS):
+        m, r, k = (mpf(p) for p in params)
+        big = [
+            [mpf(0), mpf(1), mpf(0), mpf(0)],
+            [-k / m, -r / m, 1 / m, mpf(0)],
+            [mpf(0), mpf(0), mpf(0), mpf(1)],
+            [mpf(0), mpf(0), mpf(0), mpf(0)],
+        ]
+        ts = [mpf(float(v)) for v in times]
+        fs = [mpf(float(v)) for v in values]
+        cache: dict = {}
+
+        def carry(state, tau):
+            if tau not in cache:
+                cache[tau] = _expm(big, tau)
+            return cache[tau] * mpmath.matrix(state)
+
+        knots = [(mpf(0), mpf(0))]
+        for j in range(len(ts) - 1):
+            h = ts[j + 1] - ts[j]
+            slope = (fs[j + 1] - fs[j]) / h
+            y = carry([knots[j][0], knots[j][1], fs[j], slope], h)
+            knots.append((y[0], y[1]))
+        xs, vs = [], []
+        for t in out_times:
+            t = mpf(float(t))
+            if t < ts[0]:
+                xs.append(0.0)
+                vs.append(0.0)
+                continue
+            j = max(i for i in range(len(ts)) if ts[i] <= t)
+            if j == len(ts) - 1:
+                f = slope = mpf(0)
+            else:
+                f, slope = fs[j], (fs[j + 1] - fs[j]) / (ts[j + 1] - ts[j])
+            y = _expm(big, t - ts[j]) * mpmath.matrix([knots[j][0], knots[j][1], f, slope])
+            xs.append(float(y[0]))
+            vs.append(float(y[1]))
+        return xs, vs

@@ -19,7 +19,7 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-from .forcing import Force, ForceSum, Harmonic, Impulse, Pulse, Step
+from .forcing import Force, ForceSum, Harmonic, Impulse, Pulse, Sampled, Step
 from .model import Damping, Oscillator
 
 __version__ = "0.1.0"
@@ -32,11 +32,11 @@ __all__ = [
     "Impulse",
     "Oscillator",
     "Pulse",
+    "Sampled",
     "Step",
-    "omega",
-    "s",
-    "t",
 ]
+# t, s and omega (the sympy symbols) are attributes, not in __all__: ``from oscillation
+# import *`` must not replace a student's own ``t`` (a time array, say)
 
 _SUBMODULES = {
     "response",
@@ -53,6 +53,7 @@ _SUBMODULES = {
     "figures",
     "cli",
     "explore",
+    "sampled",
 }
 _SYMBOLS = {"t", "s", "omega"}
 

@@ -1,8 +1,15 @@
-"""Driving forces ``f(t)``: plain frozen dataclasses; ``+`` makes their sum.
+"""Driving forces ``f(t)``: plain frozen dataclasses; ``+``, ``-`` and ``*`` make new ones.
 
 The numeric and symbolic layers read these fields; the classes themselves know
-nothing of numpy or sympy, except :meth:`Force.__call__`, which evaluates the
-force's ordinary (non-impulsive) part on an array for plotting.
+nothing of sympy, except :meth:`Force.__call__`, which evaluates the force's ordinary
+(non-impulsive) part on an array for plotting (numpy), and :class:`Sampled`, which
+holds its samples as numpy arrays.
+
+Force algebra is exact: ``c * f`` for a real number ``c`` is a force of the same
+class with its size (``strength``, ``amplitude`` or ``values``) multiplied by ``c``
+(``3 * Step(2, at=1) == Step(6, at=1)``; ints, Fractions and sympy numbers stay
+exact), a sum is scaled term by term, ``-f`` is ``(-1) * f`` and ``f - g`` is
+``f + (-1) * g``.
 
 Every layer checks a force with :func:`check_force` and then handles each term
 in one ``match`` statement over the classes of :data:`ELEMENTARY`, whose default
@@ -11,6 +18,7 @@ case raises :func:`unknown_term`; a new force class is a new case in each layer.
 
 from __future__ import annotations
 
+import dataclasses
 import numbers
 import sys
 from dataclasses import KW_ONLY, dataclass
@@ -21,11 +29,37 @@ from ._numbers import Number, as_array, check_number, is_sympy
 if TYPE_CHECKING:
     import numpy as np
 
-__all__ = ["ELEMENTARY", "Force", "ForceSum", "Harmonic", "Impulse", "Pulse", "Step"]
+__all__ = [
+    "ELEMENTARY",
+    "Force",
+    "ForceSum",
+    "Harmonic",
+    "Impulse",
+    "Pulse",
+    "Sampled",
+    "Step",
+]
+
+
+def _check_factor(factor: object) -> Number:
+    """``factor`` if it is a real number (not a bool, a string, a force or an array)."""
+    if isinstance(factor, bool) or not (
+        isinstance(factor, numbers.Real)
+        or (is_sympy(factor) and getattr(factor, "is_number", False))
+    ):
+        raise TypeError(
+            f"a force can only be multiplied by a real number, got the factor {factor!r} "
+            f"({type(factor).__name__})"
+        )
+    return check_number("factor", factor)
 
 
 class Force:
     """Base class of the driving forces; ``f + g`` is their :class:`ForceSum`.
+
+    ``c * f`` and ``f * c`` scale a force by a real number ``c``, ``-f`` negates it and
+    ``f - g`` is ``f + (-1) * g``; the size of each term is multiplied, so exact
+    numbers stay exact.
 
     Examples
     --------
@@ -34,7 +68,17 @@ class Force:
     3
     >>> sum([Impulse(at=1), Impulse(at=2)]).terms == (Impulse(at=1), Impulse(at=2))
     True
+    >>> 3 * Step(2, at=1)
+    Step(amplitude=6, at=1)
+    >>> (Step() - Step(at=2)).terms
+    (Step(amplitude=1, at=0), Step(amplitude=-1, at=2))
+    >>> Step() * "3"
+    Traceback (most recent call last):
+    ...
+    TypeError: a force can only be multiplied by a real number, got the factor '3' (str)
     """
+
+    __array_ufunc__ = None  # numpy defers to __rmul__: an array factor is refused there
 
     @property
     def terms(self) -> tuple[Force, ...]:
@@ -56,6 +100,26 @@ class Force:
         if isinstance(other, int) and not isinstance(other, bool) and other == 0:
             return self  # so that sum([...]) works
         return NotImplemented
+
+    def __mul__(self, factor: object) -> Force:
+        return self._scaled(_check_factor(factor))
+
+    __rmul__ = __mul__
+
+    def __neg__(self) -> Force:
+        return self._scaled(-1)
+
+    def __sub__(self, other: object) -> ForceSum:
+        if not isinstance(other, Force):
+            return NotImplemented
+        return self + (-1) * other
+
+    def _scaled(self, factor: Number) -> Force:
+        """The force times a checked real number (a new instance: the size multiplied)."""
+        field = _SIZE.get(type(self))
+        if field is None:
+            raise TypeError(f"cannot scale the force {self!r} ({type(self).__name__})")
+        return dataclasses.replace(self, **{field: factor * getattr(self, field)})
 
     def __call__(self, t: np.typing.ArrayLike) -> np.ndarray:
         """The force's value at times ``t >= 0`` (an impulse, having no point values, gives 0).
@@ -210,7 +274,7 @@ class Step(Force):
 
 @dataclass(frozen=True)
 class Harmonic(Force):
-    """A periodic force ``amplitude * cos(omega t)`` (or ``sin`` with ``kind="sin"``), from t = 0.
+    """A periodic force ``amplitude * cos(omega t + phase)`` (or ``sin``), from t = 0.
 
     Parameters
     ----------
@@ -220,11 +284,17 @@ class Harmonic(Force):
         Angular frequency (rad/s), ``omega > 0``.
     kind : {"cos", "sin"}, keyword-only
         Which of the two.
+    phase : number, keyword-only
+        The phase ``phi`` (rad) at ``t = 0``; exact numbers such as ``sympy.pi / 3``
+        stay exact in the symbolic layer.
 
     Examples
     --------
     >>> Harmonic(2, 2, kind="sin")([0.0])
     array([0.])
+    >>> import math
+    >>> Harmonic(2, 1, phase=math.pi / 3)(0.0).round(12)  # 2 cos(pi/3)
+    np.float64(1.0)
     >>> Harmonic(2, 2, kind="tan")
     Traceback (most recent call last):
     ...
@@ -235,18 +305,20 @@ class Harmonic(Force):
     omega: Number
     _: KW_ONLY
     kind: str = "cos"
+    phase: Number = 0
 
     def __post_init__(self) -> None:
         check_number("amplitude", self.amplitude)
         check_number("omega", self.omega, positive=True)
         if self.kind not in ("cos", "sin"):
             raise ValueError(f"kind must be 'cos' or 'sin', got {self.kind!r}")
+        check_number("phase", self.phase)
 
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
 
         wave = np.cos if self.kind == "cos" else np.sin
-        return float(self.amplitude) * wave(float(self.omega) * t)
+        return float(self.amplitude) * wave(float(self.omega) * t + float(self.phase))
 
 
 @dataclass(frozen=True)
@@ -283,9 +355,122 @@ class ForceSum(Force):
         """
         return self.parts
 
+    def _scaled(self, factor: Number) -> ForceSum:
+        return ForceSum(tuple(term._scaled(factor) for term in self.parts))
 
-ELEMENTARY: tuple[type[Force], ...] = (Impulse, Pulse, Step, Harmonic)
+
+def _samples(name: str, value: Any) -> np.ndarray:
+    """``value`` as a read-only 1-d float64 copy with finite entries, or a clear error."""
+    import numpy as np
+
+    if isinstance(value, (str, bytes, Force)) or value is None or is_sympy(value):
+        raise TypeError(f"{name} must be a 1-d array of real numbers, got {value!r}")
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "iuf" or arr.ndim != 1:
+        what = f"dtype {arr.dtype}" if arr.ndim == 1 else f"shape {arr.shape}"
+        raise TypeError(f"{name} must be a 1-d array of real numbers, got an array of {what}")
+    arr = np.array(arr, dtype=np.float64)  # a copy: the caller's array may change later
+    bad = np.flatnonzero(~np.isfinite(arr))
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError(f"{name} must be finite, got {name}[{i}] = {float(arr[i])!r}")
+    arr.flags.writeable = False
+    return arr
+
+
+@dataclass(frozen=True, eq=False)
+class Sampled(Force):
+    """A force given by samples: piecewise linear between them, **zero outside**.
+
+    ``f(t)`` is the linear interpolation of ``values`` on ``[times[0], times[-1]]``
+    and 0 elsewhere, so it jumps from 0 to ``values[0]`` at the first sample and
+    from ``values[-1]`` to 0 just after the last (append a zero sample to avoid a
+    jump). This is the input of MATLAB's ``lsim`` and of python-control's
+    ``forced_response(sys, T, U)``, a measured force. Its response is computed
+    exactly, segment by segment (:mod:`oscillation.sampled`).
+
+    Parameters
+    ----------
+    times : array_like
+        At least 2 sample times, finite, ``>= 0`` and strictly increasing (s).
+    values : array_like
+        The force at those times (N), finite, as many as ``times``.
+
+    Examples
+    --------
+    >>> f = Sampled([0, 1, 2], [0.0, 2.0, 2.0])
+    >>> f([0.5, 1.5, 2.0, 2.5])
+    array([1., 2., 2., 0.])
+    >>> 2 * f == Sampled([0, 1, 2], [0.0, 4.0, 4.0])
+    True
+    >>> Sampled([0, 1, 1], [1, 2, 3])
+    Traceback (most recent call last):
+    ...
+    ValueError: times must be strictly increasing, got times[2] = 1.0 after times[1] = 1.0
+    """
+
+    times: np.ndarray
+    values: np.ndarray
+
+    def __post_init__(self) -> None:
+        import numpy as np
+
+        times = _samples("times", self.times)
+        values = _samples("values", self.values)
+        if times.size < 2:
+            raise ValueError(f"times must hold at least 2 samples, got {times.size}")
+        if values.size != times.size:
+            raise ValueError(
+                f"values must have as many entries as times ({times.size}), got {values.size}"
+            )
+        if times[0] < 0:
+            raise ValueError(f"times must be non-negative, got times[0] = {float(times[0])!r}")
+        down = np.flatnonzero(np.diff(times) <= 0)
+        if down.size:
+            i = int(down[0]) + 1
+            raise ValueError(
+                f"times must be strictly increasing, got times[{i}] = {float(times[i])!r} "
+                f"after times[{i - 1}] = {float(times[i - 1])!r}"
+            )
+        object.__setattr__(self, "times", times)
+        object.__setattr__(self, "values", values)
+
+    def __eq__(self, other: object) -> bool:
+        import numpy as np
+
+        if not isinstance(other, Sampled):
+            return NotImplemented
+        return bool(
+            np.array_equal(self.times, other.times) and np.array_equal(self.values, other.values)
+        )
+
+    def __hash__(self) -> int:
+        return hash((self.times.tobytes(), self.values.tobytes()))
+
+    def __repr__(self) -> str:
+        t0, t1 = float(self.times[0]), float(self.times[-1])
+        return f"Sampled(<{self.times.size} samples on [{t0!r}, {t1!r}]>)"
+
+    def _scaled(self, factor: Number) -> Sampled:
+        return Sampled(self.times, float(factor) * self.values)
+
+    def _values(self, t: np.ndarray) -> np.ndarray:
+        import numpy as np
+
+        inside = (t >= self.times[0]) & (t <= self.times[-1])
+        return np.where(inside, np.interp(t, self.times, self.values), 0.0)
+
+
+ELEMENTARY: tuple[type[Force], ...] = (Impulse, Pulse, Step, Harmonic, Sampled)
 """The force classes with closed-form responses; every term of a force must be one."""
+
+_SIZE: dict[type[Force], str] = {
+    Impulse: "strength",
+    Pulse: "strength",
+    Step: "amplitude",
+    Harmonic: "amplitude",
+}
+"""The field that scaling multiplies, for each class that scales by ``replace``."""
 
 
 def unknown_term(term: object) -> TypeError:
@@ -294,8 +479,8 @@ def unknown_term(term: object) -> TypeError:
     Examples
     --------
     >>> print(unknown_term("wind"))
-    force must be a known force class (Impulse, Pulse, Step, Harmonic) or a sum of them,
-    got the term 'wind' (str)
+    force must be a known force class (Impulse, Pulse, Step, Harmonic, Sampled) or a sum
+    of them, got the term 'wind' (str)
     """
     names = ", ".join(cls.__name__ for cls in ELEMENTARY)
     return TypeError(
@@ -339,8 +524,8 @@ def check_force(
     >>> check_force("Step()")
     Traceback (most recent call last):
     ...
-    TypeError: force must be a Force (Impulse, Pulse, Step, Harmonic or a sum of them),
-    got the string 'Step()' (strings are never parsed)
+    TypeError: force must be a Force (Impulse, Pulse, Step, Harmonic, Sampled or a sum of
+    them), got the string 'Step()' (strings are never parsed)
     """
     if force is None:
         return None
@@ -357,7 +542,7 @@ def check_force(
         or (isinstance(force, numbers.Number) and not isinstance(force, bool))
     ):
         return force
-    what = "a Force (Impulse, Pulse, Step, Harmonic or a sum of them)"
+    what = "a Force (Impulse, Pulse, Step, Harmonic, Sampled or a sum of them)"
     if allow_callable:
         what += " or a Python callable f(t)"
     if allow_expression:

@@ -46,6 +46,7 @@ from .forcing import (
     Harmonic,
     Impulse,
     Pulse,
+    Sampled,
     Step,
     check_force,
     check_harmonic,
@@ -257,12 +258,18 @@ def _expm1_over(z: complex, t: np.ndarray, tmax: float) -> np.ndarray:
     return np.expm1(z * t) / z
 
 
+def _phasor(force: Harmonic) -> complex:
+    """``cf`` with ``f(t) = Re[cf e^{i w t}]``: ``F0 e^{i phi}``, times ``-i`` for a sine."""
+    f0, phi = float(force.amplitude), float(force.phase)
+    cf = complex(f0 * math.cos(phi), f0 * math.sin(phi)) if phi else complex(f0)
+    return cf if force.kind == "cos" else complex(cf.imag, -cf.real)
+
+
 def _harmonic(
     system: Oscillator, c: _Consts, force: Harmonic, t: np.ndarray, want: str
 ) -> np.ndarray:
     w, detune, wd2_minus_w2 = _harmonic_numbers(system, force)
-    f0 = float(force.amplitude)
-    cf = complex(f0) if force.kind == "cos" else complex(0.0, -f0)  # f = Re[cf e^{iwt}]
+    cf = _phasor(force)  # f = Re[cf e^{iwt}]
     out = np.zeros_like(t)
     near = np.zeros(t.shape, dtype=bool)
     delta = 0.0
@@ -302,19 +309,22 @@ def _harmonic(
 def _closed_form(
     system: Oscillator, t: np.ndarray, x0: float, v0: float, force: Force | None, want: str
 ) -> np.ndarray:
+    from .sampled import _piecewise, _sampled_pieces
+
     c = _consts(system)
     m = c.m
     free: dict[float, list[float]] = {0.0: [x0, v0]}
     steps: dict[float, float] = {}
     pulses: list[tuple[float, float, float, tuple[float, float]]] = []
     harmonics: list[Harmonic] = []
+    sampled: list[Sampled] = []
     for term in force.terms if force is not None else ():
         match term:
             case Impulse():
                 free.setdefault(float(term.at), [0.0, 0.0])[1] += float(term.strength) / m
             case Step():
                 at = float(term.at)
-                steps[at] = steps.get(at, 0.0) + float(term.amplitude) / m
+                steps[at] = steps.get(at, 0.0) + float(term.amplitude)
             case Pulse():
                 at, width = float(term.at), float(term.width)
                 h = float(term.strength) / width / m
@@ -323,6 +333,8 @@ def _closed_form(
                 pulses.append((at, width, h, after))
             case Harmonic():
                 harmonics.append(term)
+            case Sampled():
+                sampled.append(term)
             case _:
                 raise unknown_term(term)
 
@@ -345,12 +357,14 @@ def _closed_form(
     for at, (x, v) in free.items():
         if x != 0.0 or v != 0.0:
             add(at, lambda tau, x=x, v=v: basis(c, tau, x, v))
-    for at, height in steps.items():
-        if height != 0.0:
-            fn = _psi if want == "x" else _phi1
-            add(at, lambda tau, h=height, fn=fn: h * fn(c, tau))
     if out is None:
         out = np.zeros_like(flat)
+    if steps:  # one piecewise-constant force: a step that cancels leaves free motion
+        knots = np.array(sorted(steps))
+        level = np.cumsum([steps[at] for at in knots])
+        out += _piecewise(c, knots, level, np.zeros_like(level), flat, want)
+    for term in sampled:
+        out += _piecewise(c, term.times, *_sampled_pieces(term.times, term.values), flat, want)
     for at, width, height, (xw, vw) in pulses:
         if height == 0.0:
             continue
@@ -520,9 +534,9 @@ def velocity(
 class SteadyState:
     """The periodic part ``amplitude * cos(omega t + phase)`` of a harmonically driven response.
 
-    For ``Harmonic(F0, w, kind="cos")``, ``amplitude = F0 |H(i w)|`` (signed like
-    ``F0``) and ``phase = arg H(i w)`` in ``[-pi, 0]``; for ``kind="sin"``, since
-    ``sin(w t) = cos(w t - pi/2)``, the phase is ``arg H(i w) - pi/2``.
+    For ``Harmonic(F0, w, kind="cos", phase=phi)``, ``amplitude = F0 |H(i w)|`` (signed
+    like ``F0``) and ``phase = arg H(i w) + phi`` (``arg H`` in ``[-pi, 0]``); for
+    ``kind="sin"``, since ``sin(w t) = cos(w t - pi/2)``, it is ``arg H(i w) + phi - pi/2``.
 
     Parameters
     ----------
@@ -648,13 +662,13 @@ def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
     system : Oscillator
         The oscillator.
     force : Harmonic
-        ``F0 cos(w t)`` or ``F0 sin(w t)``.
+        ``F0 cos(w t + phi)`` or ``F0 sin(w t + phi)``.
 
     Returns
     -------
     SteadyState
-        With ``amplitude = F0 |H(i w)|``, ``phase = arg H(i w)`` (minus ``pi/2`` for
-        a sine), ``omega = w``; callable on ``t``.
+        With ``amplitude = F0 |H(i w)|``, ``phase = arg H(i w) + phi`` (minus ``pi/2``
+        for a sine), ``omega = w``; callable on ``t``.
 
     Raises
     ------
@@ -682,5 +696,5 @@ def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
             f"no steady state: the undamped system is driven at its natural frequency "
             f"omega = {force.omega!r}; response() gives the growing t sin(w t) solution"
         )
-    phase = float(phase) if force.kind == "cos" else float(phase) - math.pi / 2
+    phase = float(phase) + float(force.phase) - (0.0 if force.kind == "cos" else math.pi / 2)
     return SteadyState(float(force.amplitude) * float(mag), phase, w, system, force)

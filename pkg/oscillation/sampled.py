@@ -1,0 +1,161 @@
+"""Exact responses to piecewise-linear forces: a :class:`~oscillation.Sampled` force, sums of steps.
+
+numpy only; :func:`oscillation.response.response` calls it. A piecewise-linear force
+is given by knots ``T_0 < T_1 < ... < T_{n-1}`` and, on each piece
+``[T_j, T_{j+1})``, ``f(T_j + tau) = f_j + s_j tau`` (the last piece lasts for ever:
+``f = s = 0`` after a sampled force, the total height after a sum of steps). From rest
+at ``T_0``, the state ``(X_j, V_j)`` at each knot is carried to the next exactly::
+
+    X_{j+1} = X_j phi0(h) + V_j phi1(h) + (f_j Psi(h) + s_j Psi2(h)) / m
+    V_{j+1} = X_j phi0'(h) + V_j phi1'(h) + (f_j phi1(h) + s_j Psi(h)) / m
+
+with ``h = T_{j+1} - T_j``, and between knots the same formulas with ``tau`` for ``h``
+give ``x(t)``, ``x'(t)`` from the piece's start state. ``phi0``, ``phi1`` and ``Psi``
+(the step response times ``m``) are :mod:`oscillation.response`'s stable basis
+functions; ``Psi2``, the integral of ``Psi`` (the ramp response times ``m``), is here:
+
+- for ``tau max(|s2|, a + w0) < 1`` its Taylor series (from the recursion of the
+  impulse response's coefficients), with full relative accuracy for narrow pieces;
+- far overdamped (``g > a/2``): ``(G(s1) - G(s2)) / (s1 - s2)`` with
+  ``G(s) = (expm1(s tau) - s tau) / s^2``, no stiff cancellation;
+- otherwise ``(tau - phi1 - 2 a Psi) / w0^2`` (integrate the equation of ``Psi`` once),
+  which cancels at most a few digits there.
+
+No difference of two large responses is ever formed: a force that returns to zero
+leaves free motion from the state it left, as a :class:`~oscillation.Pulse` does, so
+``Step(1) - Step(1, at=2)`` keeps the digits of the pulse. The propagation is one
+loop over the pieces in Python floats (each piece's coefficients computed by numpy
+for all pieces at once); the evaluation on the output times is vectorized.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+import numpy as np
+
+from .response import _Consts, _free_v, _free_x, _horner, _phi1, _psi
+
+__all__: list[str] = []
+
+_TERMS = 24
+
+
+@lru_cache(maxsize=64)
+def _psi2_series(c: _Consts) -> tuple[float, ...]:
+    """Coefficients ``b_j`` of ``Psi2(tau) = tau^3 sum_j b_j tau^j``.
+
+    ``phi1 = sum_n c_n tau^n`` with ``c_0 = 0``, ``c_1 = 1`` and
+    ``c_{n+2} = -(2 a (n+1) c_{n+1} + w0^2 c_n) / ((n+1)(n+2))``; ``Psi2`` integrates it twice.
+    """
+    coef = [0.0, 1.0]
+    for n in range(_TERMS):
+        coef.append(-(2.0 * c.a * (n + 1) * coef[n + 1] + c.w0sq * coef[n]) / ((n + 1) * (n + 2)))
+    return tuple(coef[j + 1] / ((j + 2) * (j + 3)) for j in range(_TERMS))
+
+
+_G_SERIES = tuple(1.0 / math.factorial(n + 2) for n in range(20))
+
+
+def _g(s: float, tau: np.ndarray) -> np.ndarray:
+    """``G(s, tau) = (expm1(s tau) - s tau) / s^2``, with its series for ``|s| tau < 1``."""
+    out = np.empty_like(tau)
+    small = tau * abs(s) < 1.0
+    ts = tau[small]
+    out[small] = ts * ts * _horner(_G_SERIES, s * ts)
+    tl = tau[~small]
+    out[~small] = (np.expm1(s * tl) - s * tl) / (s * s)
+    return out
+
+
+def _psi2(c: _Consts, tau: np.ndarray) -> np.ndarray:
+    """``Psi2(tau) = integral_0^tau Psi``: the displacement under the force ``m tau`` from rest."""
+    out = np.empty_like(tau)
+    rate = max(-c.s2, c.a + math.sqrt(c.w0sq))
+    small = tau * rate < 1.0
+    ts = tau[small]
+    out[small] = ts**3 * _horner(_psi2_series(c), ts)
+    tl = tau[~small]
+    if tl.size:
+        if c.case == "over" and c.g > 0.5 * c.a:
+            out[~small] = (_g(c.s1, tl) - _g(c.s2, tl)) / (2.0 * c.g)
+        else:
+            out[~small] = (tl - _phi1(c, tl) - 2.0 * c.a * _psi(c, tl)) / c.w0sq
+    return out
+
+
+def _states(
+    c: _Consts, knots: np.ndarray, level: np.ndarray, slope: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(X_j, V_j)`` at every knot, from rest at the first (forces in N, slopes in N/s)."""
+    n = knots.size
+    xs = np.zeros(n)
+    vs = np.zeros(n)
+    if n < 2:
+        return xs, vs
+    h = np.diff(knots)
+    f, sl = level[:-1], slope[:-1]
+    psi = _psi(c, h)
+    ux = (f * psi + sl * _psi2(c, h)) / c.m
+    uv = (f * _phi1(c, h) + sl * psi) / c.m
+    rows = (
+        _free_x(c, h, 1.0, 0.0).tolist(),
+        _free_x(c, h, 0.0, 1.0).tolist(),
+        _free_v(c, h, 1.0, 0.0).tolist(),
+        _free_v(c, h, 0.0, 1.0).tolist(),
+        ux.tolist(),
+        uv.tolist(),
+    )
+    x = v = 0.0
+    out_x, out_v = [0.0], [0.0]
+    for p00, p01, p10, p11, dx, dv in zip(*rows, strict=True):
+        x, v = p00 * x + p01 * v + dx, p10 * x + p11 * v + dv
+        out_x.append(x)
+        out_v.append(v)
+    return np.array(out_x), np.array(out_v)
+
+
+def _piecewise(
+    c: _Consts,
+    knots: np.ndarray,
+    level: np.ndarray,
+    slope: np.ndarray,
+    t: np.ndarray,
+    want: str,
+) -> np.ndarray:
+    """``x(t)`` (``want="x"``) or ``x'(t)`` under the piecewise-linear force, from rest.
+
+    ``t`` is a flat float array; before the first knot the response is 0.
+    """
+    xs, vs = _states(c, knots, level, slope)
+    out = np.zeros_like(t)
+    j = np.searchsorted(knots, t, side="right") - 1
+    inside = j >= 0
+    if not inside.any():
+        return out
+    j = j[inside]
+    tau = t[inside] - knots[j]
+    f, sl = level[j], slope[j]
+    ramps = bool(np.any(sl))
+    if want == "x":
+        part = xs[j] * _free_x(c, tau, 1.0, 0.0) + vs[j] * _free_x(c, tau, 0.0, 1.0)
+        forced = f * _psi(c, tau)
+        if ramps:
+            forced += sl * _psi2(c, tau)
+    else:
+        part = xs[j] * _free_v(c, tau, 1.0, 0.0) + vs[j] * _free_v(c, tau, 0.0, 1.0)
+        forced = f * _phi1(c, tau)
+        if ramps:
+            forced += sl * _psi(c, tau)
+    out[inside] = part + forced / c.m
+    return out
+
+
+def _sampled_pieces(times: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(level, slope)`` per knot of a sampled force: linear pieces, then 0 after the last."""
+    level = values.copy()
+    level[-1] = 0.0
+    slope = np.zeros_like(values)
+    slope[:-1] = np.diff(values) / np.diff(times)
+    return level, slope
