@@ -273,6 +273,7 @@ class Oscillator:
         x0: Number = 0,
         v0: Number = 0,
         force: Force | Any | None = None,
+        **options: Any,
     ) -> np.ndarray:
         """The displacement ``x(t)`` from ``x(0) = x0``, ``x'(0) = v0`` under ``force``.
 
@@ -288,6 +289,9 @@ class Oscillator:
             The initial displacement (m) and velocity (m/s).
         force : Force, optional
             The driving force (N): a force class, a sum of them, or a Python callable ``f(t)``.
+        **options
+            ``max_step`` and ``breakpoints`` for a callable force, as in
+            :func:`oscillation.response.response`.
 
         Examples
         --------
@@ -296,7 +300,7 @@ class Oscillator:
         """
         from .response import response
 
-        return response(self, t, x0=x0, v0=v0, force=force)
+        return response(self, t, x0=x0, v0=v0, force=force, **options)
 
     def velocity(
         self,
@@ -304,6 +308,7 @@ class Oscillator:
         x0: Number = 0,
         v0: Number = 0,
         force: Force | Any | None = None,
+        **options: Any,
     ) -> np.ndarray:
         """The velocity ``x'(t)``; see :meth:`response` and :func:`oscillation.response.velocity`.
 
@@ -315,6 +320,8 @@ class Oscillator:
             The initial displacement (m) and velocity (m/s).
         force : Force, optional
             The driving force (N), as in :meth:`response`.
+        **options
+            ``max_step`` and ``breakpoints`` for a callable force, as in :meth:`response`.
 
         Examples
         --------
@@ -323,7 +330,7 @@ class Oscillator:
         """
         from .response import velocity
 
-        return velocity(self, t, x0=x0, v0=v0, force=force)
+        return velocity(self, t, x0=x0, v0=v0, force=force, **options)
 
     def steady_state(self, force: Harmonic) -> SteadyState:
         """The periodic part of the response to a :class:`~oscillation.Harmonic` force.

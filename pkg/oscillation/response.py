@@ -382,52 +382,97 @@ def _closed_form(
     return out.reshape(t.shape)
 
 
+def _force_value(force: Callable, s: float) -> float:
+    """``force(s)`` as a float: a number, a numpy scalar or a 0-d array (``np.where``)."""
+    value = force(s)
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        value = value.item()
+    elif isinstance(value, np.generic) and value.dtype.kind in "iuf":
+        value = value.item()
+    return float(check_number("force(0)" if s == 0 else f"force({s!r})", value))
+
+
+def _check_breakpoints(breakpoints: Any) -> list[float]:
+    if breakpoints is None:
+        return []
+    arr, _ = as_array("breakpoints", breakpoints)
+    return sorted(set(arr.reshape(-1).tolist()))
+
+
 def _integrate(
-    system: Oscillator, t: np.ndarray, x0: float, v0: float, force: Callable, want: str
+    system: Oscillator,
+    t: np.ndarray,
+    x0: float,
+    v0: float,
+    force: Callable,
+    want: str,
+    options: dict[str, Any],
 ) -> np.ndarray:
-    """The one numerical path: ``solve_ivp`` (DOP853, rtol 1e-10) for a callable force."""
+    """The one numerical path: ``solve_ivp`` (DOP853, rtol 1e-10) for a callable force.
+
+    Integrated piece by piece between the sorted breakpoints, the state carried over,
+    so that no step straddles a breakpoint.
+    """
     from scipy.integrate import solve_ivp
 
     m, r, k = system.floats
-    check_number("force(0)", force(0.0))
+    _force_value(force, 0.0)
     flat = t.reshape(-1)
     if flat.size == 0:
         return np.zeros_like(t)
     grid, where = np.unique(flat, return_inverse=True)
-    start = np.array([x0, v0])
-    if grid[-1] == 0.0:
-        values = np.repeat(start[:, None], grid.size, axis=1)
-    else:
+    end = float(grid[-1])
+    edges = [0.0] + [b for b in options["breakpoints"] if 0.0 < b < end] + [end]
+    values = np.empty((2, grid.size))
+    values[:, grid == 0.0] = np.array([[x0], [v0]])
+    state = np.array([x0, v0])
+    scale = max(1.0, abs(x0), abs(v0))
+    extra = {} if options["max_step"] is None else {"max_step": options["max_step"]}
 
-        def rhs(s: float, y: np.ndarray) -> list[float]:
-            return [y[1], (float(force(s)) - r * y[1] - k * y[0]) / m]
+    def rhs(s: float, y: np.ndarray) -> list[float]:
+        return [y[1], (_force_value(force, s) - r * y[1] - k * y[0]) / m]
 
-        scale = max(1.0, abs(x0), abs(v0))
+    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+        inside = (grid > lo) & (grid <= hi)
+        pts = grid[inside] if inside.any() else np.array([hi])
         sol = solve_ivp(
             rhs,
-            (0.0, float(grid[-1])),
-            start,
+            (lo, hi),
+            state,
             method="DOP853",
-            t_eval=grid,
+            t_eval=pts if pts[-1] == hi else np.append(pts, hi),
             rtol=1e-10,
             atol=1e-12 * scale,
+            **extra,
         )
         if not sol.success:
             raise RuntimeError(f"solve_ivp failed for the callable force: {sol.message}")
-        values = sol.y
+        values[:, inside] = sol.y[:, : int(inside.sum())]
+        state = sol.y[:, -1]
     row = values[0 if want == "x" else 1]
     return row[where].reshape(t.shape)
 
 
-def _evaluate(system: Any, t: Any, x0: Any, v0: Any, force: Any, want: str) -> np.ndarray:
+def _evaluate(
+    system: Any, t: Any, x0: Any, v0: Any, force: Any, want: str, max_step: Any, breakpoints: Any
+) -> np.ndarray:
     system = check_system(system)
     arr, scalar = as_array("t", t)
     x0f = float(check_number("x0", x0))
     v0f = float(check_number("v0", v0))
     force = check_force(force, allow_callable=True)
+    if max_step is not None:
+        max_step = float(check_number("max_step", max_step, positive=True))
+    points = _check_breakpoints(breakpoints)
     if force is not None and not isinstance(force, Force):
-        out = _integrate(system, arr, x0f, v0f, force, want)
+        options = {"max_step": max_step, "breakpoints": points}
+        out = _integrate(system, arr, x0f, v0f, force, want, options)
     else:
+        if max_step is not None or breakpoints is not None:
+            raise TypeError(
+                "max_step and breakpoints are for a callable force only (the force classes "
+                f"have exact responses), got force={force!r}"
+            )
         out = _closed_form(system, arr, x0f, v0f, force, want)
     return _finish(out, scalar)
 
@@ -438,6 +483,9 @@ def response(
     x0: Number = 0,
     v0: Number = 0,
     force: Force | Callable[[float], float] | None = None,
+    *,
+    max_step: Number | None = None,
+    breakpoints: np.typing.ArrayLike | None = None,
 ) -> np.ndarray:
     """The displacement ``x(t)`` of ``m x'' + r x' + k x = f(t)``, ``x(0) = x0``, ``x'(0) = v0``.
 
@@ -452,10 +500,23 @@ def response(
         ``t = 0`` adds to ``v0``).
     force : Force, callable or None
         An :class:`~oscillation.Impulse`, :class:`~oscillation.Pulse`,
-        :class:`~oscillation.Step`, :class:`~oscillation.Harmonic`, a sum of them,
-        or a Python callable ``f(t)`` of one float. The forces have exact closed
-        forms; a callable is integrated numerically (``solve_ivp``, DOP853,
-        ``rtol=1e-10``), the only non-exact path.
+        :class:`~oscillation.Step`, :class:`~oscillation.Harmonic`,
+        :class:`~oscillation.Sampled`, a sum or multiple of them, or a Python callable
+        ``f(t)`` of one float returning a real number (a numpy scalar or a 0-d array
+        such as ``np.where(...)`` too). The force classes have exact closed forms; a
+        callable is integrated numerically (``solve_ivp``, DOP853, ``rtol=1e-10``),
+        the only non-exact path. The integrator sees the callable only where it
+        steps: a force that is nonzero only on an interval shorter than its step
+        (``lambda t: 100.0 if 5 <= t < 5.01 else 0.0``) can be missed entirely, and
+        a jump blurs the steps around it. Give ``breakpoints`` (or ``max_step``) for
+        such a callable, or better an exact force: :class:`~oscillation.Pulse`,
+        :class:`~oscillation.Step` or, for measured data, :class:`~oscillation.Sampled`.
+    max_step : float, keyword-only
+        For a callable force only: the largest step of ``solve_ivp`` (no limit by
+        default).
+    breakpoints : array_like, keyword-only
+        For a callable force only: times (``>= 0``) where it jumps or starts a burst;
+        the integration restarts at each, so that no step straddles one.
 
     Returns
     -------
@@ -470,12 +531,13 @@ def response(
         ``1e300 / rate`` (``rate`` the fastest frequency or decay rate of the system
         and its forces: the phase has no significant digit long before that).
     TypeError
-        For a ``t``, ``x0``, ``v0`` or ``force`` of the wrong type.
+        For a ``t``, ``x0``, ``v0`` or ``force`` of the wrong type, or ``max_step``,
+        ``breakpoints`` with a force that is not a callable.
 
     Examples
     --------
     >>> import numpy as np
-    >>> from oscillation import Oscillator, Impulse, Harmonic
+    >>> from oscillation import Oscillator, Impulse, Harmonic, Pulse
     >>> system = Oscillator(m=1, r=0, k=4)
     >>> response(system, [0.0, np.pi / 4], x0=1).round(12)
     array([1., 0.])
@@ -487,8 +549,19 @@ def response(
     >>> x = response(system, 10.25 * np.pi, force=Harmonic(1, 2))
     >>> bool(np.isclose(x, 10.25 * np.pi / 4))
     True
+
+    A short burst in a callable is found only between breakpoints (the exact
+    equivalent is ``Pulse(1, width=0.01, at=5)``):
+
+    >>> burst = lambda s: 100.0 if 5 <= s < 5.01 else 0.0
+    >>> float(response(system, 8.0, force=burst))  # the integrator steps over it
+    0.0
+    >>> x = response(system, 8.0, force=burst, breakpoints=[5, 5.01])
+    >>> exact = response(system, 8.0, force=Pulse(1, width=0.01, at=5))
+    >>> bool(np.isclose(x, exact, rtol=1e-8))
+    True
     """
-    return _evaluate(system, t, x0, v0, force, "x")
+    return _evaluate(system, t, x0, v0, force, "x", max_step, breakpoints)
 
 
 def velocity(
@@ -497,6 +570,9 @@ def velocity(
     x0: Number = 0,
     v0: Number = 0,
     force: Force | Callable[[float], float] | None = None,
+    *,
+    max_step: Number | None = None,
+    breakpoints: np.typing.ArrayLike | None = None,
 ) -> np.ndarray:
     """The velocity ``x'(t)``: the time derivative of :func:`response`, in closed form.
 
@@ -511,6 +587,10 @@ def velocity(
     force : Force, callable or None
         As in :func:`response`. At the instant of an :class:`~oscillation.Impulse`
         the velocity already includes its jump ``strength/m``.
+    max_step : float, keyword-only
+        As in :func:`response` (callable forces only).
+    breakpoints : array_like, keyword-only
+        As in :func:`response` (callable forces only).
 
     Returns
     -------
@@ -526,7 +606,7 @@ def velocity(
     >>> velocity(system, [1.0, 1.0 + 1e-300], force=Impulse(4, at=1))
     array([2., 2.])
     """
-    return _evaluate(system, t, x0, v0, force, "v")
+    return _evaluate(system, t, x0, v0, force, "v", max_step, breakpoints)
 
 
 # -- steady state ------------------------------------------------------------------

@@ -99,21 +99,37 @@ def _states(
     psi = _psi(c, h)
     ux = (f * psi + sl * _psi2(c, h)) / c.m
     uv = (f * _phi1(c, h) + sl * psi) / c.m
-    rows = (
-        _free_x(c, h, 1.0, 0.0).tolist(),
-        _free_x(c, h, 0.0, 1.0).tolist(),
-        _free_v(c, h, 1.0, 0.0).tolist(),
-        _free_v(c, h, 0.0, 1.0).tolist(),
-        ux.tolist(),
-        uv.tolist(),
-    )
-    x = v = 0.0
-    out_x, out_v = [0.0], [0.0]
-    for p00, p01, p10, p11, dx, dv in zip(*rows, strict=True):
-        x, v = p00 * x + p01 * v + dx, p10 * x + p11 * v + dv
-        out_x.append(x)
-        out_v.append(v)
-    return np.array(out_x), np.array(out_v)
+    a, b = _free_x(c, h, 1.0, 0.0), _free_x(c, h, 0.0, 1.0)
+    cc, d = _free_v(c, h, 1.0, 0.0), _free_v(c, h, 0.0, 1.0)
+    xs[1:], vs[1:] = _affine_scan(a, b, cc, d, ux, uv)
+    return xs, vs
+
+
+def _affine_scan(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, ux: np.ndarray, uv: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """``y_{j+1} = [[a_j, b_j], [c_j, d_j]] y_j + (ux_j, uv_j)`` from ``y_0 = 0``: all ``y_{j+1}``.
+
+    A Hillis-Steele scan of the affine maps (``log2 n`` rounds of whole-array numpy):
+    after the round of shift ``k`` element ``i`` is the composition of the maps
+    ``i - 2k + 1 .. i``. The composed matrices are state transitions over longer
+    spans, bounded like the single ones (no growth: the system is stable).
+    """
+    a, b, c, d = a.copy(), b.copy(), c.copy(), d.copy()
+    ux, uv = ux.copy(), uv.copy()
+    n = ux.size
+    k = 1
+    while k < n:
+        a1, b1, c1, d1 = a[k:], b[k:], c[k:], d[k:]
+        new_x = a1 * ux[:-k] + b1 * uv[:-k] + ux[k:]
+        new_v = c1 * ux[:-k] + d1 * uv[:-k] + uv[k:]
+        if 2 * k < n:
+            a0, b0, c0, d0 = a[:-k], b[:-k], c[:-k], d[:-k]
+            new = (a1 * a0 + b1 * c0, a1 * b0 + b1 * d0, c1 * a0 + d1 * c0, c1 * b0 + d1 * d0)
+            a[k:], b[k:], c[k:], d[k:] = new
+        ux[k:], uv[k:] = new_x, new_v
+        k *= 2
+    return ux, uv
 
 
 def _piecewise(
