@@ -19,7 +19,7 @@ import math
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
-from .forcing import Force, Harmonic, Impulse, Pulse, Step, unknown_term
+from .forcing import Force, Harmonic, Impulse, Pulse, Sampled, Step, unknown_term
 
 if TYPE_CHECKING:
     from .model import Oscillator
@@ -91,9 +91,10 @@ def describe_force(force: Force | None) -> str:
     Returns
     -------
     str
-        The terms joined by ``" + "`` (``"0"`` for ``None``): an impulse as
+        The terms joined by ``" + "`` (``" − "`` before a negative one; ``"0"`` for ``None``): an impulse as
         ``S δ(t − a)``, a pulse as ``S δ_ε(t − a), ε = w``, a step as ``A u(t − a)``,
-        a harmonic force as ``F0 cos(ωt)`` or ``F0 sin(ωt)``.
+        a harmonic force as ``F0 cos(ωt)`` or ``F0 sin(ωt + φ)``, a sampled force as
+        ``sampled force (N samples on [t0, t1])``.
 
     Examples
     --------
@@ -102,6 +103,11 @@ def describe_force(force: Force | None) -> str:
     '5 δ(t − π)'
     >>> describe_force(Harmonic(2, 2, kind="sin"))
     '2 sin(2t)'
+    >>> import sympy
+    >>> describe_force(Harmonic(2, 2, phase=sympy.pi / 3) - Harmonic(1, 3, phase=-math.pi / 2))
+    '2 cos(2t + π/3) − 1 cos(3t − 1.5708)'
+    >>> describe_force(Sampled([0, 0.5, 2], [1, 2, 0]))
+    'sampled force (3 samples on [0, 2])'
     >>> describe_force(None)
     '0'
     """
@@ -119,7 +125,17 @@ def describe_force(force: Force | None) -> str:
             case Step():
                 parts.append(f"{fmt(term.amplitude)} u(t − {fmt(term.at)})")
             case Harmonic():
-                parts.append(f"{fmt(term.amplitude)} {term.kind}({fmt(term.omega)}t)")
+                shift = ""
+                if term.phase != 0:
+                    phase = fmt(term.phase)
+                    shift = f" − {phase[1:]}" if phase.startswith("-") else f" + {phase}"
+                parts.append(f"{fmt(term.amplitude)} {term.kind}({fmt(term.omega)}t{shift})")
+            case Sampled():
+                t0, t1 = fmt(term.times[0]), fmt(term.times[-1])
+                parts.append(f"sampled force ({term.times.size} samples on [{t0}, {t1}])")
             case _:
                 raise unknown_term(term)
-    return " + ".join(parts)
+    text = parts[0]
+    for part in parts[1:]:  # a negative term is subtracted: "u(t − 0) − 1 u(t − 2)"
+        text += f" − {part[1:]}" if part.startswith("-") else f" + {part}"
+    return text

@@ -15,7 +15,16 @@ import sympy
 from sympy import Add, DiracDelta, Float, Heaviside, I, Integer, cos, exp, sin
 
 from .._numbers import check_number, is_exact, to_exact_sympy, to_sympy_as_typed
-from ..forcing import Force, Harmonic, Impulse, Pulse, Step, check_force, unknown_term
+from ..forcing import (
+    Force,
+    Harmonic,
+    Impulse,
+    Pulse,
+    Sampled,
+    Step,
+    check_force,
+    unknown_term,
+)
 from ..model import Oscillator
 from ._plant import TAU, _has_float, _Plant, _pulse_response, _shifted
 from ._symbols import s, t
@@ -31,6 +40,7 @@ def _check_force(force: Any) -> Any:
         return force
     if not isinstance(force, sympy.Basic):
         return to_sympy_as_typed(check_number("force", force))
+    force = _own_time(force)
     if force.has(sympy.core.function.AppliedUndef) or force.has(sympy.Derivative):
         raise ValueError(f"force must be an explicit expression of t, got {force}")
     others = force.free_symbols - {t}
@@ -40,6 +50,51 @@ def _check_force(force: Any) -> Any:
     if force.has(I) or force.is_real is False:
         raise ValueError(f"force must be real, got {force}")
     return force
+
+
+def _own_time(expr: Any) -> Any:
+    """``expr`` with every other symbol named ``t`` (a student's own) replaced by :data:`t`.
+
+    ``sympy.Symbol("t")`` and ``Symbol("t", positive=True)`` are different symbols from
+    the package's real ``t``; the time of a force is meant, whatever its assumptions.
+    """
+    theirs = {v: t for v in expr.free_symbols if v != t and getattr(v, "name", None) == "t"}
+    return expr.xreplace(theirs) if theirs else expr
+
+
+def _harmonic_term(size: Any, w: Any, kind: str, phi: Any) -> _Term:
+    """``size cos(w t + phi)`` (or sin): ``cos(phi)`` and ``sin(phi)`` parts of the two waves."""
+    ex = to_exact_sympy
+    wave = cos if kind == "cos" else sin
+    if phi == 0:  # as before phases existed: the same expressions, printed the same
+        return _Term(
+            (size, w),
+            lambda num: num(size) * wave(num(w) * t),
+            lambda: ex(size) * (s if kind == "cos" else ex(w)) / (s**2 + ex(w) ** 2),
+            lambda plant: plant.harmonic(ex(size), ex(w), kind),
+        )
+
+    def parts() -> tuple[Any, Any]:
+        """The amplitudes of ``cos(w t)`` and ``sin(w t)`` in the force, exact."""
+        a, p = ex(size), ex(phi)
+        if kind == "cos":  # cos(wt + p) = cos p cos wt - sin p sin wt
+            return a * cos(p), -a * sin(p)
+        return a * sin(p), a * cos(p)  # sin(wt + p) = sin p cos wt + cos p sin wt
+
+    def transform() -> Any:
+        c_part, s_part = parts()
+        return (c_part * s + s_part * ex(w)) / (s**2 + ex(w) ** 2)
+
+    def response(plant: _Plant) -> Any:
+        c_part, s_part = parts()
+        return plant.harmonic(c_part, ex(w), "cos") + plant.harmonic(s_part, ex(w), "sin")
+
+    return _Term(
+        (size, w, phi),
+        lambda num: num(size) * wave(num(w) * t + num(phi)),
+        transform,
+        response,
+    )
 
 
 # -- the rectangular pulse, shared by the force classes and the paper's delta_eps ------
@@ -93,13 +148,12 @@ def _term(term: Force) -> _Term:
                 lambda: ex(size) * exp(-ex(at) * s) / s,
                 lambda plant: _shifted(plant.step(TAU, ex(size)), TAU, ex(at)),
             )
-        case Harmonic(amplitude=size, omega=w, kind=kind):
-            wave = cos if kind == "cos" else sin
-            return _Term(
-                (size, w),
-                lambda num: num(size) * wave(num(w) * t),
-                lambda: ex(size) * (s if kind == "cos" else ex(w)) / (s**2 + ex(w) ** 2),
-                lambda plant: plant.harmonic(ex(size), ex(w), kind),
+        case Harmonic(amplitude=size, omega=w, kind=kind, phase=phi):
+            return _harmonic_term(size, w, kind, phi)
+        case Sampled():
+            raise TypeError(
+                f"force {term!r} is a Sampled force, which has no symbolic form here: use "
+                "response() or velocity() (exact for its piecewise-linear interpolant)"
             )
         case _:
             raise unknown_term(term)
@@ -140,11 +194,13 @@ def force_expression(force: Any, *, exact: bool = False) -> Any:
     5*Heaviside(t - pi)/3 - 5*Heaviside(t - pi - 3)/3
     >>> force_expression(Harmonic(2, 2, kind="sin") + Impulse(at=1))
     2*sin(2*t) + DiracDelta(t - 1)
+    >>> force_expression(Harmonic(2, 2, phase=sympy.pi / 3))
+    2*cos(2*t + pi/3)
     >>> force_expression("sin(t)")
     Traceback (most recent call last):
     ...
-    TypeError: force must be a Force (Impulse, Pulse, Step, Harmonic or a sum of them)
-    or a sympy expression of t, got the string 'sin(t)' (strings are never parsed)
+    TypeError: force must be a Force (Impulse, Pulse, Step, Harmonic, Sampled or a sum of
+    them) or a sympy expression of t, got the string 'sin(t)' (strings are never parsed)
     """
     force = _check_force(force)
     num = to_exact_sympy if exact else to_sympy_as_typed
@@ -184,6 +240,8 @@ def force_transform(force: Any) -> Any:
     (1 - exp(-3*s))/(3*s)
     >>> force_transform(Harmonic(2, 2))
     2*s/(s**2 + 4)
+    >>> force_transform(Harmonic(2, 2, phase=sympy.pi / 2))  # -2 sin(2t)
+    -4/(s**2 + 4)
     >>> force_transform(t * sympy.exp(-t))
     (s + 1)**(-2)
     """

@@ -183,7 +183,8 @@ def steady_state(system: Oscillator | None = None, force: Harmonic | None = None
     amplitude, angle = amplitude_phase(system, force)
     w = to_sympy_as_typed(force.omega)
     wave = cos if force.kind == "cos" else sin
-    return amplitude * wave(w * t + angle)
+    shift = 0 if force.phase == 0 else to_sympy_as_typed(force.phase)  # the force's phase
+    return amplitude * wave(w * t + angle + shift)
 
 
 def resonance_frequency(
