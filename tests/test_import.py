@@ -60,7 +60,7 @@ def test_heavy_packages_load_on_first_use():
 # and the layers below; the rules below are checked on the source (every import
 # statement, also those inside functions, which is how heavy packages load on use).
 PARAMETERS = {"model", "forcing", "_numbers"}
-NUMERIC = {"response", "frequency", "energy", "convergence"}
+NUMERIC = {"response", "frequency", "energy", "convergence", "sampled"}
 PICTURES = {"style", "_format", "drawing", "plots", "player", "animation", "figures", "cli"}
 PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"
 

@@ -283,7 +283,7 @@ class Unknown(Force):
         ("sin(t)", TypeError, "string 'sin\\(t\\)'"),
         (object(), TypeError, "object"),
         (lambda u: u, TypeError, "function"),
-        (Unknown(), TypeError, "known force class \\(Impulse, Pulse, Step, Harmonic\\)"),
+        (Unknown(), TypeError, "known force class \\(Impulse, Pulse, Step, Harmonic, Sampled\\)"),
         (Impulse(at=1) + Unknown(), TypeError, "got the term <test_symbolic.Unknown"),
         (Eq(t, 1), TypeError, "Equality"),
         (sin(sympy.Symbol("w") * t), ValueError, "also in w"),

@@ -423,6 +423,8 @@ def _integrate(
     grid, where = np.unique(flat, return_inverse=True)
     end = float(grid[-1])
     edges = [0.0] + [b for b in options["breakpoints"] if 0.0 < b < end] + [end]
+    if end == 0.0:
+        edges = []
     values = np.empty((2, grid.size))
     values[:, grid == 0.0] = np.array([[x0], [v0]])
     state = np.array([x0, v0])
