@@ -167,7 +167,7 @@ def sampled_states(
                 f = slope = mpf(0)
             else:
                 f, slope = fs[j], (fs[j + 1] - fs[j]) / (ts[j + 1] - ts[j])
-            y = _expm(big, t - ts[j]) * mpmath.matrix([knots[j][0], knots[j][1], f, slope])
+            y = carry([knots[j][0], knots[j][1], f, slope], t - ts[j])
             xs.append(float(y[0]))
             vs.append(float(y[1]))
         return xs, vs

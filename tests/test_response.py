@@ -111,6 +111,35 @@ def _forces(params):
         (2.3 * w0),
         (),
     )
+    # a pulse written as a difference of steps: one piecewise-constant force, exact (the
+    # reference adds the two steps at 50 digits: their cancellation costs it nothing)
+    height, end = 2.0 / 1e-6, at + 1e-6
+    yield (
+        "steps-1e-6",
+        Step(height, at=at) - Step(height, at=end),
+        [("step", at, height), ("step", end, -height)],
+        0.0,
+        (at, end),
+    )
+    # a phase: A cos(wt + p) = A cos(p) cos(wt) - A sin(p) sin(wt) in the reference
+    phi = 2.0
+    yield (
+        "cos-phase-w0",
+        Harmonic(1.0, w0, phase=phi),
+        [("harmonic", math.cos(phi), w0, "cos"), ("harmonic", -math.sin(phi), w0, "sin")],
+        w0,
+        (),
+    )
+    yield (
+        "sin-phase-0.7w0",
+        Harmonic(1.5, 0.7 * w0, kind="sin", phase=-0.4),
+        [
+            ("harmonic", 1.5 * math.sin(-0.4), 0.7 * w0, "cos"),
+            ("harmonic", 1.5 * math.cos(-0.4), 0.7 * w0, "sin"),
+        ],
+        0.7 * w0,
+        (),
+    )
     total = Impulse(1.0, at=at) + Step(-1.0, at=0.5 * at) + Harmonic(1.0, 1.1 * w0)
     desc = [("impulse", at, 1.0), ("step", 0.5 * at, -1.0), ("harmonic", 1.0, 1.1 * w0, "cos")]
     yield "sum", total, desc, 1.1 * w0, (at, 0.5 * at)
@@ -360,6 +389,95 @@ def test_steady_state_needs_harmonic():
     """Only a Harmonic has a steady state: a TypeError naming force."""
     with pytest.raises(TypeError, match="force must be a Harmonic"):
         Oscillator(1, 0, 4).steady_state(Step())
+
+
+def test_pulse_as_a_difference_of_steps_keeps_its_digits():
+    """``Step(h, at=a) - Step(h, at=a + w)`` is one force: its response meets the bound that
+    the naive difference of two step responses fails (the test below), even for w = 1e-9."""
+    params = (1.0, 0.25, 4.0)
+    system = Oscillator(*params)
+    times = [0.5, 1.0, 1.0 + 5e-10, 1.5, 3.0, 7.0, 20.0]
+    for width in (1e-9, 1e-6, 0.5):
+        height, end = 2.0 / width, 1.0 + width
+        xr, vr = ref.states(params, times, force=[("step", 1.0, height), ("step", end, -height)])
+        force = Step(height, at=1.0) - Step(height, at=end)
+        _assert_close(system.response(times, force=force), xr, times, 2.0, f"x, {width}")
+        _assert_close(system.velocity(times, force=force), vr, times, 2.0, f"v, {width}")
+    # 3 Step() - Step(at=2): the level drops from 3 to 2 at t = 2
+    xr, _ = ref.states(params, times, force=[("step", 0.0, 3.0), ("step", 2.0, -1.0)])
+    _assert_close(system.response(times, force=3 * Step() - Step(at=2)), xr, times, 2.0, "3-1")
+
+
+def test_steady_state_with_a_phase():
+    """The phase of the force shifts the steady state's: amplitude F0 |H|, phase arg H + phi."""
+    params = (1.0, 0.5, 4.0)
+    system = Oscillator(*params)
+    h = 1 / complex(4 - 1.5**2, 0.5 * 1.5)  # H(1.5 i)
+    for kind, shift in (("cos", 0.0), ("sin", -math.pi / 2)):
+        ss = system.steady_state(Harmonic(2.0, 1.5, kind=kind, phase=0.7))
+        assert ss.amplitude == pytest.approx(2 * abs(h), rel=1e-14)
+        assert ss.phase == pytest.approx(math.atan2(h.imag, h.real) + 0.7 + shift, rel=1e-14)
+        # the total response minus the steady state decays: free motion
+        t = np.array([200.0, 201.3])
+        assert np.allclose(system.response(t, force=ss.force), ss(t), rtol=0, atol=1e-9)
+
+
+def test_steady_state_expr_with_an_exact_phase():
+    sympy = pytest.importorskip("sympy")
+    ss = Oscillator(1, Fraction(1, 4), 4).steady_state(Harmonic(2, 2, phase=sympy.pi / 3))
+    assert sympy.simplify(ss.expr() - 4 * sympy.sin(2 * osc.t + sympy.pi / 3)) == 0
+
+
+def test_callable_returning_numpy_scalars_and_0d_arrays():
+    """np.where gives a 0-d array, np.sin a numpy float: both are forces (solve_ivp)."""
+    params = (1.0, 0.3, 2.0)
+    system = Oscillator(*params)
+    times = [0.0, 0.5, 2.0, 4.0]
+    xr, _ = ref.states(params, times, force=[("step", 1.0, 2.0)])
+    x = system.response(times, force=lambda s: np.where(s >= 1.0, 2.0, 0.0), breakpoints=[1])
+    assert np.allclose(x, xr, rtol=0, atol=1e-8)
+    xr, _ = ref.states(params, times, force=[("harmonic", 2.0, 1.3, "sin")])
+    assert np.allclose(
+        system.response(times, force=lambda s: 2 * np.sin(np.float64(1.3) * s)), xr, atol=1e-8
+    )
+
+
+def test_breakpoints_find_a_short_burst():
+    """A burst shorter than the integrator's step is missed without breakpoints (documented),
+    found with them or with max_step; the reference is the equivalent pulse."""
+    params = (1.0, 0.2, 4.0)
+    system = Oscillator(*params)
+    burst = lambda s: 100.0 if 5 <= s < 5.01 else 0.0  # noqa: E731
+    times = [1.0, 6.0, 9.0]
+    xr, vr = ref.states(params, times, force=[("pulse", 5.0, 0.01, 1.0)])
+    assert np.abs(system.response(times, force=burst)).max() == 0.0  # the trap
+    x = system.response(times, force=burst, breakpoints=np.array([5.0, 5.01, 50.0]))
+    v = system.velocity(times, force=burst, breakpoints=[5.01, 5.0])
+    assert np.allclose(x, xr, rtol=0, atol=1e-8)
+    assert np.allclose(v, vr, rtol=0, atol=1e-8)
+    x = system.response(times, force=burst, max_step=1e-3)
+    assert np.allclose(x, xr, rtol=0, atol=1e-4)  # the edges are blurred within a step
+
+
+@pytest.mark.parametrize(
+    ("options", "error", "match"),
+    [
+        ({"max_step": 0}, ValueError, "^max_step must be positive, got 0"),
+        ({"max_step": "1"}, TypeError, "^max_step must be a real number"),
+        ({"breakpoints": [1.0, -1.0]}, ValueError, "^breakpoints must be non-negative"),
+        ({"breakpoints": "5"}, TypeError, "^breakpoints must be"),
+    ],
+)
+def test_bad_integration_options(options, error, match):
+    with pytest.raises(error, match=match):
+        Oscillator(1, 0.2, 4).response([1.0], force=lambda s: 1.0, **options)
+
+
+def test_integration_options_are_for_callables_only():
+    with pytest.raises(TypeError, match="max_step and breakpoints are for a callable force"):
+        Oscillator(1, 0.2, 4).response([1.0], force=Step(), max_step=0.1)
+    with pytest.raises(TypeError, match="max_step and breakpoints are for a callable force"):
+        osc.response.velocity(Oscillator(1, 0.2, 4), [1.0], breakpoints=[1.0])
 
 
 def test_two_subtracted_steps_would_fail_the_bound():
