@@ -152,3 +152,76 @@ def test_check_force_returns_what_it_accepts(kwargs, accepted):
 def test_check_force_names_what_it_refuses(force, kwargs, match):
     with pytest.raises(TypeError, match=match):
         check_force(force, **kwargs)
+
+
+# -- force algebra: exact scaling of the size field ----------------------------------------
+def test_scaling_scales_the_size_field():
+    from fractions import Fraction
+
+    assert 3 * Step(2, at=1) == Step(6, at=1)
+    assert Step(2, at=1) * 3 == Step(6, at=1)
+    assert -Impulse(at=2) == Impulse(-1, at=2)
+    assert 2 * Pulse(1, width=0.5, at=1) == Pulse(2, width=0.5, at=1)
+    assert 0.5 * Harmonic(2, 3, kind="sin", phase=1) == Harmonic(1.0, 3, kind="sin", phase=1)
+    exact = Fraction(1, 3) * Step(3)
+    assert exact == Step(1) and type(exact.amplitude) is Fraction
+    assert type((2 * Step(Fraction(1, 3))).amplitude) is Fraction
+    assert type((np.float64(2.0) * Step()).amplitude) is np.float64
+
+
+def test_scaling_with_sympy_numbers_stays_exact():
+    sympy = pytest.importorskip("sympy")
+    scaled = sympy.Rational(1, 3) * Impulse(sympy.pi, at=1)
+    assert scaled == Impulse(sympy.pi / 3, at=1)
+    assert (Step() * sympy.sqrt(2)).amplitude == sympy.sqrt(2)
+
+
+def test_differences_and_multiples_of_sums():
+    a, b = Step(at=1), Impulse(2, at=3)
+    assert (a - b).terms == (Step(at=1), Impulse(-2, at=3))
+    assert (2 * (a + b)).terms == (Step(2, at=1), Impulse(4, at=3))
+    assert (-(a + b)).terms == (Step(-1, at=1), Impulse(-2, at=3))
+    assert (3 * Step() - Step(at=2)).terms == (Step(3), Step(-1, at=2))
+    t = np.array([0.5, 1.5, 2.5])
+    assert np.array_equal((3 * Step() - Step(at=2))(t), [3.0, 3.0, 2.0])
+
+
+@pytest.mark.parametrize(
+    "factor",
+    ["3", True, Step(), None, 1j, np.array([1.0, 2.0]), np.array(2.0), [2]],
+    ids=["str", "bool", "force", "None", "complex", "array", "0-d array", "list"],
+)
+def test_scaling_by_a_non_number_is_a_type_error_naming_it(factor):
+    for product in (lambda: factor * Step(), lambda: Step() * factor):
+        with pytest.raises(TypeError, match=r"multiplied by a real number, got the factor"):
+            product()
+
+
+def test_scaling_refuses_symbols_and_non_finite_numbers():
+    sympy = pytest.importorskip("sympy")
+    with pytest.raises(TypeError, match="got the factor t"):
+        sympy.Symbol("t") * Step()
+    with pytest.raises(ValueError, match="^factor must be finite, got inf"):
+        math.inf * Step()
+    with pytest.raises(TypeError):
+        Step() - 1
+
+
+def test_harmonic_phase_point_values():
+    t = np.array([0.0, 0.4, 2.5])
+    assert np.allclose(Harmonic(2, 3, phase=0.5)(t), 2 * np.cos(3 * t + 0.5), rtol=1e-15)
+    assert np.allclose(
+        Harmonic(2, 3, kind="sin", phase=-1)(t), 2 * np.sin(3 * t - 1), rtol=1e-15
+    )
+    with pytest.raises(ValueError, match="^phase must be finite, got nan"):
+        Harmonic(1, 1, phase=math.nan)
+    with pytest.raises(TypeError, match="^phase must be a real number"):
+        Harmonic(1, 1, phase="pi")
+
+
+def test_describe_force_phase_and_differences():
+    sympy = pytest.importorskip("sympy")
+    assert describe_force(Harmonic(2, 2, phase=sympy.pi / 3)) == "2 cos(2t + π/3)"
+    assert describe_force(Harmonic(2, 2, kind="sin", phase=-0.5)) == "2 sin(2t − 0.5)"
+    assert describe_force(Harmonic(2, 2)) == "2 cos(2t)"
+    assert describe_force(3 * Step() - Step(at=2)) == "3 u(t − 0) − 1 u(t − 2)"

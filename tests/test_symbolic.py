@@ -720,3 +720,87 @@ def test_floats_next_to_critical_damping(system, damping):
     ivp = _ivp(system, Harmonic(0, 1), 1.0, 0.5, 10)
     times = np.linspace(0, 10, 21)
     np.testing.assert_allclose(sym.lambdify_solution(sol)(times), ivp.sol(times)[0], atol=1e-7)
+
+
+# -- the phase of a harmonic force (h6) -----------------------------------------------------
+@pytest.mark.parametrize(
+    ("system", "force"),
+    [
+        (Oscillator(1, Rational(1, 4), 4), Harmonic(2, 2, phase=pi / 3)),
+        (Oscillator(1, 3, 1), Harmonic(1, Rational(1, 2), kind="sin", phase=-pi / 4)),
+        (Oscillator(1, 2, 1), Harmonic(3, 1, phase=Rational(1, 2))),
+        (Oscillator(1, 0, 4), Harmonic(2, 2, kind="sin", phase=pi / 6)),  # undamped resonance
+    ],
+)
+def test_harmonic_phase_passes_checkodesol(system, force):
+    sol = system.solve(x0=1, v0=0, force=force)
+    assert not sol.rhs.has(Float)
+    assert checkodesol(system.equation(force), sol) == (True, 0)
+    assert sol.rhs.subs(t, 0) == 1
+    assert sympy.simplify(sol.rhs.diff(t).subs(t, 0)) == 0
+
+
+def test_harmonic_phase_matches_dsolve_and_prints_exactly():
+    system = Oscillator(1, 2, 5)
+    force = Harmonic(2, 1, phase=pi / 3)
+    assert sym.force_expression(force) == 2 * cos(t + pi / 3)
+    assert system.equation(force).rhs == 2 * cos(t + pi / 3)
+    ours = system.solve(force=force)
+    ref = sympy.dsolve(system.equation(force), x(t), ics={x(0): 0, x(t).diff(t).subs(t, 0): 0})
+    assert sympy.simplify(ours.rhs - ref.rhs) == 0
+    # the transform of 2 cos(t + pi/3), by sympy
+    lt = sympy.laplace_transform(2 * cos(t + pi / 3), t, s, noconds=True)
+    assert sympy.simplify(sym.force_transform(force) - lt) == 0
+
+
+def test_phase_zero_prints_as_without_a_phase():
+    system = Oscillator(1, Rational(1, 4), 4)
+    assert str(system.solve(force=Harmonic(2, 2, phase=0))) == str(system.solve(force=Harmonic(2, 2)))
+    assert str(sym.force_expression(Harmonic(2, 2, kind="sin", phase=0))) == "2*sin(2*t)"
+
+
+def test_float_phase_gives_floats_close_to_the_numeric_layer():
+    system = Oscillator(1, 0.25, 4)
+    force = Harmonic(2, 1.5, phase=0.7)
+    sol = system.solve(x0=0.5, force=force)
+    f = sym.lambdify_solution(sol)
+    times = np.array([0.3, 2.0, 9.0])
+    # independent: scipy's solve_ivp on the equation with the phase written out
+    ivp = solve_ivp(
+        lambda tt, y: [y[1], 2 * math.cos(1.5 * tt + 0.7) - 0.25 * y[1] - 4 * y[0]],
+        (0, 9),
+        [0.5, 0.0],
+        t_eval=times,
+        rtol=1e-12,
+        atol=1e-12,
+    )
+    assert np.allclose(f(times), ivp.y[0], atol=1e-9)
+
+
+# -- the student's own Symbol("t") (h6) ------------------------------------------------------
+@pytest.mark.parametrize(
+    "theirs",
+    [sympy.Symbol("t"), sympy.Symbol("t", positive=True), sympy.Symbol("t", real=True)],
+    ids=["plain", "positive", "real"],
+)
+def test_a_students_own_t_is_the_time(theirs):
+    system = Oscillator(1, 1, 1)
+    force = sympy.sin(theirs) + theirs * sympy.exp(-theirs)
+    ours = sin(t) + t * exp(-t)
+    assert system.equation(force) == system.equation(ours)
+    assert system.solve(x0=1, force=force) == system.solve(x0=1, force=ours)
+    assert checkodesol(system.equation(ours), system.solve(x0=1, force=force)) == (True, 0)
+
+
+def test_other_symbols_are_still_refused():
+    with pytest.raises(ValueError, match=r"expression of t only, got .* \(also in tau\)"):
+        Oscillator(1, 1, 1).solve(force=sympy.sin(sympy.Symbol("tau")))
+
+
+def test_star_import_binds_no_symbols():
+    namespace: dict = {"t": "the student's time array"}
+    exec("from oscillation import *", namespace)  # noqa: S102
+    assert namespace["t"] == "the student's time array"
+    assert "s" not in namespace and "omega" not in namespace
+    assert "Sampled" in namespace and "Harmonic" in namespace
+    assert osc.t is t and osc.s is s and osc.omega is sym.omega
