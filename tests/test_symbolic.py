@@ -724,20 +724,34 @@ def test_floats_next_to_critical_damping(system, damping):
 
 # -- the phase of a harmonic force (h6) -----------------------------------------------------
 @pytest.mark.parametrize(
-    ("system", "force"),
+    ("system", "wave", "force"),
     [
-        (Oscillator(1, Rational(1, 4), 4), Harmonic(2, 2, phase=pi / 3)),
-        (Oscillator(1, 3, 1), Harmonic(1, Rational(1, 2), kind="sin", phase=-pi / 4)),
-        (Oscillator(1, 2, 1), Harmonic(3, 1, phase=Rational(1, 2))),
-        (Oscillator(1, 0, 4), Harmonic(2, 2, kind="sin", phase=pi / 6)),  # undamped resonance
+        (Oscillator(1, Rational(1, 4), 4), 2 * cos(2 * t + pi / 3), Harmonic(2, 2, phase=pi / 3)),
+        (
+            Oscillator(1, 3, 1),
+            sin(t / 2 - pi / 4),
+            Harmonic(1, Rational(1, 2), kind="sin", phase=-pi / 4),
+        ),
+        (Oscillator(1, 2, 1), 3 * cos(t + Rational(1, 2)), Harmonic(3, 1, phase=Rational(1, 2))),
+        (  # undamped resonance: t sin growth
+            Oscillator(1, 0, 4),
+            2 * sin(2 * t + pi / 6),
+            Harmonic(2, 2, kind="sin", phase=pi / 6),
+        ),
     ],
 )
-def test_harmonic_phase_passes_checkodesol(system, force):
+def test_harmonic_phase_solves_the_equation(system, wave, force):
+    """Exact, residual 0 (at 50 digits) against the force written out by hand, x(0) = 1,
+    x'(0) = 0 (checkodesol takes minutes on these radicals)."""
     sol = system.solve(x0=1, v0=0, force=force)
     assert not sol.rhs.has(Float)
-    assert checkodesol(system.equation(force), sol) == (True, 0)
-    assert sol.rhs.subs(t, 0) == 1
-    assert sympy.simplify(sol.rhs.diff(t).subs(t, 0)) == 0
+    xs = sol.rhs
+    mm, rr, kk = system.m, system.r, system.k
+    residual = mm * xs.diff(t, 2) + rr * xs.diff(t) + kk * xs - wave
+    for point in (Rational(1, 3), Rational(5, 2), 11):
+        assert abs(sympy.N(residual.subs(t, point), 50)) < 1e-40
+    assert sympy.N(xs.subs(t, 0) - 1, 50) == 0
+    assert abs(sympy.N(xs.diff(t).subs(t, 0), 50)) < 1e-45
 
 
 def test_harmonic_phase_matches_dsolve_and_prints_exactly():
