@@ -210,9 +210,7 @@ def test_scaling_refuses_symbols_and_non_finite_numbers():
 def test_harmonic_phase_point_values():
     t = np.array([0.0, 0.4, 2.5])
     assert np.allclose(Harmonic(2, 3, phase=0.5)(t), 2 * np.cos(3 * t + 0.5), rtol=1e-15)
-    assert np.allclose(
-        Harmonic(2, 3, kind="sin", phase=-1)(t), 2 * np.sin(3 * t - 1), rtol=1e-15
-    )
+    assert np.allclose(Harmonic(2, 3, kind="sin", phase=-1)(t), 2 * np.sin(3 * t - 1), rtol=1e-15)
     with pytest.raises(ValueError, match="^phase must be finite, got nan"):
         Harmonic(1, 1, phase=math.nan)
     with pytest.raises(TypeError, match="^phase must be a real number"):

@@ -769,7 +769,9 @@ def test_harmonic_phase_matches_dsolve_and_prints_exactly():
 
 def test_phase_zero_prints_as_without_a_phase():
     system = Oscillator(1, Rational(1, 4), 4)
-    assert str(system.solve(force=Harmonic(2, 2, phase=0))) == str(system.solve(force=Harmonic(2, 2)))
+    assert str(system.solve(force=Harmonic(2, 2, phase=0))) == str(
+        system.solve(force=Harmonic(2, 2))
+    )
     assert str(sym.force_expression(Harmonic(2, 2, kind="sin", phase=0))) == "2*sin(2*t)"
 
 

@@ -95,12 +95,17 @@ def _states(
     if n < 2:
         return xs, vs
     h = np.diff(knots)
+    # uniform samples (np.linspace) have a handful of distinct piece lengths: the basis
+    # functions once for each
+    lengths, which = np.unique(h, return_inverse=True)
+    if lengths.size > h.size // 4:
+        lengths, which = h, slice(None)
+    psi, psi2, phi1 = (fn(c, lengths)[which] for fn in (_psi, _psi2, _phi1))
     f, sl = level[:-1], slope[:-1]
-    psi = _psi(c, h)
-    ux = (f * psi + sl * _psi2(c, h)) / c.m
-    uv = (f * _phi1(c, h) + sl * psi) / c.m
-    a, b = _free_x(c, h, 1.0, 0.0), _free_x(c, h, 0.0, 1.0)
-    cc, d = _free_v(c, h, 1.0, 0.0), _free_v(c, h, 0.0, 1.0)
+    ux = (f * psi + sl * psi2) / c.m
+    uv = (f * phi1 + sl * psi) / c.m
+    a, b = _free_x(c, lengths, 1.0, 0.0)[which], _free_x(c, lengths, 0.0, 1.0)[which]
+    cc, d = _free_v(c, lengths, 1.0, 0.0)[which], _free_v(c, lengths, 0.0, 1.0)[which]
     xs[1:], vs[1:] = _affine_scan(a, b, cc, d, ux, uv)
     return xs, vs
 
@@ -110,26 +115,52 @@ def _affine_scan(
 ) -> tuple[np.ndarray, np.ndarray]:
     """``y_{j+1} = [[a_j, b_j], [c_j, d_j]] y_j + (ux_j, uv_j)`` from ``y_0 = 0``: all ``y_{j+1}``.
 
-    A Hillis-Steele scan of the affine maps (``log2 n`` rounds of whole-array numpy):
-    after the round of shift ``k`` element ``i`` is the composition of the maps
-    ``i - 2k + 1 .. i``. The composed matrices are state transitions over longer
-    spans, bounded like the single ones (no growth: the system is stable).
+    In blocks of ``L = min(48, sqrt(n))`` maps: the maps are composed from each block's start,
+    one column at a time for all blocks at once (``L`` numpy steps on arrays of
+    ``n / L``); then the blocks' start states are carried from block to block (``n / L``
+    scalar steps); then every state is its block's composite map applied to its block's
+    start state (whole arrays). The composite maps are state transitions over at most
+    ``L`` pieces, bounded like single ones (the system is stable): nothing grows.
     """
-    a, b, c, d = a.copy(), b.copy(), c.copy(), d.copy()
-    ux, uv = ux.copy(), uv.copy()
     n = ux.size
-    k = 1
-    while k < n:
-        a1, b1, c1, d1 = a[k:], b[k:], c[k:], d[k:]
-        new_x = a1 * ux[:-k] + b1 * uv[:-k] + ux[k:]
-        new_v = c1 * ux[:-k] + d1 * uv[:-k] + uv[k:]
-        if 2 * k < n:
-            a0, b0, c0, d0 = a[:-k], b[:-k], c[:-k], d[:-k]
-            new = (a1 * a0 + b1 * c0, a1 * b0 + b1 * d0, c1 * a0 + d1 * c0, c1 * b0 + d1 * d0)
-            a[k:], b[k:], c[k:], d[k:] = new
-        ux[k:], uv[k:] = new_x, new_v
-        k *= 2
-    return ux, uv
+    size = max(1, min(48, math.isqrt(n)))  # few numpy steps, few scalar steps
+    blocks = -(-n // size)
+    pad = blocks * size - n
+    ident = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+    maps = [
+        np.concatenate([arr, np.full(pad, fill)]).reshape(blocks, size)
+        for arr, fill in zip((a, b, c, d, ux, uv), ident, strict=True)
+    ]
+    out = [np.empty((blocks, size)) for _ in range(6)]
+    for arr, src in zip(out, maps, strict=True):
+        arr[:, 0] = src[:, 0]
+    ca, cb, cc, cd, cx, cv = (arr[:, 0].copy() for arr in out)
+    for j in range(1, size):
+        aj, bj, cj, dj, xj, vj = (src[:, j] for src in maps)
+        ca, cb, cc, cd, cx, cv = (
+            aj * ca + bj * cc,
+            aj * cb + bj * cd,
+            cj * ca + dj * cc,
+            cj * cb + dj * cd,
+            aj * cx + bj * cv + xj,
+            cj * cx + dj * cv + vj,
+        )
+        for arr, col in zip(out, (ca, cb, cc, cd, cx, cv), strict=True):
+            arr[:, j] = col
+    # the state at each block's start, carried across whole blocks
+    last = [arr[:, -1].tolist() for arr in out]
+    sx, sv = [0.0], [0.0]
+    x = v = 0.0
+    for pa, pb, pc, pd, px, pv in zip(*last, strict=True):
+        x, v = pa * x + pb * v + px, pc * x + pd * v + pv
+        sx.append(x)
+        sv.append(v)
+    start_x = np.array(sx[:-1])[:, None]
+    start_v = np.array(sv[:-1])[:, None]
+    ca, cb, cc, cd, cx, cv = out
+    ys_x = (ca * start_x + cb * start_v + cx).reshape(-1)[:n]
+    ys_v = (cc * start_x + cd * start_v + cv).reshape(-1)[:n]
+    return ys_x, ys_v
 
 
 def _piecewise(
@@ -152,6 +183,25 @@ def _piecewise(
         return out
     j = j[inside]
     tau = t[inside] - knots[j]
+    values = (xs if want == "x" else vs)[j]  # on a knot: the state carried there
+    off = tau != 0.0
+    if off.any():
+        values[off] = _inside(c, xs, vs, level, slope, j[off], tau[off], want)
+    out[inside] = values
+    return out
+
+
+def _inside(
+    c: _Consts,
+    xs: np.ndarray,
+    vs: np.ndarray,
+    level: np.ndarray,
+    slope: np.ndarray,
+    j: np.ndarray,
+    tau: np.ndarray,
+    want: str,
+) -> np.ndarray:
+    """The response at ``tau > 0`` into piece ``j``, from the piece's start state."""
     f, sl = level[j], slope[j]
     ramps = bool(np.any(sl))
     if want == "x":
@@ -164,8 +214,7 @@ def _piecewise(
         forced = f * _phi1(c, tau)
         if ramps:
             forced += sl * _psi(c, tau)
-    out[inside] = part + forced / c.m
-    return out
+    return part + forced / c.m
 
 
 def _sampled_pieces(times: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
