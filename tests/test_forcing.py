@@ -164,7 +164,8 @@ def test_scaling_scales_the_size_field():
     assert 2 * Pulse(1, width=0.5, at=1) == Pulse(2, width=0.5, at=1)
     assert 0.5 * Harmonic(2, 3, kind="sin", phase=1) == Harmonic(1.0, 3, kind="sin", phase=1)
     exact = Fraction(1, 3) * Step(3)
-    assert exact == Step(1) and type(exact.amplitude) is Fraction
+    assert exact == Step(1)
+    assert type(exact.amplitude) is Fraction
     assert type((2 * Step(Fraction(1, 3))).amplitude) is Fraction
     assert type((np.float64(2.0) * Step()).amplitude) is np.float64
 
@@ -201,7 +202,7 @@ def test_scaling_refuses_symbols_and_non_finite_numbers():
     sympy = pytest.importorskip("sympy")
     with pytest.raises(TypeError, match="got the factor t"):
         sympy.Symbol("t") * Step()
-    with pytest.raises(ValueError, match="^factor must be finite, got inf"):
+    with pytest.raises(ValueError, match=r"^factor must be finite, got inf"):
         math.inf * Step()
     with pytest.raises(TypeError):
         Step() - 1
@@ -211,9 +212,9 @@ def test_harmonic_phase_point_values():
     t = np.array([0.0, 0.4, 2.5])
     assert np.allclose(Harmonic(2, 3, phase=0.5)(t), 2 * np.cos(3 * t + 0.5), rtol=1e-15)
     assert np.allclose(Harmonic(2, 3, kind="sin", phase=-1)(t), 2 * np.sin(3 * t - 1), rtol=1e-15)
-    with pytest.raises(ValueError, match="^phase must be finite, got nan"):
+    with pytest.raises(ValueError, match=r"^phase must be finite, got nan"):
         Harmonic(1, 1, phase=math.nan)
-    with pytest.raises(TypeError, match="^phase must be a real number"):
+    with pytest.raises(TypeError, match=r"^phase must be a real number"):
         Harmonic(1, 1, phase="pi")
 
 

@@ -815,8 +815,12 @@ def test_other_symbols_are_still_refused():
 
 def test_star_import_binds_no_symbols():
     namespace: dict = {"t": "the student's time array"}
-    exec("from oscillation import *", namespace)  # noqa: S102
+    exec("from oscillation import *", namespace)
     assert namespace["t"] == "the student's time array"
-    assert "s" not in namespace and "omega" not in namespace
-    assert "Sampled" in namespace and "Harmonic" in namespace
-    assert osc.t is t and osc.s is s and osc.omega is sym.omega
+    assert "s" not in namespace
+    assert "omega" not in namespace
+    assert "Sampled" in namespace
+    assert "Harmonic" in namespace
+    assert osc.t is t
+    assert osc.s is s
+    assert osc.omega is sym.omega

@@ -91,10 +91,10 @@ def describe_force(force: Force | None) -> str:
     Returns
     -------
     str
-        The terms joined by ``" + "`` (``" − "`` before a negative one; ``"0"`` for ``None``): an impulse as
-        ``S δ(t − a)``, a pulse as ``S δ_ε(t − a), ε = w``, a step as ``A u(t − a)``,
-        a harmonic force as ``F0 cos(ωt)`` or ``F0 sin(ωt + φ)``, a sampled force as
-        ``sampled force (N samples on [t0, t1])``.
+        The terms joined by ``" + "`` (``" − "`` before a negative one; ``"0"`` for
+        ``None``): an impulse as ``S δ(t − a)``, a pulse as ``S δ_ε(t − a), ε = w``, a
+        step as ``A u(t − a)``, a harmonic force as ``F0 cos(ωt)`` or ``F0 sin(ωt + φ)``,
+        a sampled force as ``sampled force (N samples on [t0, t1])``.
 
     Examples
     --------

@@ -32,6 +32,7 @@ An impulse acts at its instant: ``x'`` at ``t = at`` already includes the jump
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -385,9 +386,11 @@ def _closed_form(
 def _force_value(force: Callable, s: float) -> float:
     """``force(s)`` as a float: a number, a numpy scalar or a 0-d array (``np.where``)."""
     value = force(s)
-    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
-        value = value.item()
-    elif isinstance(value, np.generic) and value.dtype.kind in "iuf":
+    if (
+        isinstance(value, (np.ndarray, np.generic))
+        and value.ndim == 0
+        and value.dtype.kind in "iuf"
+    ):
         value = value.item()
     return float(check_number("force(0)" if s == 0 else f"force({s!r})", value))
 
@@ -434,7 +437,7 @@ def _integrate(
     def rhs(s: float, y: np.ndarray) -> list[float]:
         return [y[1], (_force_value(force, s) - r * y[1] - k * y[0]) / m]
 
-    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+    for lo, hi in itertools.pairwise(edges):
         inside = (grid > lo) & (grid <= hi)
         pts = grid[inside] if inside.any() else np.array([hi])
         sol = solve_ivp(

@@ -1,4 +1,4 @@
-"""Exact responses to piecewise-linear forces: a :class:`~oscillation.Sampled` force, sums of steps.
+"""Exact responses to piecewise-linear forces: :class:`~oscillation.Sampled`, sums of steps.
 
 numpy only; :func:`oscillation.response.response` calls it. A piecewise-linear force
 is given by knots ``T_0 < T_1 < ... < T_{n-1}`` and, on each piece
