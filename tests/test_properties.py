@@ -16,7 +16,7 @@ import reference as ref
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from oscillation import Harmonic, Impulse, Oscillator, Pulse, Step
+from oscillation import Harmonic, Impulse, Oscillator, Pulse, Sampled, Step
 
 log_mk = st.floats(-3, 4)  # m, k in [1e-3, 1e4]
 zetas = st.one_of(st.just(0.0), st.just(1.0), st.floats(-6, 3).map(lambda e: 10.0**e))
@@ -47,7 +47,9 @@ def forces(draw, system, allow_harmonic=True):
     fast, slow = _rates(system)
     w0 = system.natural_frequency
     kind = draw(
-        st.sampled_from(["impulse", "step", "pulse", "harmonic"][: 4 if allow_harmonic else 3])
+        st.sampled_from(
+            ["impulse", "step", "pulse", "harmonic", "sampled"][: 5 if allow_harmonic else 3]
+        )
     )
     at = draw(st.floats(0.0, 2.0)) * slow
     amp = draw(st.floats(-3.0, 3.0).filter(lambda v: abs(v) > 1e-3))
@@ -58,8 +60,16 @@ def forces(draw, system, allow_harmonic=True):
     if kind == "pulse":
         width = 10.0 ** draw(st.floats(-6, 0)) * slow
         return Pulse(amp * system.floats[0] * fast * width, width=width, at=at)
+    if kind == "sampled":
+        steps = draw(st.lists(st.floats(0.01, 1.0), min_size=1, max_size=6))
+        times = at + slow * np.cumsum([0.0, *steps])
+        assume(np.all(np.diff(times) > 0))
+        values = draw(st.lists(st.floats(-1, 1), min_size=times.size, max_size=times.size))
+        return Sampled(times, amp * system.floats[2] * np.array(values))
     w = w0 * 10.0 ** draw(st.floats(-1, 1))
-    return Harmonic(amp * system.floats[2], w, kind=draw(st.sampled_from(["cos", "sin"])))
+    phase = draw(st.one_of(st.just(0.0), st.floats(-math.pi, math.pi)))
+    kind = draw(st.sampled_from(["cos", "sin"]))
+    return Harmonic(amp * system.floats[2], w, kind=kind, phase=phase)
 
 
 def _events(force):
@@ -69,6 +79,8 @@ def _events(force):
             out.append(float(term.at))
         elif isinstance(term, Pulse):
             out += [float(term.at), float(term.at) + float(term.width)]
+        elif isinstance(term, Sampled):
+            out += term.times.tolist()  # kinks, and the jumps at both ends
     return out
 
 
@@ -136,6 +148,10 @@ def test_superposition(data):
         parts = fn(t, x0, 0.0, f1) + fn(t, 0.0, v0, f2)
         scale = np.abs(fn(t, x0, 0.0, f1)).max() + np.abs(fn(t, 0.0, v0, f2)).max()
         assert np.all(np.abs(total - parts) <= 1e-12 * scale + 1e-300)
+    c = data.draw(st.floats(-3, 3))
+    for fn in (system.response, system.velocity):  # c * f scales the size: linearity
+        scaled, plain = fn(t, force=c * f1), c * fn(t, force=f1)
+        assert np.all(np.abs(scaled - plain) <= 1e-14 * np.abs(plain).max() + 1e-300)
     doubled = Impulse(1.0, at=0.0) + Impulse(1.0, at=0.0)
     assert np.allclose(
         system.response(t, force=doubled),
@@ -155,8 +171,14 @@ def _described(force):
             out.append(("step", float(term.at), float(term.amplitude)))
         elif isinstance(term, Pulse):
             out.append(("pulse", float(term.at), float(term.width), float(term.strength)))
-        else:
-            out.append(("harmonic", float(term.amplitude), float(term.omega), term.kind))
+        else:  # F0 cos(wt + p) = F0 cos p cos(wt) - F0 sin p sin(wt); sin likewise
+            f0, w, p = float(term.amplitude), float(term.omega), float(term.phase)
+            c_part, s_part = (
+                (f0 * math.cos(p), -f0 * math.sin(p))
+                if term.kind == "cos"
+                else (f0 * math.sin(p), f0 * math.cos(p))
+            )
+            out += [("harmonic", c_part, w, "cos"), ("harmonic", s_part, w, "sin")]
     return out
 
 
