@@ -184,6 +184,8 @@ def steady_state(system: Oscillator | None = None, force: Harmonic | None = None
     w = to_sympy_as_typed(force.omega)
     wave = cos if force.kind == "cos" else sin
     shift = 0 if force.phase == 0 else to_sympy_as_typed(force.phase)  # the force's phase
+    if shift != 0 and not _all_exact(system, (), force):  # floats give floats
+        shift = sympy.Float(float(shift))
     return amplitude * wave(w * t + angle + shift)
 
 
