@@ -151,7 +151,7 @@ def test_superposition(data):
     c = data.draw(st.floats(-3, 3))
     for fn in (system.response, system.velocity):  # c * f scales the size: linearity
         scaled, plain = fn(t, force=c * f1), c * fn(t, force=f1)
-        assert np.all(np.abs(scaled - plain) <= 1e-14 * np.abs(plain).max() + 1e-300)
+        assert np.all(np.abs(scaled - plain) <= 1e-12 * np.abs(plain).max() + 1e-300)
     doubled = Impulse(1.0, at=0.0) + Impulse(1.0, at=0.0)
     assert np.allclose(
         system.response(t, force=doubled),

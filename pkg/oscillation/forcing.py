@@ -252,10 +252,16 @@ class Step(Force):
     at : number, keyword-only
         When it is switched on, ``at >= 0``.
 
+    A difference of steps, ``Step(1) - Step(1, at=2)``, is a pulse of full accuracy:
+    the numeric layer carries the state from step to step and never subtracts two
+    step responses.
+
     Examples
     --------
     >>> Step(3, at=1)([0.0, 2.0])
     array([0., 3.])
+    >>> (Step(2) - Step(2, at=1))([0.5, 1.5])
+    array([2., 0.])
     """
 
     amplitude: Number = 1

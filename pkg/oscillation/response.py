@@ -1,7 +1,7 @@
 """Exact closed-form time responses ``x(t)`` and ``x'(t)`` of ``m x'' + r x' + k x = f(t)``.
 
-numpy only. Every force class of :mod:`oscillation.forcing` and every sum of them has a
-closed form here; a Python callable ``f(t)`` is the one non-exact path (integrated
+numpy only. Every force class of :mod:`oscillation.forcing` and every sum and multiple
+of them has a closed form here; a Python callable ``f(t)`` is the one non-exact path (integrated
 with scipy's ``solve_ivp``, DOP853, ``rtol=1e-10``).
 
 How the numbers are kept:
@@ -18,7 +18,11 @@ How the numbers are kept:
   arguments, so narrow pulses keep their digits); far overdamped it is
   ``(expm1(s1 tau)/s1 - expm1(s2 tau)/s2)/(s1 - s2)``.
 - A pulse is never two subtracted steps: after the pulse the motion is free motion
-  from the state it left, ``(strength/(width m)) (Psi(width), phi1(width))``.
+  from the state it left, ``(strength/(width m)) (Psi(width), phi1(width))``. The
+  steps of a force are summed into one piecewise-constant force carried from step to
+  step the same way (:mod:`oscillation.sampled`), so ``Step(1) - Step(1, at=2)`` is as
+  exact as the pulse, and so is a :class:`~oscillation.Sampled` force (piecewise
+  linear, each piece's ramp response in closed form).
 - Harmonic forcing near a sharp resonance is
   ``Re[c/m e^{i w t} (E(z1, t) - E(z2, t)) / (2 i w_d)]`` with
   ``E(z, t) = expm1(z t)/z`` and ``z1 = -a + i (w_d - w)``, ``w_d - w`` computed
