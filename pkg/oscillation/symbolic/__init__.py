@@ -17,6 +17,10 @@ through ``d``, :func:`general_solution`, ``delta_eps``).
 Known traps this layer steers clear of:
 
 - :data:`t` is real, not positive (a positive ``t`` makes ``DiracDelta(t)`` vanish);
+- a force written in the student's own ``sympy.Symbol("t")`` (of any assumptions) is
+  read in :data:`t`: every free symbol named ``t`` is the time;
+- a :class:`~oscillation.Sampled` force has no symbolic form here (a TypeError that
+  points to ``response()``, which is exact for it);
 - an impulse at ``t = 0`` gives the full response (``dsolve`` gives half of it);
 - floats are turned into rationals (by their shortest decimal representation)
   before any transform, and the result back into floats ("floats give floats");
