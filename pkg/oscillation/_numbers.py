@@ -16,8 +16,11 @@ from typing import Any
 __all__ = [
     "Number",
     "as_array",
+    "as_typed",
     "check_number",
     "exact",
+    "exact_float",
+    "exact_sqrt",
     "is_exact",
     "is_sympy",
     "sign",
@@ -192,12 +195,18 @@ def exact(value: Number) -> Fraction | Any:
     A float is taken at its shortest decimal form, the number that was typed
     (``0.1`` is ``1/10``), so ``Oscillator(1, 0.2, 0.01)`` is critically damped, as
     it is on paper; a sympy Float likewise becomes the Rational of its decimal digits.
-    Every layer (the damping case, the numeric core, ``solve()``) uses this one rule.
+    A numpy float of another width is read by its own shortest decimal form
+    (``numpy.float32(0.1)`` is ``1/10`` too, not its binary value
+    ``0.100000001490116...``). Every layer (the damping case, the numeric core,
+    ``solve()``) uses this one rule.
 
     Examples
     --------
     >>> exact(0.5), exact(3), exact(0.1)
     (Fraction(1, 2), Fraction(3, 1), Fraction(1, 10))
+    >>> import numpy as np
+    >>> exact(np.float32(0.1)), exact(np.float16(0.2))
+    (Fraction(1, 10), Fraction(1, 5))
     """
     if is_sympy(value):
         sympy = sys.modules["sympy"]
@@ -206,6 +215,13 @@ def exact(value: Number) -> Fraction | Any:
         return sympy.nsimplify(value, rational=True) if value.has(sympy.Float) else value
     if isinstance(value, numbers.Rational):
         return Fraction(int(value.numerator), int(value.denominator))
+    if isinstance(value, float):  # also numpy.float64, a subclass of float
+        return Fraction(repr(float(value)))
+    numpy = sys.modules.get("numpy")
+    if numpy is not None and isinstance(value, numpy.floating):
+        # float32, float16, longdouble: their own shortest decimal (str(float32(0.1)) is
+        # '0.1'), the number that was typed, not the binary value 0.100000001490116...
+        return Fraction(str(value))
     return Fraction(repr(float(value)))
 
 
@@ -281,3 +297,65 @@ def to_sympy_as_typed(value: Number) -> Any:
     if isinstance(value, numbers.Rational):
         return sympy.Rational(int(value.numerator), int(value.denominator))
     return sympy.Float(float(value))
+
+
+def exact_float(value: Fraction | Any) -> float:
+    """An exact value (Fraction, or a sympy number) as the nearest float.
+
+    A Fraction is rounded correctly; a sympy number is evaluated at 30 digits first.
+
+    Examples
+    --------
+    >>> exact_float(Fraction(1, 3))
+    0.3333333333333333
+    """
+    if isinstance(value, (Fraction, int)):
+        return float(value)
+    import sympy
+
+    return float(sympy.N(value, 30))
+
+
+def exact_sqrt(value: Fraction | Any) -> float:
+    """``sqrt(value)`` of an exact value ``>= 0``, correctly rounded for a Fraction.
+
+    The integer square root of the scaled fraction keeps 57 bits and a sticky bit,
+    so the one rounding to a float is the correct one; a sympy number is evaluated
+    at 30 digits.
+
+    Examples
+    --------
+    >>> exact_sqrt(Fraction(4, 9)), exact_sqrt(Fraction(16, 10000))
+    (0.6666666666666666, 0.04)
+    """
+    if not isinstance(value, (Fraction, int)):
+        import sympy
+
+        return float(sympy.N(sympy.sqrt(value), 30))
+    value = Fraction(value)
+    p, q = value.numerator, value.denominator
+    if p == 0:
+        return 0.0
+    if p < 0:
+        raise ValueError(f"cannot take the square root of a negative number, got {value}")
+    e = max(0, (116 - (p.bit_length() - q.bit_length())) // 2 + 1)
+    num, rem = divmod(p << (2 * e), q)
+    root = math.isqrt(num)
+    inexact = rem != 0 or root * root != num
+    return float(Fraction(2 * root + inexact, 1 << (e + 1)))
+
+
+def as_typed(value: Fraction | Any, inputs: tuple[Number, ...]) -> Number:
+    """An exact result in the kind of its inputs: a float if one was, an int if all were.
+
+    Examples
+    --------
+    >>> as_typed(Fraction(4), (2, 3)), as_typed(Fraction(1, 5), (0.5,))
+    (4, 0.2)
+    """
+    if not all(is_exact(v) for v in inputs):
+        return exact_float(value)
+    whole = isinstance(value, Fraction) and value.denominator == 1
+    if whole and all(isinstance(v, int) for v in inputs):
+        return int(value)
+    return value
