@@ -32,18 +32,11 @@ def _force(t: np.ndarray) -> np.ndarray:
     return np.sin(t) + 0.3 * np.cos(7.3 * t) + 0.05 * rng.normal(size=t.size)
 
 
-def _control_system():
-    import control
-
-    m, r, k = PARAMS
-    return control.ss([[0.0, 1.0], [-k / m, -r / m]], [[0.0], [1.0 / m]], [[1.0, 0.0]], [[0.0]])
-
-
 def _speed(n: int = 100_000) -> None:
     import control
 
     system = osc.Oscillator(*PARAMS)
-    sys_c = _control_system()
+    sys_c = _control_of(PARAMS)
     t = np.linspace(0.0, 100.0, n)
     u = _force(t)
     force = osc.Sampled(t, u)
@@ -67,23 +60,38 @@ def _speed(n: int = 100_000) -> None:
     )
 
 
+ACCURACY_SYSTEMS = [
+    ("zeta 0.05", PARAMS, 20.0),
+    ("light, fast (w0 = 100)", (1e-3, 0.01, 1e4), 2.0),
+    ("stiff (zeta = 1e4)", (1e-3, 2e4 * 10**0.5, 1e4), 2.0),
+]
+
+
+def _control_of(params):
+    import control
+
+    m, r, k = params
+    return control.ss([[0.0, 1.0], [-k / m, -r / m]], [[0.0], [1.0 / m]], [[1.0, 0.0]], [[0.0]])
+
+
 def _accuracy(n: int = 200) -> None:
     import control
     import reference
 
-    t = np.linspace(0.0, 20.0, n)
-    u = _force(t)
-    out = t[::10]
-    xr = np.array(reference.sampled_states(PARAMS, t, u, out)[0])
-    ours = osc.Oscillator(*PARAMS).response(t, force=osc.Sampled(t, u))[::10]
-    theirs = control.forced_response(_control_system(), t, u).outputs[::10]
-    amp = np.abs(xr).max()
-    print(
-        f"Sampled accuracy, {n} samples, max |error| / amplitude against mpmath (50 digits): "
-        f"ours {np.abs(ours - xr).max() / amp:.2e}  "
-        f"python-control {np.abs(theirs - xr).max() / amp:.2e}",
-        flush=True,
-    )
+    for label, params, span in ACCURACY_SYSTEMS:
+        t = np.linspace(0.0, span, n)
+        u = _force(t * 20.0 / span)
+        out = t[::10]
+        xr = np.array(reference.sampled_states(params, t, u, out)[0])
+        ours = osc.Oscillator(*params).response(t, force=osc.Sampled(t, u))[::10]
+        theirs = control.forced_response(_control_of(params), t, u).outputs[::10]
+        amp = np.abs(xr).max()
+        print(
+            f"Sampled accuracy, {n} samples, {label}: max |error| / amplitude against "
+            f"mpmath (50 digits): ours {np.abs(ours - xr).max() / amp:.2e}  "
+            f"python-control {np.abs(theirs - xr).max() / amp:.2e}",
+            flush=True,
+        )
 
 
 def main() -> None:
