@@ -7,6 +7,7 @@ import math
 from fractions import Fraction
 
 import matplotlib.pyplot as plt
+import matplotlib.text
 import numpy as np
 import pytest
 from _plot_helpers import curves
@@ -374,3 +375,25 @@ def test_plotting_options_are_keyword_only_with_the_same_names():
 def test_bad_systems_are_type_errors(call):
     with pytest.raises(TypeError, match=r"systems|pulse"):
         call()
+
+
+@pytest.mark.parametrize(
+    "force",
+    [
+        osc.Harmonic(2, 2),
+        osc.Harmonic(2, 2, kind="sin"),
+        osc.Harmonic(2, 1.5, phase=math.pi / 3),
+        osc.Harmonic(2, 1.5, kind="sin", phase=-0.4),
+    ],
+)
+def test_steady_state_lag_runs_from_a_crest_of_the_input_to_one_of_the_response(force):
+    """The arrow starts where f(t) = F0 and ends where x_ss(t) = A (both crests, by the
+    definitions of the force and of the steady state), whatever the kind and phase."""
+    system = osc.Oscillator(1, 0.25, 4)
+    ax = plots.plot_steady_state(system, force, t=(0, 20))
+    (arrow,) = [a for a in ax.texts if isinstance(a, matplotlib.text.Annotation)]
+    start, end = arrow.xyann[0], arrow.xy[0]
+    ss = system.steady_state(force)
+    assert float(force(start)) == pytest.approx(float(force.amplitude), rel=1e-12)
+    assert float(ss(end)) == pytest.approx(ss.amplitude, rel=1e-12)
+    assert 0 <= end - start < 2 * math.pi / float(force.omega)

@@ -19,8 +19,8 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-from .forcing import Force, ForceSum, Harmonic, Impulse, Pulse, Step
-from .model import Damping, Oscillator
+from .forcing import Force, ForceSum, Harmonic, Impulse, Pulse, Sampled, Step
+from .model import Damping, NearCriticalWarning, Oscillator
 
 __version__ = "0.2.0"
 
@@ -30,13 +30,14 @@ __all__ = [
     "ForceSum",
     "Harmonic",
     "Impulse",
+    "NearCriticalWarning",
     "Oscillator",
     "Pulse",
+    "Sampled",
     "Step",
-    "omega",
-    "s",
-    "t",
 ]
+# t, s and omega (the sympy symbols) are attributes, not in __all__: ``from oscillation
+# import *`` must not replace a student's own ``t`` (a time array, say)
 
 _SUBMODULES = {
     "response",
@@ -56,6 +57,7 @@ _SUBMODULES = {
     "figures",
     "cli",
     "explore",
+    "sampled",
 }
 _SYMBOLS = {"t", "s", "omega"}
 

@@ -336,11 +336,14 @@ def plot_steady_state(
     ax.plot(tt, force(tt), linewidth=1.2, label="input f(t)", **line_style(2))
     ax.plot(tt, ss(tt), linewidth=2.4, label="steady-state response", **line_style(0))
     # Mark the lag: from a crest of the input to the next crest of the response.
+    # The input is F0 cos(w t + theta) with theta = phase (minus pi/2 for a sine), the
+    # response lags it by arg H(i w) = ss.phase - theta.
     w = float(force.omega)
-    offset = 0.0 if force.kind == "cos" else math.pi / 2
+    theta = float(force.phase) - (0.0 if force.kind == "cos" else math.pi / 2)
+    arg_h = float(ss.phase) - theta
     period = 2 * math.pi / w
-    crest = (offset / w) + period * math.ceil((tt[0] - offset / w) / period)
-    lag = -float(ss.phase) / w
+    crest = (-theta / w) + period * math.ceil((tt[0] + theta / w) / period)
+    lag = -arg_h / w
     if crest + lag <= tt[-1]:
         y = 1.08 * max(float(ss.amplitude), abs(float(force.amplitude)))
         ax.annotate(
@@ -349,7 +352,7 @@ def plot_steady_state(
             (crest, y),
             arrowprops={"arrowstyle": "->", "color": PALETTE["black"]},
         )
-        ax.text(crest + lag / 2, y, f" φ = {float(ss.phase):.3g} rad", ha="center", va="bottom")
+        ax.text(crest + lag / 2, y, f" φ = {arg_h:.3g} rad", ha="center", va="bottom")
         for x_ in (crest, crest + lag):
             ax.axvline(x_, color=PALETTE["grey"], linestyle=":", linewidth=0.8)
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)

@@ -1,7 +1,7 @@
 """Exact closed-form time responses ``x(t)`` and ``x'(t)`` of ``m x'' + r x' + k x = f(t)``.
 
-numpy only. Every force class of :mod:`oscillation.forcing` and every sum of them has a
-closed form here; a Python callable ``f(t)`` is the one non-exact path (integrated
+numpy only. Every force class of :mod:`oscillation.forcing` and every sum and multiple
+of them has a closed form here; a Python callable ``f(t)`` is the one non-exact path (integrated
 with scipy's ``solve_ivp``, DOP853, ``rtol=1e-10``).
 
 How the numbers are kept:
@@ -18,7 +18,11 @@ How the numbers are kept:
   arguments, so narrow pulses keep their digits); far overdamped it is
   ``(expm1(s1 tau)/s1 - expm1(s2 tau)/s2)/(s1 - s2)``.
 - A pulse is never two subtracted steps: after the pulse the motion is free motion
-  from the state it left, ``(strength/(width m)) (Psi(width), phi1(width))``.
+  from the state it left, ``(strength/(width m)) (Psi(width), phi1(width))``. The
+  steps of a force are summed into one piecewise-constant force carried from step to
+  step the same way (:mod:`oscillation.sampled`), so ``Step(1) - Step(1, at=2)`` is as
+  exact as the pulse, and so is a :class:`~oscillation.Sampled` force (piecewise
+  linear, each piece's ramp response in closed form).
 - Harmonic forcing near a sharp resonance is
   ``Re[c/m e^{i w t} (E(z1, t) - E(z2, t)) / (2 i w_d)]`` with
   ``E(z, t) = expm1(z t)/z`` and ``z1 = -a + i (w_d - w)``, ``w_d - w`` computed
@@ -32,6 +36,7 @@ An impulse acts at its instant: ``x'`` at ``t = at`` already includes the jump
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -46,6 +51,7 @@ from .forcing import (
     Harmonic,
     Impulse,
     Pulse,
+    Sampled,
     Step,
     check_force,
     check_harmonic,
@@ -257,12 +263,18 @@ def _expm1_over(z: complex, t: np.ndarray, tmax: float) -> np.ndarray:
     return np.expm1(z * t) / z
 
 
+def _phasor(force: Harmonic) -> complex:
+    """``cf`` with ``f(t) = Re[cf e^{i w t}]``: ``F0 e^{i phi}``, times ``-i`` for a sine."""
+    f0, phi = float(force.amplitude), float(force.phase)
+    cf = complex(f0 * math.cos(phi), f0 * math.sin(phi)) if phi else complex(f0)
+    return cf if force.kind == "cos" else complex(cf.imag, -cf.real)
+
+
 def _harmonic(
     system: Oscillator, c: _Consts, force: Harmonic, t: np.ndarray, want: str
 ) -> np.ndarray:
     w, detune, wd2_minus_w2 = _harmonic_numbers(system, force)
-    f0 = float(force.amplitude)
-    cf = complex(f0) if force.kind == "cos" else complex(0.0, -f0)  # f = Re[cf e^{iwt}]
+    cf = _phasor(force)  # f = Re[cf e^{iwt}]
     out = np.zeros_like(t)
     near = np.zeros(t.shape, dtype=bool)
     delta = 0.0
@@ -302,19 +314,22 @@ def _harmonic(
 def _closed_form(
     system: Oscillator, t: np.ndarray, x0: float, v0: float, force: Force | None, want: str
 ) -> np.ndarray:
+    from .sampled import _piecewise, _sampled_pieces
+
     c = _consts(system)
     m = c.m
     free: dict[float, list[float]] = {0.0: [x0, v0]}
     steps: dict[float, float] = {}
     pulses: list[tuple[float, float, float, tuple[float, float]]] = []
     harmonics: list[Harmonic] = []
+    sampled: list[Sampled] = []
     for term in force.terms if force is not None else ():
         match term:
             case Impulse():
                 free.setdefault(float(term.at), [0.0, 0.0])[1] += float(term.strength) / m
             case Step():
                 at = float(term.at)
-                steps[at] = steps.get(at, 0.0) + float(term.amplitude) / m
+                steps[at] = steps.get(at, 0.0) + float(term.amplitude)
             case Pulse():
                 at, width = float(term.at), float(term.width)
                 h = float(term.strength) / width / m
@@ -323,6 +338,8 @@ def _closed_form(
                 pulses.append((at, width, h, after))
             case Harmonic():
                 harmonics.append(term)
+            case Sampled():
+                sampled.append(term)
             case _:
                 raise unknown_term(term)
 
@@ -345,12 +362,14 @@ def _closed_form(
     for at, (x, v) in free.items():
         if x != 0.0 or v != 0.0:
             add(at, lambda tau, x=x, v=v: basis(c, tau, x, v))
-    for at, height in steps.items():
-        if height != 0.0:
-            fn = _psi if want == "x" else _phi1
-            add(at, lambda tau, h=height, fn=fn: h * fn(c, tau))
     if out is None:
         out = np.zeros_like(flat)
+    if steps:  # one piecewise-constant force: a step that cancels leaves free motion
+        knots = np.array(sorted(steps))
+        level = np.cumsum([steps[at] for at in knots])
+        out += _piecewise(c, knots, level, np.zeros_like(level), flat, want)
+    for term in sampled:
+        out += _piecewise(c, term.times, *_sampled_pieces(term.times, term.values), flat, want)
     for at, width, height, (xw, vw) in pulses:
         if height == 0.0:
             continue
@@ -368,52 +387,101 @@ def _closed_form(
     return out.reshape(t.shape)
 
 
+def _force_value(force: Callable, s: float) -> float:
+    """``force(s)`` as a float: a number, a numpy scalar or a 0-d array (``np.where``)."""
+    value = force(s)
+    if (
+        isinstance(value, (np.ndarray, np.generic))
+        and value.ndim == 0
+        and value.dtype.kind in "iuf"
+    ):
+        value = value.item()
+    return float(check_number("force(0)" if s == 0 else f"force({s!r})", value))
+
+
+def _check_breakpoints(breakpoints: Any) -> list[float]:
+    if breakpoints is None:
+        return []
+    arr, _ = as_array("breakpoints", breakpoints)
+    return sorted(set(arr.reshape(-1).tolist()))
+
+
 def _integrate(
-    system: Oscillator, t: np.ndarray, x0: float, v0: float, force: Callable, want: str
+    system: Oscillator,
+    t: np.ndarray,
+    x0: float,
+    v0: float,
+    force: Callable,
+    want: str,
+    options: dict[str, Any],
 ) -> np.ndarray:
-    """The one numerical path: ``solve_ivp`` (DOP853, rtol 1e-10) for a callable force."""
+    """The one numerical path: ``solve_ivp`` (DOP853, rtol 1e-10) for a callable force.
+
+    Integrated piece by piece between the sorted breakpoints, the state carried over,
+    so that no step straddles a breakpoint.
+    """
     from scipy.integrate import solve_ivp
 
     m, r, k = system.floats
-    check_number("force(0)", force(0.0))
+    _force_value(force, 0.0)
     flat = t.reshape(-1)
     if flat.size == 0:
         return np.zeros_like(t)
     grid, where = np.unique(flat, return_inverse=True)
-    start = np.array([x0, v0])
-    if grid[-1] == 0.0:
-        values = np.repeat(start[:, None], grid.size, axis=1)
-    else:
+    end = float(grid[-1])
+    edges = [0.0] + [b for b in options["breakpoints"] if 0.0 < b < end] + [end]
+    if end == 0.0:
+        edges = []
+    values = np.empty((2, grid.size))
+    values[:, grid == 0.0] = np.array([[x0], [v0]])
+    state = np.array([x0, v0])
+    scale = max(1.0, abs(x0), abs(v0))
+    extra = {} if options["max_step"] is None else {"max_step": options["max_step"]}
 
-        def rhs(s: float, y: np.ndarray) -> list[float]:
-            return [y[1], (float(force(s)) - r * y[1] - k * y[0]) / m]
+    def rhs(s: float, y: np.ndarray) -> list[float]:
+        return [y[1], (_force_value(force, s) - r * y[1] - k * y[0]) / m]
 
-        scale = max(1.0, abs(x0), abs(v0))
+    for lo, hi in itertools.pairwise(edges):
+        inside = (grid > lo) & (grid <= hi)
+        pts = grid[inside] if inside.any() else np.array([hi])
         sol = solve_ivp(
             rhs,
-            (0.0, float(grid[-1])),
-            start,
+            (lo, hi),
+            state,
             method="DOP853",
-            t_eval=grid,
+            t_eval=pts if pts[-1] == hi else np.append(pts, hi),
             rtol=1e-10,
             atol=1e-12 * scale,
+            **extra,
         )
         if not sol.success:
             raise RuntimeError(f"solve_ivp failed for the callable force: {sol.message}")
-        values = sol.y
+        values[:, inside] = sol.y[:, : int(inside.sum())]
+        state = sol.y[:, -1]
     row = values[0 if want == "x" else 1]
     return row[where].reshape(t.shape)
 
 
-def _evaluate(system: Any, t: Any, x0: Any, v0: Any, force: Any, want: str) -> np.ndarray:
+def _evaluate(
+    system: Any, t: Any, x0: Any, v0: Any, force: Any, want: str, max_step: Any, breakpoints: Any
+) -> np.ndarray:
     system = check_system(system)
     arr, scalar = as_array("t", t)
     x0f = float(check_number("x0", x0))
     v0f = float(check_number("v0", v0))
     force = check_force(force, allow_callable=True)
+    if max_step is not None:
+        max_step = float(check_number("max_step", max_step, positive=True))
+    points = _check_breakpoints(breakpoints)
     if force is not None and not isinstance(force, Force):
-        out = _integrate(system, arr, x0f, v0f, force, want)
+        options = {"max_step": max_step, "breakpoints": points}
+        out = _integrate(system, arr, x0f, v0f, force, want, options)
     else:
+        if max_step is not None or breakpoints is not None:
+            raise TypeError(
+                "max_step and breakpoints are for a callable force only (the force classes "
+                f"have exact responses), got force={force!r}"
+            )
         out = _closed_form(system, arr, x0f, v0f, force, want)
     return _finish(out, scalar)
 
@@ -424,6 +492,9 @@ def response(
     x0: Number = 0,
     v0: Number = 0,
     force: Force | Callable[[float], float] | None = None,
+    *,
+    max_step: Number | None = None,
+    breakpoints: np.typing.ArrayLike | None = None,
 ) -> np.ndarray:
     """The displacement ``x(t)`` of ``m x'' + r x' + k x = f(t)``, ``x(0) = x0``, ``x'(0) = v0``.
 
@@ -438,10 +509,23 @@ def response(
         ``t = 0`` adds to ``v0``).
     force : Force, callable or None
         An :class:`~oscillation.Impulse`, :class:`~oscillation.Pulse`,
-        :class:`~oscillation.Step`, :class:`~oscillation.Harmonic`, a sum of them,
-        or a Python callable ``f(t)`` of one float. The forces have exact closed
-        forms; a callable is integrated numerically (``solve_ivp``, DOP853,
-        ``rtol=1e-10``), the only non-exact path.
+        :class:`~oscillation.Step`, :class:`~oscillation.Harmonic`,
+        :class:`~oscillation.Sampled`, a sum or multiple of them, or a Python callable
+        ``f(t)`` of one float returning a real number (a numpy scalar or a 0-d array
+        such as ``np.where(...)`` too). The force classes have exact closed forms; a
+        callable is integrated numerically (``solve_ivp``, DOP853, ``rtol=1e-10``),
+        the only non-exact path. The integrator sees the callable only where it
+        steps: a force that is nonzero only on an interval shorter than its step
+        (``lambda t: 100.0 if 5 <= t < 5.01 else 0.0``) can be missed entirely, and
+        a jump blurs the steps around it. Give ``breakpoints`` (or ``max_step``) for
+        such a callable, or better an exact force: :class:`~oscillation.Pulse`,
+        :class:`~oscillation.Step` or, for measured data, :class:`~oscillation.Sampled`.
+    max_step : float, keyword-only
+        For a callable force only: the largest step of ``solve_ivp`` (no limit by
+        default).
+    breakpoints : array_like, keyword-only
+        For a callable force only: times (``>= 0``) where it jumps or starts a burst;
+        the integration restarts at each, so that no step straddles one.
 
     Returns
     -------
@@ -456,12 +540,13 @@ def response(
         ``1e300 / rate`` (``rate`` the fastest frequency or decay rate of the system
         and its forces: the phase has no significant digit long before that).
     TypeError
-        For a ``t``, ``x0``, ``v0`` or ``force`` of the wrong type.
+        For a ``t``, ``x0``, ``v0`` or ``force`` of the wrong type, or ``max_step``,
+        ``breakpoints`` with a force that is not a callable.
 
     Examples
     --------
     >>> import numpy as np
-    >>> from oscillation import Oscillator, Impulse, Harmonic
+    >>> from oscillation import Oscillator, Impulse, Harmonic, Pulse
     >>> system = Oscillator(m=1, r=0, k=4)
     >>> response(system, [0.0, np.pi / 4], x0=1).round(12)
     array([1., 0.])
@@ -473,8 +558,19 @@ def response(
     >>> x = response(system, 10.25 * np.pi, force=Harmonic(1, 2))
     >>> bool(np.isclose(x, 10.25 * np.pi / 4))
     True
+
+    A short burst in a callable is found only between breakpoints (the exact
+    equivalent is ``Pulse(1, width=0.01, at=5)``):
+
+    >>> burst = lambda s: 100.0 if 5 <= s < 5.01 else 0.0
+    >>> float(response(system, 8.0, force=burst))  # the integrator steps over it
+    0.0
+    >>> x = response(system, 8.0, force=burst, breakpoints=[5, 5.01])
+    >>> exact = response(system, 8.0, force=Pulse(1, width=0.01, at=5))
+    >>> bool(np.isclose(x, exact, rtol=1e-8))
+    True
     """
-    return _evaluate(system, t, x0, v0, force, "x")
+    return _evaluate(system, t, x0, v0, force, "x", max_step, breakpoints)
 
 
 def velocity(
@@ -483,6 +579,9 @@ def velocity(
     x0: Number = 0,
     v0: Number = 0,
     force: Force | Callable[[float], float] | None = None,
+    *,
+    max_step: Number | None = None,
+    breakpoints: np.typing.ArrayLike | None = None,
 ) -> np.ndarray:
     """The velocity ``x'(t)``: the time derivative of :func:`response`, in closed form.
 
@@ -497,6 +596,10 @@ def velocity(
     force : Force, callable or None
         As in :func:`response`. At the instant of an :class:`~oscillation.Impulse`
         the velocity already includes its jump ``strength/m``.
+    max_step : float, keyword-only
+        As in :func:`response` (callable forces only).
+    breakpoints : array_like, keyword-only
+        As in :func:`response` (callable forces only).
 
     Returns
     -------
@@ -512,7 +615,7 @@ def velocity(
     >>> velocity(system, [1.0, 1.0 + 1e-300], force=Impulse(4, at=1))
     array([2., 2.])
     """
-    return _evaluate(system, t, x0, v0, force, "v")
+    return _evaluate(system, t, x0, v0, force, "v", max_step, breakpoints)
 
 
 # -- steady state ------------------------------------------------------------------
@@ -520,9 +623,9 @@ def velocity(
 class SteadyState:
     """The periodic part ``amplitude * cos(omega t + phase)`` of a harmonically driven response.
 
-    For ``Harmonic(F0, w, kind="cos")``, ``amplitude = F0 |H(i w)|`` (signed like
-    ``F0``) and ``phase = arg H(i w)`` in ``[-pi, 0]``; for ``kind="sin"``, since
-    ``sin(w t) = cos(w t - pi/2)``, the phase is ``arg H(i w) - pi/2``.
+    For ``Harmonic(F0, w, kind="cos", phase=phi)``, ``amplitude = F0 |H(i w)|`` (signed
+    like ``F0``) and ``phase = arg H(i w) + phi`` (``arg H`` in ``[-pi, 0]``); for
+    ``kind="sin"``, since ``sin(w t) = cos(w t - pi/2)``, it is ``arg H(i w) + phi - pi/2``.
 
     Parameters
     ----------
@@ -648,13 +751,13 @@ def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
     system : Oscillator
         The oscillator.
     force : Harmonic
-        ``F0 cos(w t)`` or ``F0 sin(w t)``.
+        ``F0 cos(w t + phi)`` or ``F0 sin(w t + phi)``.
 
     Returns
     -------
     SteadyState
-        With ``amplitude = F0 |H(i w)|``, ``phase = arg H(i w)`` (minus ``pi/2`` for
-        a sine), ``omega = w``; callable on ``t``.
+        With ``amplitude = F0 |H(i w)|``, ``phase = arg H(i w) + phi`` (minus ``pi/2``
+        for a sine), ``omega = w``; callable on ``t``.
 
     Raises
     ------
@@ -682,5 +785,5 @@ def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
             f"no steady state: the undamped system is driven at its natural frequency "
             f"omega = {force.omega!r}; response() gives the growing t sin(w t) solution"
         )
-    phase = float(phase) if force.kind == "cos" else float(phase) - math.pi / 2
+    phase = float(phase) + float(force.phase) - (0.0 if force.kind == "cos" else math.pi / 2)
     return SteadyState(float(force.amplitude) * float(mag), phase, w, system, force)
