@@ -38,3 +38,34 @@ def test_chapter_executes(book: BookBuild, chapter: str) -> None:
         if "plt." in text or "plot_" in text:
             shown = [o for o in cell.get("outputs", []) if "image/png" in o.get("data", {})]
             assert shown, f"{chapter}: a plotting cell shows no figure:\n{text[:200]}"
+
+
+def _is_formula_image(output: dict) -> bool:
+    """An output shown as a PNG that is a formula: SymPy's image printing.
+
+    ``sympy.init_printing()`` with its default ``use_latex`` sends a PNG of the formula
+    beside its LaTeX, and the book's HTML picks the PNG; a figure sends no LaTeX.
+    """
+    data = output.get("data", {})
+    return "image/png" in data and "text/latex" in data
+
+
+def test_a_formula_image_is_seen() -> None:
+    figure = {"data": {"image/png": "...", "text/plain": "<Figure size 640x480 with 1 Axes>"}}
+    formula = {"data": {"image/png": "...", "text/latex": "$x$", "text/plain": "x"}}
+    typeset = {"data": {"text/latex": "$x$", "text/plain": "x"}}
+    assert not _is_formula_image(figure)
+    assert _is_formula_image(formula)
+    assert not _is_formula_image(typeset)
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_formulas_are_typeset_not_images(book: BookBuild, chapter: str) -> None:
+    """Every SymPy result reaches the page as LaTeX for MathJax, never as a PNG."""
+    executed = book.html / "_sources" / "book" / f"{chapter}.ipynb"
+    cells = json.loads(executed.read_text(encoding="utf-8"))["cells"]
+    for cell in cells:
+        for output in cell.get("outputs", []):
+            assert not _is_formula_image(output), (
+                f"{chapter}: a formula shown as an image:\n{''.join(cell['source'])[:200]}"
+            )

@@ -494,3 +494,87 @@ def test_fig15_amplitude_curve():
     rr = symbols("r", positive=True)
     w = osc.omega
     assert same(2 * sym.magnitude(m=1, r=rr, k=4), 2 / sqrt(w**4 - 8 * w**2 + 16 + rr**2 * w**2))
+
+
+# -- printed results pinned in the book's notes (issue 10) -----------------------------------
+def _sine_from_rest(decay: str, cosine: str, omega_d: str, sin2t: str, w: str = "2") -> float:
+    """The coefficient of ``e^{-a t} sin(omega_d t)`` that ``x'(0) = 0`` forces, rounded.
+
+    ``x = c cos wt + s sin wt + C e^{-at} cos w_d t + S e^{-at} sin w_d t`` has
+    ``x'(0) = w s - a C + w_d S``; ``x'(0) = 0`` gives ``S = (a C - w s)/w_d``. The
+    arguments are the paper's printed numbers (as strings, so that nothing is rounded).
+    """
+    a, c, wd, s, ww = (mpmath.mpf(v) for v in (decay, cosine, omega_d, sin2t, w))
+    return float((a * c - ww * s) / wd)
+
+
+def test_fig19_sine_coefficient_is_a_knock_on_of_the_spurious_sin_2t():
+    # paper, Fig. 19: 530 10^-8 sin(2t) and 0.2504897111 e^{-0.125t} sin(1.996089928t).
+    # With the printed "530 10^-8" read as 0.530 10^-8 (a lost "0."), x'(0) = 0 gives the
+    # printed 0.2504897111 in all ten digits; read literally, 530 10^-8 would give 0.2504844.
+    assert close10(_sine_from_rest("0.125", "4", "1.996089928", "0.530e-8"), 0.2504897111)
+    assert not close10(_sine_from_rest("0.125", "4", "1.996089928", "530e-8"), 0.2504897111)
+    # and with the exact sin 2t coefficient 0 the exact 4/sqrt(255) comes back
+    assert close10(_sine_from_rest("0.125", "4", "1.996089928", "0"), 0.2504897164)
+
+
+def test_fig20_sine_coefficient_is_a_knock_on_of_the_spurious_sin_2t():
+    # paper, Fig. 20: 0.19530 10^-6 sin(2t), 99.99999995 e^{-0.005t} cos(1.999993750t) and
+    # 0.2500005858 e^{-0.005t} sin(1.999993750t): x'(0) = 0 links them, to all ten digits
+    value = _sine_from_rest("0.005", "99.99999995", "1.999993750", "0.19530e-6")
+    assert abs(value - 0.250000585827) < 1e-12
+    assert close10(value, 0.2500005858)
+    # without the spurious sin 2t term the coefficient is the exact one, 0.2500007813
+    assert close10(_sine_from_rest("0.005", "100", "1.999993750", "0"), 0.2500007813)
+
+
+def test_dirac_delta_as_printed():
+    # paper: delta(t - a) is 0 for t < a, infinite at t = a, 0 for t > a, with integral 1
+    aa = symbols("a", real=True)
+    assert sympy.DiracDelta(-1) == 0 and sympy.DiracDelta(1) == 0
+    assert sympy.integrate(sympy.DiracDelta(t - aa), (t, -sympy.oo, sympy.oo)) == 1
+    # at t = a it is no number: sympy leaves DiracDelta(0) unevaluated
+    assert sympy.DiracDelta(0).is_number and not sympy.DiracDelta(0).is_Number
+    # what it does under an integral (sifting), for g(t) = cos t at a = 2
+    assert sympy.integrate(sympy.DiracDelta(t - 2) * cos(t), (t, -sympy.oo, sympy.oo)) == cos(2)
+
+
+def test_derivative_of_the_step_is_delta():
+    # paper: d/dt u(t - a) = delta(t - a)
+    aa = symbols("a", real=True)
+    assert sympy.diff(Heaviside(t - aa), t) == sympy.DiracDelta(t - aa)
+
+
+def test_pulse_product_form_equals_difference_of_steps():
+    # paper: h(t, a, eps) = u(t - a) u(a + eps - t) / eps; the package: (u(t-a) - u(t-a-eps))/eps
+    aa, ee = sym.a, sym.eps
+    printed = Heaviside(t - aa) * Heaviside(aa + ee - t) / ee
+    ours = sym.delta_eps()
+    for tv in (-1, 0.5, 1.2, 2.9, 3.5, 7):  # a = 1, eps = 2: off the two edges
+        values = {t: tv, aa: 1, ee: 2}
+        assert printed.subs(values) == ours.subs(values)
+
+
+def test_transfer_function_at_i_omega_as_printed():
+    # paper: H(1, r, 4, i w) = 1/(-w^2 + i r w + 4)
+    rr, w = symbols("r", positive=True), osc.omega
+    general = sym.transfer_function()
+    ours = general.subs({m: 1, k: 4, r: rr, sym.s: I * w})
+    assert sympy.simplify(ours - 1 / (-(w**2) + I * rr * w + 4)) == 0
+
+
+@pytest.mark.parametrize(("rv", "printed"), [(0.25, 0.25), (0.01, 0.01)])
+def test_fig19_fig20_equations(rv, printed):
+    # paper, Figs. 19 and 20: x'' + 0.25 x' + 4 x = 2 sin(2t) and x'' + .01 x' + 4 x = 2 sin(2t)
+    eq = Oscillator(1, rv, 4).equation(Harmonic(2, 2, kind="sin"))
+    expected = x(t).diff(t, 2) + printed * x(t).diff(t) + 4 * x(t)
+    assert sympy.expand(eq.lhs - expected) == 0
+    assert eq.rhs == 2 * sin(2 * t)
+
+
+def test_undamped_equation_as_printed():
+    # paper, "Undamped conditions": m x'' + k x = 0, solved by the undamped general solution
+    sol = sym.general_solution(Damping.UNDAMPED)
+    mm, kk = symbols("m k", positive=True)
+    sol = sol.subs({m: mm, k: kk})
+    assert checkodesol(Eq(mm * x(t).diff(t, 2) + kk * x(t), 0), sol)[0]

@@ -1,5 +1,9 @@
 """Sphinx extension for this book: offline MathJax and an ``.ipynb`` download per chapter.
 
+Styles
+    ``book/_static/book.css`` keeps long outputs, display equations and tables inside
+    the text column (they scroll or wrap instead of running past it).
+
 MathJax
     ``make book`` unpacks a pinned MathJax 3 (``npm pack``) into
     ``_vendor/html/book/_mathjax/``. When that copy exists, this extension adds
@@ -45,6 +49,14 @@ logger = logging.getLogger(__name__)
 #: Where ``book/_tools/fetch_mathjax.sh`` puts MathJax, relative to the book's root.
 EXTRA_DIR = Path("_vendor") / "html"
 MATHJAX_FILE = EXTRA_DIR / "book" / "_mathjax" / "tex-mml-chtml.js"
+
+
+#: The book's own stylesheet, next to this extension.
+STATIC_DIR = Path(__file__).resolve().parents[1] / "_static"
+
+
+def _add_static(app: Sphinx, config: Config) -> None:
+    config.html_static_path = [*config.html_static_path, str(STATIC_DIR)]
 
 
 def _use_local_mathjax(app: Sphinx, config: Config) -> None:
@@ -140,6 +152,8 @@ def _property_prose(
 
 def setup(app: Sphinx) -> dict[str, Any]:
     app.connect("config-inited", _use_local_mathjax)
+    app.connect("config-inited", _add_static)
+    app.add_css_file("book.css")
     # Before napoleon turns the docstring into fields (default priority 500).
     app.connect("autodoc-process-docstring", _property_prose, priority=400)
     app.connect("html-page-context", _drop_thebe_assets, priority=900)
