@@ -10,8 +10,13 @@ wrote to stderr, and every plotting cell shows a figure.
 
 from __future__ import annotations
 
+import importlib.util
 import json
+import re
+import sys
+from pathlib import Path
 
+import nbformat
 import pytest
 from _book import CHAPTERS, ROOT, BookBuild
 
@@ -69,3 +74,98 @@ def test_formulas_are_typeset_not_images(book: BookBuild, chapter: str) -> None:
             assert not _is_formula_image(output), (
                 f"{chapter}: a formula shown as an image:\n{''.join(cell['source'])[:200]}"
             )
+
+
+# -- the notebooks `make notebooks` writes (book/_tools/notebooks.py) -------------------------
+
+RAW_MYST = re.compile(r"\{[a-z:-]+\}`|^(```+|:::+)\{|^\([\w-]+\)=\s*$", re.M)
+
+
+def _converter():
+    path = ROOT / "book" / "_tools" / "notebooks.py"
+    spec = importlib.util.spec_from_file_location("book_notebooks", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # (its dataclass looks its module up there)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    outdir = tmp_path_factory.mktemp("notebooks")
+    _converter().write_notebooks(outdir)
+    return outdir
+
+
+def test_the_converter_writes_plain_markdown() -> None:
+    tool = _converter()
+    labels = tool.Labels(
+        sections={"chap-free": ("free.ipynb", "", "Free oscillations")},
+        equations={"eq-free": "3.1"},
+        figures={"fig-paper-03": "3.3"},
+    )
+    text = "See {eq}`eq-free`, {ref}`chap-free`, {numref}`fig-paper-03` and {func}`osc.f`."
+    out = tool.convert_markdown(text, ROOT / "book" / "free.md", ["free"], labels)
+    assert out == "See (3.1), [Free oscillations](free.ipynb), Figure 3.3 and `osc.f`."
+    eq = tool.convert_markdown("$$\nx = 1\n$$ (eq-free)\n", ROOT / "book" / "free.md", [], labels)
+    assert "\\tag{3.1}" in eq
+    assert not RAW_MYST.search(eq)
+    drop = ":::{dropdown} Show the solution\nText $x$.\n:::\n"
+    assert tool.convert_markdown(drop, ROOT, [], labels).startswith("**Show the solution**")
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_written_notebook_has_no_raw_myst(written: Path, chapter: str) -> None:
+    notebook = nbformat.read(written / f"{chapter}.ipynb", as_version=4)
+    for cell in notebook.cells:
+        if cell.cell_type == "markdown":
+            found = RAW_MYST.search(cell.source)
+            assert not found, f"{chapter}: raw MyST {found.group(0)!r} in:\n{cell.source[:300]}"
+    code = [c for c in notebook.cells if c.cell_type == "code"]
+    for cell in code:
+        caption = cell.metadata.get("mystnb", {}).get("figure", {}).get("caption")
+        if caption:  # the caption is also a Markdown cell right under the figure
+            after = notebook.cells[notebook.cells.index(cell) + 1]
+            assert after.cell_type == "markdown"
+            assert after.source.startswith("**Figure ")
+
+
+def test_paper_notes_notebook_has_the_misprint_table(written: Path) -> None:
+    notebook = nbformat.read(written / "paper_notes.ipynb", as_version=4)
+    text = "\n".join(c.source for c in notebook.cells if c.cell_type == "markdown")
+    assert "| 1 | Free oscillations" in text
+    assert "```{include}" not in text
+
+
+def test_numbers_are_the_books(book: BookBuild) -> None:
+    """The figure and equation numbers of the notebooks are those of the HTML pages."""
+    tool = _converter()
+    notebooks = {name: jupytext.read(ROOT / "book" / f"{name}.md") for name in tool.chapters()}
+    labels = tool.collect(notebooks)
+    assert labels.figures and labels.equations
+    pages = {name: book.page(name).read_text(encoding="utf-8") for name in notebooks}
+    for label, number in labels.figures.items():
+        page = next(p for p in pages.values() if f'id="{label}"' in p)
+        start = page.rfind("<figure", 0, page.find(f'id="{label}"'))
+        shown = re.search(r'caption-number">Fig\.\s*([\d.]+)', page[start:])
+        assert shown, label
+        assert shown.group(1).rstrip(".") == number, label
+    for label, number in labels.equations.items():
+        page = next(p for p in pages.values() if f'id="equation-{label}"' in p)
+        at = page.find(f'id="equation-{label}"')
+        shown = re.search(r'class="eqno">\(([\d.]+)\)', page[at:])
+        assert shown, label
+        assert shown.group(1) == number, label
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_written_notebook_runs_in_a_fresh_kernel(written: Path, chapter: str) -> None:
+    nbclient = pytest.importorskip("nbclient")
+    notebook = nbformat.read(written / f"{chapter}.ipynb", as_version=4)
+    client = nbclient.NotebookClient(
+        notebook, timeout=600, kernel_name="python3", resources={"metadata": {"path": written}}
+    )
+    client.execute()  # raises CellExecutionError on a failing cell
+    ran = [c for c in notebook.cells if c.cell_type == "code"]
+    assert all(c.get("execution_count") for c in ran), f"{chapter}: a cell did not run"

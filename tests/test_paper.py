@@ -531,10 +531,12 @@ def test_fig20_sine_coefficient_is_a_knock_on_of_the_spurious_sin_2t():
 def test_dirac_delta_as_printed():
     # paper: delta(t - a) is 0 for t < a, infinite at t = a, 0 for t > a, with integral 1
     aa = symbols("a", real=True)
-    assert sympy.DiracDelta(-1) == 0 and sympy.DiracDelta(1) == 0
+    assert sympy.DiracDelta(-1) == 0
+    assert sympy.DiracDelta(1) == 0
     assert sympy.integrate(sympy.DiracDelta(t - aa), (t, -sympy.oo, sympy.oo)) == 1
     # at t = a it is no number: sympy leaves DiracDelta(0) unevaluated
-    assert sympy.DiracDelta(0).is_number and not sympy.DiracDelta(0).is_Number
+    assert sympy.DiracDelta(0).is_number
+    assert not sympy.DiracDelta(0).is_Number
     # what it does under an integral (sifting), for g(t) = cos t at a = 2
     assert sympy.integrate(sympy.DiracDelta(t - 2) * cos(t), (t, -sympy.oo, sympy.oo)) == cos(2)
 

@@ -62,9 +62,8 @@ def chapters() -> list[str]:
 
 
 def _figure_cells(notebook: nbformat.NotebookNode) -> list[nbformat.NotebookNode]:
-    return [
-        c for c in notebook.cells if c.cell_type == "code" and "figure" in c.metadata.get("mystnb", {})
-    ]
+    code = [c for c in notebook.cells if c.cell_type == "code"]
+    return [c for c in code if "figure" in c.metadata.get("mystnb", {})]
 
 
 def collect(notebooks: dict[str, nbformat.NotebookNode]) -> Labels:
@@ -175,7 +174,8 @@ def convert(notebook: nbformat.NotebookNode, source: Path, names: list[str], lab
         if cell.cell_type == "markdown":
             cell.source = convert_markdown(cell.source, source, names, labels)
         cells.append(cell)
-        figure = cell.metadata.get("mystnb", {}).get("figure") if cell.cell_type == "code" else None
+        mystnb = cell.metadata.get("mystnb", {}) if cell.cell_type == "code" else {}
+        figure = mystnb.get("figure")
         if figure and figure.get("caption"):
             number = labels.figures.get(figure.get("name", ""), "")
             caption = " ".join(str(figure["caption"]).split())
