@@ -387,3 +387,65 @@ def test_a_failing_cell_fails_the_build(tmp_path: Path, cell: str, message: str)
     )
     assert proc.returncode != 0, "the build passed despite the cell"
     assert message in proc.stdout + proc.stderr
+
+
+# -- the chapters' figure cells draw what figures.figure(n) draws (no build needed) -------
+
+
+def _run_cells(chapter: str, name: str):
+    """Run the chapter's first code cell and the cell of figure ``name``; its last value."""
+    import jupytext
+    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
+
+    notebook = jupytext.read(ROOT / "book" / f"{chapter}.md")
+    code = [c for c in notebook.cells if c.cell_type == "code"]
+    cell = next(
+        (c for c in code if c.metadata.get("mystnb", {}).get("figure", {}).get("name") == name),
+        None,
+    )
+    if cell is None:
+        return None
+    assert "figure(" not in cell.source, f"{name}: the cell should show what it plots"
+    namespace: dict = {}
+    exec(compile(code[0].source, f"{chapter}[0]", "exec"), namespace)
+    tree = ast.parse(cell.source)
+    last = tree.body.pop() if isinstance(tree.body[-1], ast.Expr) else None
+    plt.close("all")
+    exec(compile(tree, f"{chapter}:{name}", "exec"), namespace)
+    value = eval(compile(ast.Expression(last.value), name, "eval"), namespace) if last else None
+    if isinstance(value, Figure):
+        return value
+    return value.figure if hasattr(value, "figure") else plt.gcf()  # Axes, Text, Animation
+
+
+def _lines(figure) -> list:
+    """The data of every line and of every filled area, axes by axes."""
+    data = []
+    for ax in figure.axes:
+        data.append([line.get_xydata() for line in ax.get_lines()])
+        data.append([c.get_paths()[0].vertices for c in ax.collections if c.get_paths()])
+    return data
+
+
+@pytest.mark.parametrize("n", range(1, 21))
+def test_chapter_figure_is_the_papers(n: int) -> None:
+    """The figure a chapter's cell draws has the line data of ``figures.figure(n)``."""
+    import numpy as np
+
+    from oscillation.figures import figure
+
+    name = f"fig-paper-{n:02d}"
+    for chapter in CHAPTERS:
+        shown = _run_cells(chapter, name)
+        if shown is not None:
+            break
+    else:
+        pytest.fail(f"no chapter has the figure {name}")
+    ours = _lines(shown)
+    theirs = _lines(figure(n).figure if n in ANIMATED else figure(n))
+    assert len(ours) == len(theirs), f"Fig. {n}: {len(ours) // 2} axes, expected {len(theirs) // 2}"
+    for mine, paper in zip(ours, theirs, strict=True):
+        assert len(mine) == len(paper), f"Fig. {n}: {len(mine)} lines, expected {len(paper)}"
+        for a, b in zip(mine, paper, strict=True):
+            assert np.array_equal(a, b), f"Fig. {n}: a line differs from figure({n})'s"
