@@ -37,7 +37,7 @@ TITLES = {
     "paper_notes": "7. Notes on the printed paper",
     "api": "8. API reference",
 }
-EXERCISES = ["free", "impulse", "resonance"]
+EXERCISES = {"animation": 2, "free": 3, "impulse": 3, "resonance": 3}  # solutions per chapter
 
 
 # -- the sources name only files that are in the repository (no build needed) ------------
@@ -215,7 +215,10 @@ def test_paper_figure_present(pages: dict[str, str], n: int) -> None:
     fig = _figure_html(page, n)
     assert "<figcaption" in fig, f"Fig. {n}: no caption"
     caption = re.sub(r"<[^>]+>", "", fig[fig.index("<figcaption") :]).replace("\xa0", " ")
-    assert re.search(rf"paper.s Fig\. {n}\.", caption), caption
+    assert re.search(rf"\(the paper.s Fig\. {n}\)", caption), caption
+    # one number for the reader: the book's, with the paper's named as the paper's
+    assert re.search(r"Fig\. \d\.\d+", caption), caption
+    assert caption.count("Fig.") == 2, caption
     if n in ANIMATED:
         assert "data:video/mp4;base64," in fig or "data:image/png;base64," in fig, (
             f"Fig. {n} should be an embedded animation"
@@ -227,7 +230,24 @@ def test_paper_figure_present(pages: dict[str, str], n: int) -> None:
 
 
 # Figures beyond the paper's (energy, phase portrait, error plots, Bode plot, exercises).
-IMAGES = {"animation": 1, "free": 8, "impulse": 3, "resonance": 8}
+IMAGES = {"animation": 2, "free": 8, "impulse": 3, "resonance": 8}
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_every_figure_numbered_captioned_with_alt_text(
+    pages: dict[str, str], chapter: str
+) -> None:
+    """Each <figure> has a number and a caption, each image in it a real alt text."""
+    for fig in re.findall(r"<figure.*?</figure>", pages[chapter], re.S):
+        assert "caption-number" in fig, f"{chapter}: a figure without a number"
+        for img in re.findall(r"<img[^>]*>", fig):
+            alt = re.search(r'alt="([^"]*)"', img)
+            assert alt, f"{chapter}: an image without alt text"
+            assert len(alt.group(1)) >= 20, f"{chapter}: alt text {alt.group(1)!r}"
+            assert not re.search(r"\.(png|svg|jpe?g)$", alt.group(1)), alt.group(1)
+        for video in re.findall(r"<video[^>]*>", fig):
+            label = re.search(r'aria-label="([^"]{20,})"', video)
+            assert label, f"{chapter}: a video without a description"
 
 
 @pytest.mark.parametrize("chapter", sorted(IMAGES))
@@ -308,13 +328,19 @@ def test_ipynb_download(book: BookBuild, pages: dict[str, str], chapter: str) ->
     assert any(c.get("outputs") for c in code), f"{chapter}: the notebook was not executed"
 
 
-@pytest.mark.parametrize("chapter", EXERCISES)
+@pytest.mark.parametrize("chapter", sorted(EXERCISES))
 def test_exercises_with_hidden_solutions(pages: dict[str, str], chapter: str) -> None:
     page = pages[chapter]
     assert 'id="exercises"' in page
     exercises = page[page.index('id="exercises"') :]
     solutions = re.findall(r"<details[^>]*>\s*<summary[^>]*>.*?Show the solution", exercises, re.S)
-    assert len(solutions) >= 3, f"{chapter}: {len(solutions)} hidden solutions"
+    assert len(solutions) >= EXERCISES[chapter], f"{chapter}: {len(solutions)} hidden solutions"
+    # the solution is prose and math; the code cell under it only computes
+    code = re.findall(r'<div class="cell_input[^"]*".*?</div>\s*</div>', exercises, re.S)
+    for block in code:
+        text = re.sub(r"<[^>]+>", "", block)
+        comments = [line for line in text.splitlines() if line.strip().startswith("#")]
+        assert len(comments) <= 1, f"{chapter}: a solution explained in code comments"
 
 
 def test_bibliography(pages: dict[str, str]) -> None:
@@ -444,7 +470,7 @@ def test_chapter_figure_is_the_papers(n: int) -> None:
         pytest.fail(f"no chapter has the figure {name}")
     ours = _lines(shown)
     theirs = _lines(figure(n).figure if n in ANIMATED else figure(n))
-    assert len(ours) == len(theirs), f"Fig. {n}: {len(ours) // 2} axes, expected {len(theirs) // 2}"
+    assert len(ours) == len(theirs), f"Fig. {n}: {len(ours)} panels, expected {len(theirs)}"
     for mine, paper in zip(ours, theirs, strict=True):
         assert len(mine) == len(paper), f"Fig. {n}: {len(mine)} lines, expected {len(paper)}"
         for a, b in zip(mine, paper, strict=True):

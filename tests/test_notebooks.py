@@ -142,7 +142,8 @@ def test_numbers_are_the_books(book: BookBuild) -> None:
     tool = _converter()
     notebooks = {name: jupytext.read(ROOT / "book" / f"{name}.md") for name in tool.chapters()}
     labels = tool.collect(notebooks)
-    assert labels.figures and labels.equations
+    assert labels.figures
+    assert labels.equations
     pages = {name: book.page(name).read_text(encoding="utf-8") for name in notebooks}
     for label, number in labels.figures.items():
         page = next(p for p in pages.values() if f'id="{label}"' in p)
