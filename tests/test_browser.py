@@ -1,5 +1,8 @@
 """The built book in headless Chromium with the network off: math typeset, animations play.
 
+Nothing (table, formula, output, image, video) reaches past the text column: wide
+content wraps or scrolls inside it (``book/_static/book.css``).
+
 Needs Debian's chromium (``apt-get install -y chromium``) and the Playwright Python
 package; the pages are opened from ``file://`` and every request to anything but a
 local file (or an inline ``data:``/``blob:`` URL) is blocked and recorded. A screenshot
@@ -63,6 +66,23 @@ def open_page(browser, book: BookBuild):
     context.close()
 
 
+#: Tables, formulas, outputs, images and videos whose right edge is past the text column.
+PAST_THE_COLUMN = """() => {
+  const main = document.querySelector('main .bd-article') || document.querySelector('main');
+  const right = main.getBoundingClientRect().right + 1;
+  const found = [];
+  const kinds = 'table, mjx-container, .cell_output, img, video, pre';
+  for (const el of main.querySelectorAll(kinds)) {
+    const box = el.getBoundingClientRect();
+    if (box.width > 0 && box.right > right) {
+      const over = Math.round(box.right - right);
+      found.push(`${el.tagName} ${over} px: ${el.textContent.slice(0, 60)}`);
+    }
+  }
+  return found;
+}"""
+
+
 def _typeset(page) -> None:
     page.wait_for_function(
         "() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30_000
@@ -89,6 +109,8 @@ def test_math_typeset_offline(open_page, book: BookBuild, chapter: str) -> None:
         assert tex not in raw, f"{chapter}: raw TeX {tex!r} left on the page"
     failed = page.evaluate("() => document.querySelectorAll('mjx-merror').length")
     assert failed == 0, f"{chapter}: {failed} formulas MathJax could not typeset"
+    past = page.evaluate(PAST_THE_COLUMN)
+    assert not past, f"{chapter}: past the text column: {past[:5]}"
 
 
 @pytest.mark.parametrize("chapter", ["free", "resonance"])
