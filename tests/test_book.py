@@ -229,8 +229,9 @@ def test_paper_figure_present(pages: dict[str, str], n: int) -> None:
         assert all(re.search(r'alt="[^"]{10,}"', img) for img in imgs), f"Fig. {n}: no alt text"
 
 
-# Figures beyond the paper's (energy, phase portrait, error plots, Bode plot, exercises).
-IMAGES = {"animation": 2, "free": 8, "impulse": 3, "resonance": 8}
+# Images per chapter: the static figures, the book's own (drawings, energy, phase portrait,
+# cancellation, error plot, Bode plot, explorers) and the exercises' (formulas are never images).
+IMAGES = {"animation": 2, "free": 9, "impulse": 4, "resonance": 7}
 
 
 @pytest.mark.parametrize("chapter", CHAPTERS)
