@@ -111,7 +111,7 @@ def test_the_converter_writes_plain_markdown() -> None:
     assert "\\tag{3.1}" in eq
     assert not RAW_MYST.search(eq)
     drop = ":::{dropdown} Show the solution\nText $x$.\n:::\n"
-    assert tool.convert_markdown(drop, ROOT, [], labels).startswith("**Show the solution**")
+    assert tool.convert_markdown(drop, ROOT, [], labels).startswith("**Solution**")
 
 
 @pytest.mark.parametrize("chapter", CHAPTERS)

@@ -13,8 +13,8 @@ into plain Markdown:
   ``(label)=`` an HTML anchor;
 - directives: ``{include}`` is replaced by the file's text, ``{tableofcontents}`` by a
   list of the chapters, ``{bibliography}`` by the references, ``{dropdown}`` by a bold
-  title over its text, ``{eval-rst}`` (the API reference) by a list of the documented
-  names with ``help(...)``;
+  title over its text ("Show the solution" becomes "Solution"), ``{eval-rst}`` (the
+  API reference) by a list of the documented names with ``help(...)``;
 - a figure's caption, which the book keeps in the code cell's metadata, becomes a
   Markdown cell under the cell, "**Figure 3.2.** ...", numbered as the book numbers it.
 
@@ -152,6 +152,9 @@ def convert_directives(text: str, source: Path, names: list[str], labels: Labels
             return _eval_rst(body)
         body = re.sub(r"^:\w[\w-]*:.*\n", "", body, flags=re.M)  # directive options
         title = arg or name.capitalize()
+        if name == "dropdown":  # always open in a notebook: "Show the solution" -> "Solution"
+            title = re.sub(r"^Show (the )?", "", title)
+            title = title[:1].upper() + title[1:]
         return f"**{title}**\n\n{body}"
 
     previous = None
