@@ -32,7 +32,6 @@ test: $(STAMP)
 # The book: chapters executed at build time, cached in _build/.jupyter_cache. The cache knows
 # only the chapters' code, so it is cleared when the package changed since it was last written,
 # and when OSC_BOOK_FRESH=1 (CI). Any warning or failing cell fails the build.
-CHAPTERS := $(filter-out book/index.md,$(wildcard book/*.md))
 
 book: $(STAMP)
 	bash book/_tools/fetch_mathjax.sh
@@ -42,11 +41,7 @@ book: $(STAMP)
 
 # Every chapter as a Jupyter notebook (unexecuted) in notebooks/.
 notebooks: $(STAMP)
-	mkdir -p notebooks
-	for f in $(CHAPTERS); do \
-		$(VENV)/bin/jupytext --quiet --to ipynb -o notebooks/$$(basename $$f .md).ipynb $$f || exit 1; \
-	done
-	@echo "notebooks/: $$(ls notebooks | wc -l) notebooks"
+	$(PY) book/_tools/notebooks.py notebooks
 
 # The chapters in JupyterLab (jupytext opens the .md chapters as notebooks; the
 # sliders of oscillation.explore are live there).

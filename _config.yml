@@ -110,6 +110,3 @@ sphinx:
       # (nitpick_ignore would need tuples, which YAML cannot write)
       - ["py:meth", "Oscillator\\.response|Force\\.__call__"]
       - ["py:attr", "scale|fps"]
-      # figures.py's docstrings still name Animation by its old home (it is in
-      # oscillation.player now); remove once they say oscillation.player.Animation.
-      - ["py:class", "oscillation\\.animation\\.Animation"]

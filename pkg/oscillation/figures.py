@@ -2,7 +2,7 @@
 
 ``figure(n)`` returns a :class:`PaperFigure` (a matplotlib ``Figure``) for the static
 figures 1, 3, 5, 7, 9, 10, 13, 14, 15, 17 and an
-:class:`~oscillation.animation.Animation` for the animated ones 2, 4, 6, 8, 11, 12,
+:class:`~oscillation.player.Animation` for the animated ones 2, 4, 6, 8, 11, 12,
 16, 18, 19, 20. Both carry a ``caption`` (alternative text saying what the figure
 shows) and display themselves in a notebook: the figure as a PNG image with that
 text as its ``alt``, the animation as a video with play, pause and scrubbing.
@@ -386,7 +386,7 @@ def figure(n: int, *, frames: int | None = None, dpi: float = 100) -> Any:
     -------
     PaperFigure or Animation
         A matplotlib Figure for static figures, an
-        :class:`~oscillation.animation.Animation` for animated ones; both have
+        :class:`~oscillation.player.Animation` for animated ones; both have
         ``caption``.
 
     Examples
