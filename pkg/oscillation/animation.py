@@ -35,7 +35,7 @@ from .convergence import PulseResponses, pulse_responses
 from .forcing import Force, Impulse
 from .model import check_system
 from .player import VIDEO_OPTIONS, Animation, Panel, compose, find_ffmpeg
-from .style import PALETTE, SWEEP_R, frame_count, new_figure, text_size
+from .style import PALETTE, SWEEP_R, animation_figure, frame_count, text_size
 from .sweeps import SweepAnimation, phase_sweep, resonance_sweep
 
 if TYPE_CHECKING:
@@ -203,11 +203,8 @@ def _mass_spring_axes(
     """The figure and its panels: mechanism, [energy bar], x(t) (and the grid for f(t))."""
     ratios = [1.25] + ([0.35] if energy else []) + [2.0] + ([1.2] if forced else [])
     height = (5.0 if forced else 4.0) + (0.8 if energy else 0.0)
-    fig = new_figure((6.4, height), dpi)
-    grid = fig.add_gridspec(
-        len(ratios), 1, height_ratios=ratios, left=0.11, right=0.97, top=1 - 0.48 / height,
-        bottom=0.4 / height, hspace=0.4 * 4.0 / height,
-    )  # fmt: skip
+    fig = animation_figure((6.4, height), dpi)
+    grid = fig.add_gridspec(len(ratios), 1, height_ratios=ratios)
     ax_m = fig.add_subplot(grid[0])
     # Axes are drawn in the order they are added; each moving artist must lie above
     # whatever later Axes draw, so the energy bar comes before the x(t) panel.
@@ -226,10 +223,11 @@ def _mechanism_panel(
         ax, damped=damped, max_displacement=motion.amax, force_arrow=motion.f_curve is not None,
         blow=bool(motion.impulses), animated=True,
     )  # fmt: skip
-    if drawing.scale != 1.0:
-        ax.text(
-            0.0, 1.0, f"displacement drawn ×{drawing.scale:.2g}", transform=ax.transAxes,
-            fontsize=text_size(0.7), color=PALETTE["grey"], va="bottom",
+    if drawing.scale != 1.0:  # under the ground, at the left: clear of the titles
+        ax.annotate(
+            f"displacement drawn ×{drawing.scale:.2g}", (0.0, 0.0), xycoords="axes fraction",
+            xytext=(0, -2), textcoords="offset points", fontsize=text_size(0.8),
+            color=PALETTE["grey"], ha="left", va="top",
         )  # fmt: skip
     x, f, times = motion.x, motion.f, motion.times
     dt = motion.duration / max(len(times) - 1, 1)
@@ -315,8 +313,8 @@ def _energy_panel(ax: Axes, parts: Sequence[np.ndarray]) -> Panel:
     ax.set_xlim(0.0, 1.02 * total if total > 0 else 1.0)
     ax.set_ylim(0.0, 1.0)
     ax.set_yticks([])
-    ax.tick_params(axis="x", labelsize=text_size(0.7), pad=1)
-    ax.set_ylabel("E (J)", fontsize=text_size(0.7), rotation=0, ha="right", va="center")
+    ax.tick_params(axis="x", labelsize=text_size(0.85), pad=1)
+    ax.set_ylabel("E (J)", fontsize=text_size(0.85), rotation=0, ha="right", va="center")
     styles = [
         ("kinetic", PALETTE["vermillion"], ""),
         ("potential", PALETTE["sky"], "////"),
@@ -331,8 +329,9 @@ def _energy_panel(ax: Axes, parts: Sequence[np.ndarray]) -> Panel:
         ax.add_patch(bar)
         bars.append(bar)
     ax.legend(
-        handles=bars, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, fontsize=text_size(0.7),
-        frameon=False, borderaxespad=0.1, handlelength=1.2,
+        handles=bars, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3,
+        fontsize=text_size(0.85), frameon=False, borderaxespad=0.1, handlelength=1.5,
+        handleheight=1.0, columnspacing=1.5,
     )  # fmt: skip
 
     def update(i: int) -> None:
@@ -511,10 +510,8 @@ def pulse_convergence(
     widths = np.asarray(widths, dtype=float)
     at = float(at)
     data = pulse_responses(system, at, widths, strength, t_max, 1201)
-    fig = new_figure((6.4, 4.0), dpi)
-    grid = fig.add_gridspec(
-        2, 1, height_ratios=[2.2, 1.0], left=0.12, right=0.97, top=0.9, bottom=0.12, hspace=0.12
-    )
+    fig = animation_figure((6.4, 4.0), dpi)
+    grid = fig.add_gridspec(2, 1, height_ratios=[2.2, 1.0])
     ax = fig.add_subplot(grid[0])
     ax_p = fig.add_subplot(grid[1], sharex=ax)
     fig.suptitle(

@@ -96,7 +96,10 @@ class Animation:
     Parameters
     ----------
     figure : matplotlib.figure.Figure
-        The figure, with an Agg canvas (e.g. :func:`oscillation.style.new_figure`).
+        The figure, with an Agg canvas (e.g. :func:`oscillation.style.animation_figure`,
+        which keeps a blank band at the bottom for the video's controls). A layout
+        engine, if it has one, is run once here, in the state of frame 0, and then
+        removed, so that every frame has the same layout.
     update : callable
         ``update(i)`` puts the moving artists in the state of frame ``i``.
     moving : sequence of Artist
@@ -152,6 +155,7 @@ class Animation:
         self._background: Any = None
         self._frames: list[np.ndarray] | None = None
         self._html: str | None = None
+        _fix_layout(figure, self.moving)
         for artist in self.moving:
             artist.set_animated(True)
             artist.set_in_layout(False)
@@ -548,6 +552,20 @@ class Animation:
                 path, save_all=True, append_images=images[1:], duration=duration, loop=0, **extra
             )
         return path
+
+
+def _fix_layout(figure: Figure, moving: Sequence[Any]) -> None:
+    """Run the figure's layout engine once, in the current (frame 0) state, then drop it.
+
+    Every frame then has the same layout, which blitting needs (the background is
+    drawn once), and the moving artists (a clock above an Axes, say) get room too.
+    """
+    if figure.get_layout_engine() is None:
+        return
+    for artist in moving:
+        artist.set_in_layout(True)
+    figure.draw_without_rendering()
+    figure.set_layout_engine("none")
 
 
 #: :meth:`Animation.save` shows a progress bar (on a terminal) above this many frames.

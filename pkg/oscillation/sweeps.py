@@ -21,7 +21,15 @@ import numpy as np
 
 from ._format import fmt
 from .player import Animation, Panel
-from .style import PALETTE, PAPER_R, SWEEP_R, new_figure, omega_grid, phase_axis, text_size
+from .style import (
+    PALETTE,
+    PAPER_R,
+    SWEEP_R,
+    animation_figure,
+    omega_grid,
+    phase_axis,
+    text_size,
+)
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -176,8 +184,8 @@ def _sweep(
         raise ValueError(f"r_values must be a non-empty sequence of numbers >= 0, got {r_values}")
     data = _sweep_curves(kind, r_values, m, k, amplitude, omega_range)
     fps, title, caption = options["fps"], options.pop("title"), options.pop("caption")
-    fig = new_figure((6.4, 4.0), options.pop("dpi"))
-    ax = fig.add_axes((0.12, 0.13, 0.84, 0.75))
+    fig = animation_figure((6.4, 4.0), options.pop("dpi"))
+    ax = fig.add_subplot()
     default = _sweep_axes(kind, ax, data, m, k, amplitude)
     ax.set_title(title or default, fontsize=text_size(1))
     panel = _sweep_panel(ax, data, r_values)
