@@ -369,3 +369,95 @@ def test_save_shows_a_progress_bar_when_asked(tmp_path, capsys):
     assert capsys.readouterr().err == ""
     with pytest.raises(ValueError, match="unsupported animation format"):
         anim.save(tmp_path / "d.avi")
+
+
+# -- the frame's layout: nothing under the video's controls, nothing clipped or overprinted --
+def _text_boxes(anim):
+    """(name, window extent) of every label and text of the frame, in display pixels."""
+    anim.frame(0)  # a full draw of the background: ticks and aspect are up to date
+    fig = anim.figure
+    renderer = fig.canvas.get_renderer()
+    boxes = [(f"figure text {t.get_text()!r}", t.get_window_extent(renderer)) for t in fig.texts]
+    for n, ax in enumerate(fig.axes):
+        for name, axis in (("x", ax.xaxis), ("y", ax.yaxis)):
+            box = axis.get_tightbbox(renderer) if ax.axison else None
+            if box is not None and box.width > 0:
+                boxes.append((f"axes {n} {name} axis (tick labels, label)", box))
+        texts = [ax.title, *ax.texts]
+        for text in texts:
+            if text.get_visible() and text.get_text():
+                boxes.append(
+                    (f"axes {n} text {text.get_text()!r}", text.get_window_extent(renderer))
+                )
+        if ax.get_legend() is not None:
+            boxes.append((f"axes {n} legend", ax.get_legend().get_window_extent(renderer)))
+    return boxes
+
+
+def _layout_cases():
+    from oscillation.figures import ANIMATED, figure
+
+    system = osc.Oscillator(1, 0.2, 4)
+    force = osc.Harmonic(2, 2, kind="sin")
+    cases = {f"fig{n}": (lambda n=n: figure(n, frames=3)) for n in ANIMATED}
+    cases["energy"] = lambda: mass_spring(system, x0=2, frames=3, energy=True)
+    cases["energy forced"] = lambda: mass_spring(system, force=force, frames=3, energy=True)
+    cases["energy forced, 14 pt"] = lambda: mass_spring(system, force=force, frames=3, energy=True)
+    return cases
+
+
+@pytest.mark.parametrize("case", list(_layout_cases()))
+def test_labels_clear_the_controls_band_and_each_other(case):
+    from oscillation.style import CONTROLS_BAND_PX
+
+    with mpl.rc_context({"font.size": 14 if "14 pt" in case else 10}):
+        anim = _layout_cases()[case]()  # at the book's 100 dpi: a frame pixel is a CSS pixel
+        boxes = _text_boxes(anim)
+    w, h = anim.size
+    assert len(boxes) >= 3
+    for name, box in boxes:
+        # inside the frame (nothing clipped) and above the band the controls cover
+        assert box.x0 >= 0, (name, box)
+        assert box.x1 <= w, (name, box)
+        assert box.y1 <= h, (name, box)
+        assert box.y0 >= CONTROLS_BAND_PX, (name, box)
+    for i, (name, box) in enumerate(boxes):  # no text overprints another
+        for other, obox in boxes[i + 1 :]:
+            if name.split(" ")[:2] == other.split(" ")[:2] and "axis" in name + other:
+                continue  # an Axes' own axis and its texts inside it
+            assert not box.overlaps(obox), (name, other)
+
+
+def test_the_scale_note_sits_under_the_mechanism_clear_of_the_titles():
+    from oscillation.figures import figure
+
+    for n in (19, 20):
+        boxes = dict(_text_boxes(figure(n, frames=2)))
+        (note,) = [b for name, b in boxes.items() if "displacement drawn" in name]
+        (title,) = [b for name, b in boxes.items() if name.startswith("figure text")]
+        assert note.y1 < title.y0
+
+
+def test_energy_legend_and_ticks_are_legible():
+    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=2, energy=True)
+    ax = anim.energy_bars[0].axes
+    size = mpl.rcParams["font.size"]
+    texts = [*ax.get_legend().get_texts(), *ax.get_xticklabels(), ax.yaxis.label]
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        "kinetic", "potential", "dissipated",
+    ]  # fmt: skip
+    assert all(t.get_fontsize() >= 0.8 * size for t in texts)
+
+
+def test_a_layout_engine_runs_once_then_the_layout_is_fixed():
+    from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+    from oscillation.style import animation_figure
+
+    fig = animation_figure((3.0, 2.0), 50)
+    ax = fig.add_subplot()
+    (dot,) = ax.plot([0.0], [0.0], "o", zorder=10)
+    anim = Animation(fig, lambda i: dot.set_data([i], [i]), [dot], times=[0.0, 1.0])
+    assert not isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine)
+    assert ax.get_position().y0 * anim.size[1] > 44  # above the controls band
+    assert np.array_equal(anim.frame(1), anim.redraw_frame(1))

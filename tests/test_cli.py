@@ -13,6 +13,7 @@ from PIL import Image
 
 from oscillation.cli import build_parser, main, parse_figure_list, parse_number
 from oscillation.figures import ANIMATED, STATIC
+from oscillation.style import CONTROLS_BAND_PX
 
 
 @pytest.mark.parametrize(
@@ -63,7 +64,8 @@ def test_only_and_other_formats(tmp_path):
     assert main(["figures", str(tmp_path), "--only", "12", "--format", "png", "--frames", "4",
                  "--dpi", "30", "--quiet"]) == 0  # fmt: skip
     with Image.open(tmp_path / "fig12.png") as sheet:  # four frames, 2 x 2
-        assert sheet.size == (2 * 192, 2 * 120)
+        # 6.4 x 4 inches at 30 dpi, plus the band kept for the video's controls
+        assert sheet.size == (2 * 192, 2 * (120 + CONTROLS_BAND_PX))
 
 
 def test_animate_writes_a_video(tmp_path, capsys):

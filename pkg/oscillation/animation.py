@@ -17,8 +17,8 @@ Examples
 >>> anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, duration=10, frames=5, dpi=40)
 >>> anim.frame_count, anim.times.tolist()
 (5, [0.0, 2.5, 5.0, 7.5, 10.0])
->>> anim.frame(0).shape
-(160, 256, 3)
+>>> anim.frame(0).shape  # 6.4 x 4 inches at 40 dpi, and 44 px kept for the video's controls
+(204, 256, 3)
 """
 
 from __future__ import annotations
@@ -403,8 +403,9 @@ def mass_spring(
     fps : float
         Playback rate.
     dpi : float
-        Resolution; the frame is ``6.4 x 4.0`` inches (``6.4 x 5.0`` with a force panel,
-        0.8 inch more with the energy bar).
+        Resolution; the picture is ``6.4 x 4.0`` inches (``6.4 x 5.0`` with a force panel,
+        0.8 inch more with the energy bar), above a blank band for the video's controls
+        (:func:`oscillation.style.controls_band`).
     energy : bool
         Add a bar under the mechanism splitting the energy into kinetic, potential and
         dissipated parts (see :func:`oscillation.energy.energies`).
@@ -485,7 +486,8 @@ def pulse_convergence(
     t_max : float, optional
         End of the time axis (default ``5 * at``, or 15 when ``at == 0``).
     fps, dpi : float
-        Playback rate and resolution (frame ``6.4 x 4.0`` inches).
+        Playback rate and resolution (a ``6.4 x 4.0``-inch picture above the band
+        for the video's controls, :func:`oscillation.style.controls_band`).
     title : str, optional
         Figure title (default: the force and the system).
     caption : str, optional

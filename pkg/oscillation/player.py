@@ -185,8 +185,8 @@ class Animation:
         --------
         >>> from oscillation.animation import resonance_sweep
         >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> anim.size  # 6.4 x 4 inches at 20 dpi
-        (128, 80)
+        >>> anim.size  # 6.4 x 4 inches at 20 dpi, and the band for the video's controls
+        (128, 124)
         """
         w, h = self.figure.canvas.get_width_height()
         return int(w), int(h)
@@ -244,8 +244,8 @@ class Animation:
         --------
         >>> from oscillation.animation import resonance_sweep
         >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> anim.frame(-1).shape, anim.frame(0).dtype
-        ((80, 128, 3), dtype('uint8'))
+        >>> anim.frame(-1).shape, anim.frame(0).dtype  # 80 px and the 44 px controls band
+        ((124, 128, 3), dtype('uint8'))
         """
         if self._frames is not None:
             return self._frames[i]
@@ -560,8 +560,11 @@ def _fix_layout(figure: Figure, moving: Sequence[Any]) -> None:
     Every frame then has the same layout, which blitting needs (the background is
     drawn once), and the moving artists (a clock above an Axes, say) get room too.
     """
-    if figure.get_layout_engine() is None:
-        return
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine
+
+    engine = figure.get_layout_engine()
+    if engine is None or isinstance(engine, PlaceHolderLayoutEngine):
+        return  # no engine, or one fixed already
     for artist in moving:
         artist.set_in_layout(True)
     figure.draw_without_rendering()
