@@ -96,7 +96,10 @@ class Animation:
     Parameters
     ----------
     figure : matplotlib.figure.Figure
-        The figure, with an Agg canvas (e.g. :func:`oscillation.style.new_figure`).
+        The figure, with an Agg canvas (e.g. :func:`oscillation.style.animation_figure`,
+        which keeps a blank band at the bottom for the video's controls). A layout
+        engine, if it has one, is run once here, in the state of frame 0, and then
+        removed, so that every frame has the same layout.
     update : callable
         ``update(i)`` puts the moving artists in the state of frame ``i``.
     moving : sequence of Artist
@@ -152,6 +155,7 @@ class Animation:
         self._background: Any = None
         self._frames: list[np.ndarray] | None = None
         self._html: str | None = None
+        _fix_layout(figure, self.moving)
         for artist in self.moving:
             artist.set_animated(True)
             artist.set_in_layout(False)
@@ -181,8 +185,8 @@ class Animation:
         --------
         >>> from oscillation.animation import resonance_sweep
         >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> anim.size  # 6.4 x 4 inches at 20 dpi
-        (128, 80)
+        >>> anim.size  # 6.4 x 4 inches at 20 dpi, and the band for the video's controls
+        (128, 124)
         """
         w, h = self.figure.canvas.get_width_height()
         return int(w), int(h)
@@ -240,8 +244,8 @@ class Animation:
         --------
         >>> from oscillation.animation import resonance_sweep
         >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
-        >>> anim.frame(-1).shape, anim.frame(0).dtype
-        ((80, 128, 3), dtype('uint8'))
+        >>> anim.frame(-1).shape, anim.frame(0).dtype  # 80 px and the 44 px controls band
+        ((124, 128, 3), dtype('uint8'))
         """
         if self._frames is not None:
             return self._frames[i]
@@ -548,6 +552,23 @@ class Animation:
                 path, save_all=True, append_images=images[1:], duration=duration, loop=0, **extra
             )
         return path
+
+
+def _fix_layout(figure: Figure, moving: Sequence[Any]) -> None:
+    """Run the figure's layout engine once, in the current (frame 0) state, then drop it.
+
+    Every frame then has the same layout, which blitting needs (the background is
+    drawn once), and the moving artists (a clock above an Axes, say) get room too.
+    """
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine
+
+    engine = figure.get_layout_engine()
+    if engine is None or isinstance(engine, PlaceHolderLayoutEngine):
+        return  # no engine, or one fixed already
+    for artist in moving:
+        artist.set_in_layout(True)
+    figure.draw_without_rendering()
+    figure.set_layout_engine("none")
 
 
 #: :meth:`Animation.save` shows a progress bar (on a terminal) above this many frames.
