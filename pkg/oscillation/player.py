@@ -91,7 +91,7 @@ class Animation:
     :mod:`oscillation.animation` return subclasses that take, in the same way, handles
     on what they draw: :class:`~oscillation.animation.MassSpringAnimation`,
     :class:`~oscillation.animation.PulseAnimation` and
-    :class:`~oscillation.animation.SweepAnimation`.
+    :class:`~oscillation.sweeps.SweepAnimation`.
 
     Parameters
     ----------
