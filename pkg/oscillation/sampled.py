@@ -25,7 +25,7 @@ No difference of two large responses is ever formed: a force that returns to zer
 leaves free motion from the state it left, as a :class:`~oscillation.Pulse` does, so
 ``Step(1) - Step(1, at=2)`` keeps the digits of the pulse. Each piece's coefficients
 are computed by numpy for all pieces at once (once per distinct piece length), the
-propagation is a blocked scan of the affine maps (:func:`_affine_scan`), and the
+propagation is a blocked scan of the affine maps (``_affine_scan``), and the
 evaluation on the output times is vectorized: 1e5 samples take tens of milliseconds.
 """
 
