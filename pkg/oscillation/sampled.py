@@ -205,13 +205,17 @@ def _inside(
     """The response at ``tau > 0`` into piece ``j``, from the piece's start state."""
     f, sl = level[j], slope[j]
     ramps = bool(np.any(sl))
+    free = _free_x if want == "x" else _free_v
+    if (j == j[0]).all():  # one piece (a single step, say): one free motion, or none from rest
+        x, v = float(xs[j[0]]), float(vs[j[0]])
+        part = free(c, tau, x, v) if x or v else 0.0
+    else:
+        part = xs[j] * free(c, tau, 1.0, 0.0) + vs[j] * free(c, tau, 0.0, 1.0)
     if want == "x":
-        part = xs[j] * _free_x(c, tau, 1.0, 0.0) + vs[j] * _free_x(c, tau, 0.0, 1.0)
         forced = f * _psi(c, tau)
         if ramps:
             forced += sl * _psi2(c, tau)
     else:
-        part = xs[j] * _free_v(c, tau, 1.0, 0.0) + vs[j] * _free_v(c, tau, 0.0, 1.0)
         forced = f * _phi1(c, tau)
         if ramps:
             forced += sl * _psi(c, tau)
