@@ -14,9 +14,10 @@ $(STAMP): pyproject.toml
 	touch $@
 
 # Two tiers, both on 2 pytest-xdist workers. `make check` (under a minute): lint and the
-# tests not marked slow, with 25 Hypothesis examples each. `make test` (CI): everything,
-# with 200 examples; the tests that need the built book share one worker (xdist group
-# "book", see tests/conftest.py), which builds it once.
+# tests not marked slow, with 25 random Hypothesis examples each. `make test` (CI):
+# everything, with 200 examples, the same on every run (derandomized); the tests that
+# need the built book share one worker (xdist group "book", see tests/conftest.py),
+# which builds it once.
 XDIST := -n 2 --dist loadgroup
 
 check: $(STAMP)
@@ -27,7 +28,7 @@ check: $(STAMP)
 test: $(STAMP)
 	$(VENV)/bin/ruff check pkg tests benchmarks
 	$(VENV)/bin/ruff format --check pkg tests benchmarks
-	$(PY) -m pytest $(XDIST)
+	$(PY) -m pytest $(XDIST) --hypothesis-profile=ci
 
 # The book: chapters executed at build time, cached in _build/.jupyter_cache. The cache knows
 # only the chapters' code, so it is cleared when the package changed since it was last written,

@@ -1,9 +1,11 @@
 """Shared fixtures: a headless matplotlib reset around every test, the built book, tiers.
 
-Two Hypothesis profiles: ``default`` (200 examples, ``make test``) and ``fast`` (25,
-``make check``: ``--hypothesis-profile=fast``). A test that needs the built book (the
-``book`` fixture) is marked ``slow`` and put in the xdist group ``book``, so that with
-``-n 2 --dist loadgroup`` one worker builds the book once and runs all of them.
+Three Hypothesis profiles: ``default`` (200 random examples), ``ci`` (the same 200
+examples on every run, derandomized: ``make test``, so that CI runs what ran here) and
+``fast`` (25 random examples, ``make check``, which keeps exploring new cases). A test
+that needs the built book (the ``book`` fixture) is marked ``slow`` and put in the xdist
+group ``book``, so that with ``-n 2 --dist loadgroup`` one worker builds the book once
+and runs all of them.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ settings.register_profile(
     max_examples=200,
     suppress_health_check=[HealthCheck.too_slow],
 )
+settings.register_profile("ci", parent=settings.get_profile("default"), derandomize=True)
 settings.register_profile("fast", parent=settings.get_profile("default"), max_examples=25)
 settings.load_profile("default")
 

@@ -113,8 +113,9 @@ def test_satisfies_the_equation_of_motion(data):
     vs = np.abs(system.velocity(grid, x0, v0, force)).max()
     v_scale = vs + w * xs
     a_scale = np.abs(acc).max() + w * vs + w * w * xs
-    assert np.all(np.abs(dx - v) <= 1e-5 * v_scale)
-    assert np.all(np.abs(dv - acc) <= 1e-5 * a_scale)
+    # the floor: a relative tolerance means nothing for subnormal motions (v0 = 5e-324)
+    assert np.all(np.abs(dx - v) <= 1e-5 * v_scale + 1e-300)
+    assert np.all(np.abs(dv - acc) <= 1e-5 * a_scale + 1e-300)
 
 
 @given(data=st.data())
@@ -132,30 +133,36 @@ def test_initial_conditions(data):
     if isinstance(force, Harmonic):  # the steady-state size F0 |H(i w)| (inf only at r = 0, w0)
         gain = float(system.frequency_response(float(force.omega))[0])
         scale += abs(float(force.amplitude)) * (gain if math.isfinite(gain) else 0.0)
-    assert abs(system.response(0.0, x0, v0, force) - x0) <= 1e-13 * scale
+    assert abs(system.response(0.0, x0, v0, force) - x0) <= 1e-13 * scale + 1e-300
     w = system.natural_frequency
-    assert abs(system.velocity(0.0, x0, v0, force) - v0 - jump) <= 1e-13 * scale * w
+    assert abs(system.velocity(0.0, x0, v0, force) - v0 - jump) <= 1e-13 * scale * w + 1e-300
 
 
 @given(data=st.data())
 def test_superposition(data):
-    """x[f1 + f2; x0, v0] = x[f1; x0, 0] + x[f2; 0, v0] and x[c f] = c x[f]."""
+    """x[f1 + f2; x0, v0] = x[f1; x0, 0] + x[f2; 0, v0] and x[c f] = c x[f].
+
+    Each side is within the accuracy bound of test_response.py, (1e-12 + 1e-15 w t) times
+    the amplitude, of the true value (the phase w t of a harmonic force is rounded, so a
+    sign change moves it); the two sides may differ by twice that bound."""
     system = data.draw(systems())
     f1 = data.draw(forces(system))
     f2 = data.draw(forces(system))
     x0 = data.draw(st.floats(-2, 2))
     v0 = data.draw(st.floats(-2, 2)) * system.natural_frequency
-    _, slow = _rates(system)
+    fast, slow = _rates(system)
     t = np.linspace(0.0, 6.0 * slow, 50)
+    w = max([fast] + [float(f.omega) for f in (f1 + f2).terms if isinstance(f, Harmonic)])
+    rel = 2 * (1e-12 + 1e-15 * w * t.max())
     for fn in (system.response, system.velocity):
         total = fn(t, x0, v0, f1 + f2)
         parts = fn(t, x0, 0.0, f1) + fn(t, 0.0, v0, f2)
         scale = np.abs(fn(t, x0, 0.0, f1)).max() + np.abs(fn(t, 0.0, v0, f2)).max()
-        assert np.all(np.abs(total - parts) <= 1e-12 * scale + 1e-300)
+        assert np.all(np.abs(total - parts) <= rel * scale + 1e-300)
     c = data.draw(st.floats(-3, 3))
     for fn in (system.response, system.velocity):  # c * f scales the size: linearity
         scaled, plain = fn(t, force=c * f1), c * fn(t, force=f1)
-        assert np.all(np.abs(scaled - plain) <= 1e-12 * np.abs(plain).max() + 1e-300)
+        assert np.all(np.abs(scaled - plain) <= rel * np.abs(plain).max() + 1e-300)
     doubled = Impulse(1.0, at=0.0) + Impulse(1.0, at=0.0)
     assert np.allclose(
         system.response(t, force=doubled),
