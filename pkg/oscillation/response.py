@@ -364,7 +364,12 @@ def _closed_form(
             add(at, lambda tau, x=x, v=v: basis(c, tau, x, v))
     if out is None:
         out = np.zeros_like(flat)
-    if steps:  # one piecewise-constant force: a step that cancels leaves free motion
+    if len(steps) == 1:  # one step: its response directly, with no pieces to look up
+        ((at, amplitude),) = steps.items()
+        if amplitude != 0.0:
+            forced = _psi if want == "x" else _phi1
+            add(at, lambda tau: (amplitude / m) * forced(c, tau))
+    elif steps:  # one piecewise-constant force: a step that cancels leaves free motion
         knots = np.array(sorted(steps))
         level = np.cumsum([steps[at] for at in knots])
         out += _piecewise(c, knots, level, np.zeros_like(level), flat, want)
