@@ -1,7 +1,8 @@
 """One build of the book per test session, shared by test_book.py and test_browser.py.
 
-The book is built the way ``make book`` builds it (``jupyter-book build . -W -n
---keep-going``, chapters executed), but into a temporary folder. Unless
+The book is built the way ``make book`` builds it (the chapters executed into the
+cache, two at a time, then ``jupyter-book build . -W -n --keep-going``), but into a
+temporary folder. Unless
 ``OSC_BOOK_FRESH`` is set (CI) or the package changed since, a copy of the execution
 cache of an earlier ``make book`` is used, so that unchanged chapters are not executed
 again; the copy keeps the test from ever changing the developer's cache.
@@ -67,14 +68,19 @@ def _cache_is_current(cache: Path) -> bool:
 
 
 def _run_build(out: Path) -> tuple[subprocess.CompletedProcess[str], float]:
-    """``make book``'s jupyter-book command, with the output under ``out``."""
+    """``make book``'s two commands, with the output under ``out``: the chapters executed
+    into the cache (book/_tools/execute.py), then jupyter-book; the log is both's."""
+    execute = [sys.executable, str(ROOT / "book" / "_tools" / "execute.py")]
+    execute.append(str(out / "_build" / ".jupyter_cache"))
     cmd = [_jupyter_book(), "build", str(ROOT), "--path-output", str(out)]
     cmd += ["--builder", "html", "-W", "-n", "--keep-going"]
     # The kernels must use their inline backend to show pyplot figures: the test
     # session's MPLBACKEND=Agg (conftest) is not passed on.
     env = {key: value for key, value in os.environ.items() if key != "MPLBACKEND"}
     start = time.perf_counter()
+    first = subprocess.run(execute, cwd=ROOT, capture_output=True, text=True, env=env)
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env)
+    proc.stdout = first.stdout + first.stderr + proc.stdout
     return proc, time.perf_counter() - start
 
 
