@@ -1,8 +1,8 @@
 """One build of the book per test session, shared by test_book.py and test_browser.py.
 
-The book is built the way ``make book`` builds it (the chapters executed into the
-cache, two at a time, then ``jupyter-book build . -W -n --keep-going``), but into a
-temporary folder. Unless
+The book is built the way ``make book`` builds it (the chapters written as notebooks
+and executed into the cache, two at a time, then ``jupyter-book build . -W -n
+--keep-going``), but into a temporary folder. Unless
 ``OSC_BOOK_FRESH`` is set (CI) or the package changed since, a copy of the execution
 cache of an earlier ``make book`` is used, so that unchanged chapters are not executed
 again; the copy keeps the test from ever changing the developer's cache.
@@ -48,6 +48,16 @@ class BookBuild:
     def page(self, chapter: str) -> Path:
         return self.html / "book" / f"{chapter}.html"
 
+    @property
+    def cache(self) -> Path:
+        """The jupyter cache the chapters were executed into (book/_tools/execute.py)."""
+        return self.html.parent / ".jupyter_cache"
+
+    @property
+    def notebooks(self) -> Path:
+        """The notebooks execute.py wrote (those of ``make notebooks``) and executed."""
+        return self.html.parent / "notebooks"
+
 
 _BUILD: BookBuild | None = None
 _FAILURE: str | None = None  # a failed build is not retried by every test
@@ -68,8 +78,8 @@ def _cache_is_current(cache: Path) -> bool:
 
 
 def _run_build(out: Path) -> tuple[subprocess.CompletedProcess[str], float]:
-    """``make book``'s two commands, with the output under ``out``: the chapters executed
-    into the cache (book/_tools/execute.py), then jupyter-book; the log is both's."""
+    """``make book``'s two commands, with the output under ``out``: the chapters' notebooks
+    executed into the cache (book/_tools/execute.py), then jupyter-book; the log is both's."""
     execute = [sys.executable, str(ROOT / "book" / "_tools" / "execute.py")]
     execute.append(str(out / "_build" / ".jupyter_cache"))
     cmd = [_jupyter_book(), "build", str(ROOT), "--path-output", str(out)]

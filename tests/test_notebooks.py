@@ -159,14 +159,24 @@ def test_numbers_are_the_books(book: BookBuild) -> None:
         assert shown.group(1) == number, label
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("chapter", CHAPTERS)
-def test_written_notebook_runs_in_a_fresh_kernel(written: Path, chapter: str) -> None:
-    nbclient = pytest.importorskip("nbclient")
-    notebook = nbformat.read(written / f"{chapter}.ipynb", as_version=4)
-    client = nbclient.NotebookClient(
-        notebook, timeout=600, kernel_name="python3", resources={"metadata": {"path": written}}
-    )
-    client.execute()  # raises CellExecutionError on a failing cell
-    ran = [c for c in notebook.cells if c.cell_type == "code"]
-    assert all(c.get("execution_count") for c in ran), f"{chapter}: a cell did not run"
+def test_written_notebook_runs_in_a_fresh_kernel(book: BookBuild, chapter: str) -> None:
+    """The notebook ``make notebooks`` writes ran top to bottom in a fresh kernel.
+
+    The build's first step (book/_tools/execute.py) wrote it and executed it with
+    jupyter-cache, one fresh kernel per notebook; its outputs are what the page shows."""
+    jupyter_cache = pytest.importorskip("jupyter_cache")
+    cache = jupyter_cache.get_cache(str(book.cache))
+    uri = str(book.notebooks / f"{chapter}.ipynb")
+    record = cache.get_project_record(uri)
+    assert not record.traceback, f"{chapter}: the notebook failed:\n{record.traceback[-2000:]}"
+    cached = cache.get_cached_project_nb(uri)
+    assert cached is not None, f"{chapter}: the notebook was not executed"
+    ran = cache.get_cache_bundle(cached.pk).nb
+    written = nbformat.read(book.notebooks / f"{chapter}.ipynb", as_version=4)
+    code = [c for c in ran.cells if c.cell_type == "code"]
+    assert [c.source for c in code] == [c.source for c in written.cells if c.cell_type == "code"]
+    # counted 1, 2, ... in order: one kernel, fresh, every cell run top to bottom
+    assert [c.get("execution_count") for c in code] == list(range(1, len(code) + 1)), chapter
+    errors = [o for c in code for o in c.get("outputs", []) if o.get("output_type") == "error"]
+    assert not errors, f"{chapter}: {errors[0].get('ename')}"

@@ -1,14 +1,17 @@
-"""Execute the book's chapters into its jupyter cache, several at a time.
+"""Execute the chapters, as the notebooks a reader downloads, into the book's jupyter cache.
 
-Jupyter Book executes the chapters one after another while Sphinx reads them; this runs
-them first, on a pool of one process per core (jupyter-cache's ``local-parallel``
-executor, each chapter in a fresh kernel in its own folder), so that the build then only
-reads their outputs from the cache. A chapter whose code has not changed since it was
-cached is not run again; a chapter that fails here is left out of the cache, so that the
-build runs it again itself and reports the error.
+Jupyter Book executes the chapters one after another while Sphinx reads them. This runs
+them first: it writes every chapter as the notebook ``make notebooks`` writes
+(book/_tools/notebooks.py) into ``notebooks/`` beside the cache, and executes those on a
+pool of one process per core (jupyter-cache's ``local-parallel`` executor: each notebook
+top to bottom in a fresh kernel, in its own folder). Their code cells are the chapter's,
+so the cache matches them to the chapters and the build only reads the outputs: the book
+shows what the downloadable notebooks print. A notebook whose code has not changed since
+it was cached is not run again; one that fails is left out of the cache, so that the
+build runs its chapter again itself and reports the error.
 
-Usage: ``python book/_tools/execute.py [CACHE]`` from the repository root (``CACHE``:
-the build's ``.jupyter_cache`` folder, ``_build/.jupyter_cache`` by default).
+Usage: ``python book/_tools/execute.py [CACHE]`` (``CACHE``: the build's
+``.jupyter_cache`` folder, ``_build/.jupyter_cache`` by default).
 """
 
 from __future__ import annotations
@@ -20,30 +23,22 @@ import yaml
 from jupyter_cache import get_cache
 from jupyter_cache.executors import load_executor
 
-ROOT = Path(__file__).resolve().parents[2]
-#: How myst-nb reads a MyST Markdown chapter; the cache must read it the same way.
-MYST_READER = {"type": "plugin", "name": "myst_nb_md"}
-
-
-def chapters() -> list[Path]:
-    """The files of _toc.yml's chapters, in its order."""
-    toc = yaml.safe_load((ROOT / "_toc.yml").read_text(encoding="utf-8"))
-    files = [toc["root"]]
-    for part in toc.get("parts", []):
-        files += [entry["file"] for entry in part["chapters"]]
-    return [ROOT / f"{name}.md" for name in files]
+sys.path.insert(0, str(Path(__file__).parent))
+from notebooks import ROOT, write_notebooks  # noqa: E402
 
 
 def main(cache_dir: Path) -> int:
     config = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))["execute"]
     cache = get_cache(str(cache_dir))
-    for path in chapters():
-        if path.read_text(encoding="utf-8").startswith("---\njupytext:"):
-            cache.add_nb_to_project(str(path), read_data=MYST_READER)
+    written = [p for p in write_notebooks(cache_dir.parent / "notebooks") if p.stem != "index"]
+    for path in written:
+        cache.add_nb_to_project(str(path))
     executor = load_executor("local-parallel", cache=cache)
-    result = executor.run_and_cache(timeout=config["timeout"], allow_errors=False)
+    result = executor.run_and_cache(
+        filter_uris=[str(p) for p in written], timeout=config["timeout"], allow_errors=False
+    )
     for uri in result.excepted + result.errored:
-        print(f"execute.py: {Path(uri).name} failed; the build will run it again", flush=True)
+        print(f"execute.py: {Path(uri).name} failed; the build runs its chapter again", flush=True)
     return 0
 
 
