@@ -6,7 +6,7 @@ content wraps or scrolls inside it (``book/_static/book.css``).
 Needs Debian's chromium (``apt-get install -y chromium``) and the Playwright Python
 package; the pages are opened from ``file://`` and every request to anything but a
 local file (or an inline ``data:``/``blob:`` URL) is blocked and recorded. A screenshot
-of each chapter goes to ``_build/screenshots/``.
+of each chapter (JPEG, its top 30 000 px) goes to ``_build/screenshots/``.
 """
 
 from __future__ import annotations
@@ -25,6 +25,10 @@ if not Path(CHROMIUM).exists():
 sync_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
 
 SCREENSHOTS = ROOT / "_build" / "screenshots"
+#: A screenshot shows at most this much of a page from its top (the chapters are shorter;
+#: the API reference is 100 000 px tall, 20 s to capture whole). The checks below cover
+#: every page whole.
+SHOT_HEIGHT = 30_000
 LOCAL = ("file:", "data:", "blob:")
 
 
@@ -100,7 +104,10 @@ def test_math_typeset_offline(open_page, book: BookBuild, chapter: str) -> None:
     math = page.locator("mjx-container").count()
     raw = page.locator("main").inner_text()
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(SCREENSHOTS / f"{chapter}.png"), full_page=True)
+    height = min(page.evaluate("() => document.documentElement.scrollHeight"), SHOT_HEIGHT)
+    clip = {"x": 0, "y": 0, "width": 1280, "height": height}
+    shot = SCREENSHOTS / f"{chapter}.jpg"  # JPEG: half PNG's encoding time on long pages
+    page.screenshot(path=str(shot), full_page=True, clip=clip, type="jpeg", quality=85)
     assert not blocked, f"{chapter} tried the network: {blocked}"
     assert not errors, f"{chapter}: JavaScript errors {errors}"
     if chapter != "api":
