@@ -22,6 +22,7 @@ from oscillation.frequency import (
     half_power_band,
     half_power_bandwidth,
     peak_amplitude,
+    transmissibility,
 )
 
 SYSTEMS = [
@@ -222,3 +223,94 @@ def test_huge_frequencies_are_finite_and_accurate(params):
     ref_phase = np.array([float(mpmath.arg(h)) for h in ref])
     ref_phase[ref_phase > 0] -= 2 * math.pi
     assert np.allclose(phase, ref_phase, rtol=0, atol=1e-14)
+
+
+# -- transmissibility T(i w) = (k + i r w) / (k - m w^2 + i r w) -------------------------
+
+
+def _t_mp(params, w):
+    m, r, k = (mpf(p) for p in params)
+    w = mpf(w)
+    return (k + 1j * r * w) / (k - m * w * w + 1j * r * w)
+
+
+@pytest.mark.parametrize("params", SYSTEMS)
+def test_transmissibility_matches_mpmath(params):
+    """|T| and arg T against mpmath at 30 digits (the floats' exact binary values), from
+    w = 0 to six decades either side of w0; tolerance as for H (rounding of w0)."""
+    m, _, k = params
+    w0 = math.sqrt(k / m)
+    omega = np.concatenate([[0.0], np.geomspace(w0 * 1e-6, w0 * 1e6, 61), [w0, w0 * (1 + 1e-9)]])
+    mag, phase = transmissibility(Oscillator(*params), omega)
+    with mp.workdps(30):
+        ref = [_t_mp(params, w) for w in omega]
+        ref_mag = np.array([float(abs(h)) for h in ref])
+        ref_phase = np.array([float(mpmath.arg(h)) for h in ref])
+    slack = 4e-16 * k * np.abs(frequency_response(Oscillator(*params), omega)[0])
+    assert np.all(np.abs(mag - ref_mag) <= ref_mag * (1e-14 + slack))
+    assert np.all(np.abs(phase - ref_phase) <= 1e-14 + slack)
+    small = np.abs(ref_phase) < 1e-3  # far below w0: small phases keep their relative digits
+    assert np.all(np.abs(phase[small] - ref_phase[small]) <= 1e-13 * np.abs(ref_phase[small]))
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.01, 0.1, 0.5, 1.0, 3.0])
+def test_transmissibility_is_one_at_sqrt2_w0(zeta):
+    """|T| = 1 exactly where k^2 = (k - m w^2)^2, w = sqrt(2) w0, for every damping; above
+    it |T| < 1, below it |T| > 1 (the isolation chart)."""
+    system = Oscillator.from_natural(3.0, zeta, m=2.0)
+    w = math.sqrt(2) * 3.0
+    mag, _ = transmissibility(system, [w * 0.999, w, w * 1.001])
+    assert mag[1] == pytest.approx(1.0, abs=1e-14)
+    assert mag[0] > 1 > mag[2]
+
+
+@pytest.mark.parametrize("zeta", [1e-6, 1e-3, 0.01, 0.2])
+def test_transmissibility_peak_limits(zeta):
+    """At w0, |T| = sqrt(1 + 4 zeta^2) / (2 zeta) (closed form, mpmath): 1/(2 zeta) as
+    zeta -> 0. Its maximum over w is where d|T|^2/du = 0 (u = w^2), the root of
+    m r^2 u^2 + 2 m k^2 u - 2 k^3 (by hand), w = w0 sqrt(sqrt(1 + 8 zeta^2) - 1) / (2 zeta),
+    a little below w0 (about w0 sqrt(1 - 2 zeta^2)); the peak tends to 1/(2 zeta) too."""
+    system = Oscillator.from_natural(2.0, zeta)
+    at_w0 = float(transmissibility(system, 2.0)[0])
+    with mp.workdps(30):
+        z = mpf(zeta)
+        exact = mpmath.sqrt(1 + 4 * z * z) / (2 * z)
+        top = 2 * mpmath.sqrt(mpmath.sqrt(1 + 8 * z * z) - 1) / (2 * z)
+        peak = abs(_t_mp(system.floats, top))
+    assert at_w0 == pytest.approx(float(exact), rel=1e-13)
+    assert 2.0 * math.sqrt(1 - 2 * zeta**2) <= float(top) < 2.0
+    assert float(transmissibility(system, float(top))[0]) == pytest.approx(float(peak), rel=1e-13)
+    dense = np.linspace(2.0 * (1 - 4 * zeta), 2.0 * (1 + 4 * zeta), 20001)
+    assert transmissibility(system, dense)[0].max() <= float(peak) * (1 + 1e-14)
+    assert float(peak) * 2 * zeta == pytest.approx(1.0, rel=3 * zeta + 1e-9)
+
+
+def test_transmissibility_limits_and_undamped():
+    """w = 0: T = 1; r = 0: T = k / (k - m w^2) (real), inf at w0; huge w: r / (m w)."""
+    mag, phase = transmissibility(Oscillator(2.0, 0.0, 8.0), [0.0, 1.0, 2.0, 3.0, 1e200])
+    assert mag[0] == 1.0 and phase[0] == 0.0
+    assert mag[1] == pytest.approx(8 / 6, rel=1e-15) and phase[1] == 0.0
+    assert mag[2] == math.inf and phase[2] == -math.pi / 2
+    assert mag[3] == pytest.approx(8 / 10, rel=1e-15) and phase[3] == -math.pi
+    assert mag[4] == pytest.approx(8 / (2 * 1e400), abs=1e-300)
+    mag, phase = transmissibility(Oscillator(2.0, 0.5, 8.0), [1e150, 1e300, 1.7e308])
+    assert np.all(np.isfinite(mag)) and np.all(np.isfinite(phase))
+    assert mag[:2] == pytest.approx([0.5 / (2 * 1e150), 0.5 / (2 * 1e300)], rel=1e-15)
+    assert phase == pytest.approx(-math.pi / 2, abs=1e-15)
+    assert transmissibility(Oscillator(1, 0.5, 4), 0.0)[0].shape == ()
+
+
+def test_transmissibility_rejects_bad_input():
+    with pytest.raises(TypeError, match="system must be an Oscillator"):
+        transmissibility((1, 2, 3), [1.0])
+    with pytest.raises(ValueError, match="omega must be non-negative, got -1.0"):
+        transmissibility(Oscillator(1, 1, 1), [-1.0])
+    with pytest.raises(TypeError, match="omega must be"):
+        transmissibility(Oscillator(1, 1, 1), "2")
+
+
+def test_transmissibility_method_delegates():
+    system = Oscillator(1, 0.3, 5)
+    w = np.linspace(0, 10, 11)
+    for ours, ref in zip(system.transmissibility(w), transmissibility(system, w), strict=True):
+        assert np.array_equal(ours, ref)

@@ -59,8 +59,8 @@ def test_heavy_packages_load_on_first_use():
 # The layers of CONTRIBUTING.md, lowest first. A module may import from its own layer
 # and the layers below; the rules below are checked on the source (every import
 # statement, also those inside functions, which is how heavy packages load on use).
-PARAMETERS = {"model", "forcing", "_numbers", "_optional"}
-NUMERIC = {"response", "sampled", "frequency", "energy", "convergence", "stepinfo"}
+PARAMETERS = {"model", "forcing", "_numbers", "_optional", "_near_critical"}
+NUMERIC = {"response", "sampled", "frequency", "energy", "convergence", "stepinfo", "identify"}
 PICTURES = {
     "style", "_format", "drawing", "plots", "frequency_plots", "player", "animation", "sweeps",
     "figures", "cli", "explore",

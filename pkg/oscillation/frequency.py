@@ -7,6 +7,12 @@ float natural frequency. This phase is continuous in ``[-pi, 0]``, exactly ``-pi
 at ``w = w0`` also when ``r = 0`` (then ``0`` below ``w0`` and ``-pi`` above), and the
 magnitude is ``inf`` at ``r = 0``, ``w = w0`` (without a warning).
 
+The transmissibility ``T(i w) = (k + i r w) / (k - m w^2 + i r w)`` of base excitation
+is computed from ``k/s^2``, ``r w/s^2`` and ``m (w0 - w)(w0 + w)/s^2`` with ``s = max(w, 1)``,
+so that it is finite for every float ``w``; its phase is the angle of
+``(k + i r w)(D - i r w)`` with ``D = m (w0 - w)(w0 + w)``, whose imaginary part
+``-m r w^3`` has no cancellation.
+
 The peak and the half-power band come in closed form: with ``u = w^2``,
 ``|H|^-2 = m^2 (u - u_r)^2 + r^2 w_d^2`` when ``r^2 < 2 m k``, so the band edges are
 ``u = w_r^2 +- r w_d / m``; the lower edge is computed from an exact numerator so that
@@ -27,6 +33,7 @@ __all__ = [
     "half_power_band",
     "half_power_bandwidth",
     "peak_amplitude",
+    "transmissibility",
 ]
 
 
@@ -241,3 +248,60 @@ def half_power_bandwidth(system: Oscillator) -> float:
     mf, rf, _ = system.floats
     span = 2.0 * rf * system.damped_frequency / mf  # hi^2 - lo^2 = 2 r w_d / m
     return span / (hi + lo)
+
+
+def transmissibility(
+    system: Oscillator, omega: np.typing.ArrayLike
+) -> tuple[np.ndarray, np.ndarray]:
+    """Magnitude and phase of the transmissibility ``T(i w) = (k + i r w) / (k - m w^2 + i r w)``.
+
+    ``T`` is the ratio of the motion ``x`` of the mass to a harmonic motion ``y`` of the
+    base it stands on (``m x'' + r x' + k x = r y' + k y``), and also of the force the
+    spring and dashpot pass to a fixed base to a harmonic force on the mass.
+    ``|T| = 1`` at ``w = sqrt(2) w0`` for every damping, ``|T| < 1`` above it.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    omega : float or array_like
+        Angular frequencies ``w >= 0`` (rad/s), any shape.
+
+    Returns
+    -------
+    magnitude : numpy.ndarray
+        ``|T(i w)|``: 1 at ``w = 0``, ``inf`` where ``r = 0`` and ``w = w0``, tending to
+        ``r / (m w)`` (or ``k / (m w^2)`` when ``r = 0``) at high frequency.
+    phase : numpy.ndarray
+        ``arg T(i w)`` in ``[-pi, 0]``, continuous in ``w`` for ``r > 0`` (tending to
+        ``-pi/2``); for ``r = 0`` it is ``0`` below ``w0``, ``-pi/2`` at it and ``-pi``
+        above, as :func:`frequency_response`. Both have the shape of ``omega``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from oscillation import Oscillator
+    >>> mag, phase = transmissibility(Oscillator(1, 0.4, 4), [0.0, 2.0, 2 * np.sqrt(2)])
+    >>> mag.round(12)  # 1, sqrt(1 + 4 zeta^2) / (2 zeta) with zeta = 0.1, 1
+    array([1.        , 5.09901951, 1.        ])
+    >>> float(transmissibility(Oscillator(1, 0, 4), 2.0)[0])
+    inf
+    """
+    m, r, k = check_system(system).floats
+    arr, scalar = as_array("omega", omega)
+    w0 = system.natural_frequency
+    with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
+        scale = np.maximum(arr, 1.0)
+        q = arr / scale
+        a = k / scale / scale  # (k + i r w) / s^2 = a + i b
+        b = r * q / scale
+        d = m * ((w0 - arr) / scale) * ((w0 + arr) / scale)  # (D + i r w) / s^2 = d + i b
+        mag = np.hypot(a, b) / np.hypot(d, b)
+        if r > 0:  # (a + i b)(d - i b) = a d + b^2 - i b m q^2
+            phase = np.arctan2(-b * (m * q * q), a * d + b * b)
+        else:
+            phase = np.where(d > 0, 0.0, np.where(d < 0, -math.pi, -math.pi / 2))
+        phase += 0.0  # -0.0 at w = 0 becomes 0.0
+    if scalar:
+        return mag[()], phase[()]
+    return mag, phase

@@ -14,6 +14,7 @@ from fractions import Fraction
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
+from ._near_critical import warn_near_critical
 from ._numbers import (
     Number,
     as_typed,
@@ -73,34 +74,6 @@ class NearCriticalWarning(UserWarning):
     >>> caught[0].category.__name__, system.damping
     ('NearCriticalWarning', <Damping.OVERDAMPED: 'overdamped'>)
     """
-
-
-NEAR_CRITICAL = 8 * 2.0**-52
-"""``|d| / (4 m k)`` at or below which a float system warns: rounding of ``2*sqrt(m*k)``."""
-
-
-def _warn_near_critical(system: Oscillator) -> None:
-    """Warn (:class:`NearCriticalWarning`) for a float system next to critical damping."""
-    if all(is_exact(v) for v in (system.m, system.r, system.k)):
-        return
-    values = system.exact
-    if values.sign == 0 or values.r == 0:
-        return
-    ratio = exact_float(abs(values.discriminant) / (4 * values.m * values.k))
-    if ratio > NEAR_CRITICAL:
-        return
-    import warnings
-
-    case = "overdamped" if values.sign > 0 else "underdamped"
-    warnings.warn(
-        f"Oscillator(m={system.m!r}, r={system.r!r}, k={system.k!r}) is {case}: "
-        f"d = r**2 - 4*m*k = {exact_float(values.discriminant):.3g} for the numbers as "
-        f"typed, only {ratio:.2g} of 4*m*k, within float rounding of critical damping. "
-        "For critical damping use Oscillator.critically_damped(m, k) or exact numbers "
-        "(int, fractions.Fraction, sympy).",
-        NearCriticalWarning,
-        stacklevel=4,
-    )
 
 
 @dataclass(frozen=True)
@@ -204,7 +177,7 @@ class Oscillator:
         check_number("m", self.m, positive=True)
         check_number("r", self.r, nonnegative=True)
         check_number("k", self.k, positive=True)
-        _warn_near_critical(self)
+        warn_near_critical(self)
 
     # -- other ways to give the parameters -------------------------------------------
     @classmethod
@@ -614,6 +587,20 @@ class Oscillator:
         from .frequency import frequency_response
 
         return frequency_response(self, omega)
+
+    def transmissibility(self, omega: np.typing.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        """``(|T(i w)|, arg T(i w))`` of base excitation, ``T = (k + i r w) H(i w)``.
+
+        See :func:`oscillation.frequency.transmissibility`.
+
+        Examples
+        --------
+        >>> round(float(Oscillator(1, 0, 4).transmissibility(8**0.5)[0]), 12)  # 1 at sqrt(2) w0
+        1.0
+        """
+        from .frequency import transmissibility
+
+        return transmissibility(self, omega)
 
     def peak_amplitude(self, F0: Number = 1) -> float:
         """The largest steady-state amplitude ``max_w F0 |H(i w)|`` (``inf`` when ``r == 0``).
