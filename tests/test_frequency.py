@@ -288,13 +288,18 @@ def test_transmissibility_peak_limits(zeta):
 def test_transmissibility_limits_and_undamped():
     """w = 0: T = 1; r = 0: T = k / (k - m w^2) (real), inf at w0; huge w: r / (m w)."""
     mag, phase = transmissibility(Oscillator(2.0, 0.0, 8.0), [0.0, 1.0, 2.0, 3.0, 1e200])
-    assert mag[0] == 1.0 and phase[0] == 0.0
-    assert mag[1] == pytest.approx(8 / 6, rel=1e-15) and phase[1] == 0.0
-    assert mag[2] == math.inf and phase[2] == -math.pi / 2
-    assert mag[3] == pytest.approx(8 / 10, rel=1e-15) and phase[3] == -math.pi
+    assert mag[0] == 1.0
+    assert phase[0] == 0.0
+    assert mag[1] == pytest.approx(8 / 6, rel=1e-15)
+    assert phase[1] == 0.0
+    assert mag[2] == math.inf
+    assert phase[2] == -math.pi / 2
+    assert mag[3] == pytest.approx(8 / 10, rel=1e-15)
+    assert phase[3] == -math.pi
     assert mag[4] == pytest.approx(8 / (2 * 1e400), abs=1e-300)
     mag, phase = transmissibility(Oscillator(2.0, 0.5, 8.0), [1e150, 1e300, 1.7e308])
-    assert np.all(np.isfinite(mag)) and np.all(np.isfinite(phase))
+    assert np.all(np.isfinite(mag))
+    assert np.all(np.isfinite(phase))
     assert mag[:2] == pytest.approx([0.5 / (2 * 1e150), 0.5 / (2 * 1e300)], rel=1e-15)
     assert phase == pytest.approx(-math.pi / 2, abs=1e-15)
     assert transmissibility(Oscillator(1, 0.5, 4), 0.0)[0].shape == ()
@@ -303,7 +308,7 @@ def test_transmissibility_limits_and_undamped():
 def test_transmissibility_rejects_bad_input():
     with pytest.raises(TypeError, match="system must be an Oscillator"):
         transmissibility((1, 2, 3), [1.0])
-    with pytest.raises(ValueError, match="omega must be non-negative, got -1.0"):
+    with pytest.raises(ValueError, match=r"omega must be non-negative, got -1\.0"):
         transmissibility(Oscillator(1, 1, 1), [-1.0])
     with pytest.raises(TypeError, match="omega must be"):
         transmissibility(Oscillator(1, 1, 1), "2")

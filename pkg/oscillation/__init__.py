@@ -42,6 +42,7 @@ __all__ = [
 _SUBMODULES = {
     "response",
     "frequency",
+    "identify",
     "symbolic",
     "lti",
     "energy",
