@@ -2,8 +2,9 @@
 
 :func:`plot_amplitude` and :func:`plot_phase` draw ``F0 |H(iω)|`` and ``arg H(iω)`` on a
 linear or a log frequency axis; :func:`plot_bode` draws both in python-control's and
-MATLAB's conventions (dB, degrees, log frequency). All are importable from
-:mod:`oscillation.plots` too.
+MATLAB's conventions (dB, degrees, log frequency), optionally with the straight-line
+asymptotes; :func:`plot_transmissibility` draws the vibration-isolation chart
+``|T(iω)|``. All are importable from :mod:`oscillation.plots` too.
 
 Examples
 --------
@@ -26,6 +27,7 @@ from ._format import fmt, system_text
 from ._optional import require
 from .model import Oscillator
 from .style import (
+    PALETTE,
     PAPER_R,
     as_systems,
     axes_or_new,
@@ -38,7 +40,7 @@ from .style import (
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-__all__ = ["bode_range", "plot_amplitude", "plot_bode", "plot_phase"]
+__all__ = ["bode_range", "plot_amplitude", "plot_bode", "plot_phase", "plot_transmissibility"]
 
 
 def _frequency_systems(systems: Any, m: Any, k: Any) -> list[Oscillator]:
@@ -289,6 +291,7 @@ def plot_bode(
     deg: bool = True,
     ax: Sequence[Axes] | None = None,
     num: int = 1000,
+    asymptotes: bool = False,
 ) -> tuple[Axes, Axes]:
     """The Bode plot of ``H(s) = 1 / (m s^2 + r s + k)``: magnitude and phase on log frequency.
 
@@ -313,6 +316,10 @@ def plot_bode(
         The magnitude and the phase axes (default: a new figure with two panels).
     num : int
         Points per curve when ``omega`` is a span.
+    asymptotes : bool
+        Also draw the straight-line asymptotes of each ``(m, k)`` (grey, dashed): the
+        magnitude ``1/k`` below the corner ``w0 = sqrt(k/m)`` and ``1/(m w^2)`` (-40 dB
+        per decade) above it, the phase 0 below and -180 degrees above.
 
     Returns
     -------
@@ -350,7 +357,105 @@ def plot_bode(
         phase_ax.plot(
             f, np.degrees(phase) if deg else phase, linewidth=1.8, label=label, **line_style(i)
         )
+    if asymptotes:
+        _asymptotes(mag_ax, phase_ax, items, w, f, dB=dB, deg=deg)
     _bode_axes(mag_ax, phase_ax, f, dB=dB, Hz=Hz, deg=deg)
-    if len(items) > 1:
+    if len(items) > 1 or asymptotes:
         mag_ax.legend(fontsize=text_size(0.9))
     return mag_ax, phase_ax
+
+
+def _asymptotes(
+    mag_ax: Axes,
+    phase_ax: Axes,
+    systems: Sequence[Oscillator],
+    w: np.ndarray,
+    f: np.ndarray,
+    *,
+    dB: bool,
+    deg: bool,
+) -> None:
+    """The Bode asymptotes of each distinct ``(m, k)``, meeting at the corner ``w0``."""
+    style = {"color": PALETTE["grey"], "linestyle": "--", "linewidth": 1.0, "zorder": 1.5}
+    seen: set[tuple[float, float]] = set()
+    for system in systems:
+        m, _, k = system.floats
+        if (m, k) in seen:
+            continue
+        seen.add((m, k))
+        w0 = system.natural_frequency
+        line = np.minimum(1.0 / k, 1.0 / (m * w * w))  # 1/k, then 1/(m w^2)
+        label = "asymptotes" if len(seen) == 1 else None
+        mag_ax.plot(f, 20 * np.log10(line) if dB else line, label=label, **style)
+        phase_ax.plot(f, np.where(w < w0, 0.0, -180.0 if deg else -math.pi), **style)
+        corner = f[0] * w0 / w[0]  # w0 in the axis unit (rad/s or Hz)
+        mag_ax.plot([corner], [20 * math.log10(1.0 / k) if dB else 1.0 / k], "o",
+                    color=PALETTE["grey"], markersize=4, zorder=2.5)  # fmt: skip
+
+
+def plot_transmissibility(
+    systems: Oscillator | Sequence[Oscillator],
+    omega: tuple[float, float] | np.typing.ArrayLike | None = None,
+    *,
+    dB: bool = False,
+    ax: Axes | None = None,
+    num: int = 1000,
+) -> Axes:
+    """The vibration-isolation chart: ``|T(iω)|`` of base excitation on log axes.
+
+    ``T(iω) = (k + i r ω) / (k - m ω^2 + i r ω)`` (:func:`oscillation.frequency.transmissibility`);
+    a grey line marks ``|T| = 1`` and a dotted one each crossing ``ω = sqrt(2) ω0``,
+    above which the mount isolates (``|T| < 1``, shaded).
+
+    Parameters
+    ----------
+    systems : Oscillator or sequence of Oscillator
+        One curve each; labelled by the damping ratio when they share ``m`` and ``k``.
+    omega : (low, high) or array_like, optional
+        The frequency span or the frequencies (rad/s); default :func:`bode_range`.
+    dB : bool
+        ``20 log10 |T|`` on a linear axis instead of ``|T|`` on a log axis.
+    ax : Axes, optional
+        Where to draw.
+    num : int
+        Points per curve when ``omega`` is a span.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> ax = plot_transmissibility([osc.Oscillator.from_natural(2.0, z) for z in (0.1, 0.5)])
+    >>> [line.get_label() for line in ax.get_lines()[:2]]
+    ['ζ = 0.1', 'ζ = 0.5']
+    >>> w, mag = ax.get_lines()[0].get_data()
+    >>> round(float(mag[0]), 4), ax.get_yscale()  # 1 far below resonance
+    (1.0, 'log')
+    """
+    items = as_systems(systems)
+    ax = axes_or_new(ax)
+    w = _omega(omega, items, num, log=True, paper=False)
+    same = all(s.floats[0::2] == items[0].floats[0::2] for s in items)
+    for i, system in enumerate(items):
+        mag, _ = system.transmissibility(w)
+        mag = np.where(np.isfinite(mag), mag, np.nan)
+        label = f"ζ = {system.damping_ratio:.3g}" if same else system_text(system)
+        ax.plot(w, 20 * np.log10(mag) if dB else mag, linewidth=1.8, label=label, **line_style(i))
+    grey = PALETTE["grey"]
+    ax.axhline(0.0 if dB else 1.0, color=grey, linewidth=0.8, zorder=0.5)
+    crossings = sorted({math.sqrt(2.0) * s.natural_frequency for s in items})
+    for c in crossings:
+        ax.axvline(c, color=grey, linestyle=":", linewidth=1.0, zorder=0.5)
+    ax.axvspan(crossings[-1], w[-1], color=PALETTE["green"], alpha=0.08, zorder=0.2,
+               label="isolation, |T| < 1")  # fmt: skip
+    ax.set_xscale("log")
+    if not dB:
+        ax.set_yscale("log")
+    ax.set_xlim(w[0], w[-1])
+    ax.grid(True, which="both", linewidth=0.4, alpha=0.5)
+    ax.set_xlabel("ω (rad/s)")
+    ax.set_ylabel("|T(iω)| (dB)" if dB else "|T(iω)|")
+    ax.legend(fontsize=text_size(0.9))
+    return ax

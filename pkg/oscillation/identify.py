@@ -298,6 +298,11 @@ class FreeFit:
     def oscillator(self, m: Number = 1.0) -> Oscillator:
         """The fitted system for the mass ``m`` (a free motion does not tell ``m``).
 
+        Parameters
+        ----------
+        m : number
+            The mass (kg), weighed separately.
+
         Examples
         --------
         >>> FreeFit(2.0, 0.1, 1.0, 0.0, {}, 0.0).oscillator(m=2.0)

@@ -593,6 +593,11 @@ class Oscillator:
 
         See :func:`oscillation.frequency.transmissibility`.
 
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequencies ``>= 0`` (rad/s).
+
         Examples
         --------
         >>> round(float(Oscillator(1, 0, 4).transmissibility(8**0.5)[0]), 12)  # 1 at sqrt(2) w0

@@ -24,8 +24,14 @@ import numpy as np
 from ._format import fmt, system_text
 from .convergence import pulse_errors
 from .energy import energies
-from .forcing import Force, Harmonic, Pulse
-from .frequency_plots import bode_range, plot_amplitude, plot_bode, plot_phase
+from .forcing import Force, Harmonic, Pulse, Step
+from .frequency_plots import (
+    bode_range,
+    plot_amplitude,
+    plot_bode,
+    plot_phase,
+    plot_transmissibility,
+)
 from .model import Oscillator, check_system
 from .style import (
     PALETTE,
@@ -56,9 +62,12 @@ __all__ = [
     "plot_pulse",
     "plot_pulse_error",
     "plot_steady_state",
+    "plot_step_info",
+    "plot_transmissibility",
 ]
 
-# plot_amplitude, plot_phase, plot_bode and bode_range live in oscillation.frequency_plots.
+# plot_amplitude, plot_phase, plot_bode, plot_transmissibility and bode_range live in
+# oscillation.frequency_plots.
 # energies and pulse_errors moved to the numeric layer (oscillation.energy and
 # oscillation.convergence); they stay importable from here, where the book finds them.
 # PAPER_R and STYLES live in oscillation.style and stay importable from here too.
@@ -545,4 +554,87 @@ def plot_pulse_error(
         fontsize=text_size(1),
     )
     ax.legend(fontsize=text_size(0.9))
+    return ax
+
+
+def plot_step_info(
+    system: Oscillator,
+    amplitude: Any = 1,
+    *,
+    settling: Any = 0.02,
+    rise: tuple[Any, Any] = (0.1, 0.9),
+    t: tuple[float, float] | None = None,
+    ax: Axes | None = None,
+    num: int = 1601,
+) -> Axes:
+    """The step response from rest, annotated with its :meth:`~oscillation.Oscillator.step_info`.
+
+    Draws ``x(t)`` under ``Step(amplitude)``, the steady state ``x_ss`` and the settling
+    band ``x_ss (1 ± settling)`` (shaded), the two rise levels with their crossings, the
+    peak with its overshoot and the settling time; the legend gives the numbers.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    amplitude : number
+        The height of the step (N), nonzero.
+    settling : number
+        The settling band, a fraction of ``|x_ss|`` in ``(0, 1)``.
+    rise : (number, number)
+        The rise-time levels, fractions of ``x_ss``.
+    t : (start, stop), optional
+        The time span; default from 0 to 1.3 times the settling time (ten damped
+        periods for an undamped system).
+    ax : Axes, optional
+        Where to draw.
+    num : int
+        Points on the curve.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> ax = plot_step_info(osc.Oscillator(1, 0.4, 4))
+    >>> [line.get_label() for line in ax.get_lines()][:2]
+    ['x(t)', 'x_ss = 0.25 m']
+    >>> ax.get_lines()[3].get_label()
+    'peak: t_p = 1.58 s, overshoot 72.9 %'
+    """
+    system = check_system(system)
+    info = system.step_info(amplitude, settling=settling, rise=rise)
+    ax = axes_or_new(ax)
+    if t is None:
+        end = info.settling_time * 1.3
+        t = (0.0, end if math.isfinite(end) else 10 * system.damped_period)
+    tt = time_grid(t, num)
+    x = system.response(tt, force=Step(amplitude))
+    ss, band, (lo, hi) = info.steady_state_value, float(settling), (float(v) for v in rise)
+    ax.plot(tt, x, linewidth=1.8, label="x(t)", **line_style(0))
+    grey = PALETTE["grey"]
+    ax.axhline(ss, color=grey, linestyle="--", linewidth=1.0, label=f"x_ss = {ss:.3g} m")
+    ax.axhspan(ss * (1 - band), ss * (1 + band), color=PALETTE["green"], alpha=0.18,
+               label=f"±{100 * band:g} % band")  # fmt: skip
+    y = x / ss  # rises monotonically to its first peak (or for good)
+    top = int(np.argmax(y)) + 1 if math.isfinite(info.peak_time) else y.size
+    t_lo = float(np.interp(lo, y[:top], tt[:top]))
+    t_hi = t_lo + info.rise_time
+    ax.plot([t_lo, t_hi], [lo * ss, hi * ss], "s", color=PALETTE["orange"], markersize=5,
+            label=f"rise {100 * lo:g}-{100 * hi:g} %: t_r = {info.rise_time:.3g} s")  # fmt: skip
+    if math.isfinite(info.peak_time):
+        peak = ss * (1 + info.overshoot / 100)
+        label = f"peak: t_p = {info.peak_time:.3g} s, overshoot {info.overshoot:.3g} %"
+        ax.plot([info.peak_time], [peak], "o", color=PALETTE["vermillion"], ms=6, label=label)
+        ax.vlines(info.peak_time, ss, peak, color=PALETTE["vermillion"], linewidth=1.2)
+    if math.isfinite(info.settling_time):
+        ax.axvline(info.settling_time, color=PALETTE["purple"], linestyle=":", linewidth=1.4,
+                   label=f"settled: t_s = {info.settling_time:.3g} s")  # fmt: skip
+    ax.axhline(0.0, color=grey, linewidth=0.6, zorder=0.5)
+    ax.set_xlim(tt[0], tt[-1])
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("x(t) (m)")
+    ax.legend(fontsize=text_size(0.85), loc="lower right")
     return ax
