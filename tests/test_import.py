@@ -63,7 +63,7 @@ PARAMETERS = {"model", "forcing", "_numbers", "_optional", "_near_critical"}
 NUMERIC = {"response", "sampled", "frequency", "energy", "convergence", "stepinfo", "identify"}
 PICTURES = {
     "style", "_format", "drawing", "plots", "frequency_plots", "player", "animation", "sweeps",
-    "figures", "cli", "explore",
+    "figures", "cli", "explore", "identify_plots",
 }  # fmt: skip
 PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"
 

@@ -43,6 +43,7 @@ _SUBMODULES = {
     "response",
     "frequency",
     "identify",
+    "identify_plots",
     "symbolic",
     "lti",
     "energy",

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ._format import fmt, system_text
+from ._optional import require
 from .convergence import pulse_errors
 from .energy import energies
 from .forcing import Force, Harmonic, Pulse, Step
@@ -63,6 +64,7 @@ __all__ = [
     "plot_pulse_error",
     "plot_steady_state",
     "plot_step_info",
+    "plot_step_specs",
     "plot_transmissibility",
 ]
 
@@ -638,3 +640,67 @@ def plot_step_info(
     ax.set_ylabel("x(t) (m)")
     ax.legend(fontsize=text_size(0.85), loc="lower right")
     return ax
+
+
+def plot_step_specs(
+    zeta: np.typing.ArrayLike | None = None,
+    *,
+    settling: Any = 0.02,
+    ax: Sequence[Axes] | None = None,
+) -> tuple[Axes, Axes]:
+    """Overshoot and settling time of the step response against the damping ratio.
+
+    Above, the overshoot of :meth:`~oscillation.Oscillator.step_info` and the closed
+    form ``100 exp(-zeta pi / sqrt(1 - zeta^2))`` (dashed); below, the exact settling
+    time in units of ``1/w0`` (it jumps where one more extremum leaves the band) and
+    the envelope estimate ``ln(1 / (settling sqrt(1 - zeta^2))) / zeta`` (dashed).
+
+    Parameters
+    ----------
+    zeta : array_like, optional
+        Damping ratios in ``(0, 1)``; default 397 of them from 0.005 to 0.995.
+    settling : number
+        The settling band, a fraction of the steady state.
+    ax : (Axes, Axes), optional
+        The overshoot and the settling-time axes (default: a new figure, two panels).
+
+    Returns
+    -------
+    (Axes, Axes)
+        The overshoot and the settling-time axes.
+
+    Examples
+    --------
+    >>> over_ax, settle_ax = plot_step_specs([0.1, 0.5, 0.9])
+    >>> z, over = over_ax.get_lines()[0].get_data()
+    >>> over.round(3)
+    array([72.925, 16.303,  0.152])
+    """
+    z = np.asarray(np.linspace(0.005, 0.995, 397) if zeta is None else zeta, dtype=float)
+    if z.ndim != 1 or z.size < 1 or not np.all((z > 0) & (z < 1)):
+        raise ValueError(f"zeta must be damping ratios strictly between 0 and 1, got {zeta!r}")
+    band = float(settling)
+    infos = [Oscillator.from_natural(1.0, float(v)).step_info(settling=settling) for v in z]
+    if ax is None:
+        plt = require("matplotlib.pyplot", purpose="the plots")
+        fig = plt.figure(layout="constrained")
+        over_ax, settle_ax = fig.subplots(2, 1, sharex=True)
+    else:
+        over_ax, settle_ax = ax
+    root = np.sqrt(1 - z * z)
+    over_ax.plot(z, [i.overshoot for i in infos], label="step_info()", **line_style(0))
+    over_ax.plot(z, 100 * np.exp(-z * np.pi / root), label="100 exp(-ζπ/√(1-ζ²))",
+                 linewidth=1.0, **line_style(1))  # fmt: skip
+    over_ax.set_ylabel("overshoot (%)")
+    over_ax.set_ylim(bottom=0.0)
+    settle_ax.plot(z, [i.settling_time for i in infos], label="step_info()", **line_style(0))
+    settle_ax.plot(z, np.log(1 / (band * root)) / z, label="envelope estimate",
+                   linewidth=1.0, **line_style(1))  # fmt: skip
+    settle_ax.set_yscale("log")
+    settle_ax.set_ylabel(f"ω0 t_s ({100 * band:g} % band)")
+    settle_ax.set_xlabel("damping ratio ζ")
+    settle_ax.set_xlim(0.0, 1.0)
+    for a in (over_ax, settle_ax):
+        a.grid(True, which="both", linewidth=0.4, alpha=0.5)
+        a.legend(fontsize=text_size(0.85))
+    return over_ax, settle_ax
