@@ -65,3 +65,25 @@ def test_step_info_plot_refuses_bad_input():
         plots.plot_step_info(osc.Oscillator(1, 1, 1), 0)
     with pytest.raises(ValueError, match="settling must be below 1"):
         plots.plot_step_info(osc.Oscillator(1, 1, 1), settling=2)
+
+
+def test_step_specs_curves():
+    """The overshoot against zeta is the closed form; the settling time lies below the
+    envelope estimate ln(1 / (0.02 sqrt(1 - zeta^2))) / zeta (the envelope bounds |e|)
+    and above the last extremum outside the band, n pi / w_d."""
+    zetas = np.array([0.05, 0.2, 0.4, 0.6, 0.8])
+    over_ax, settle_ax = plots.plot_step_specs(zetas)
+    _, over = over_ax.get_lines()[0].get_data()
+    assert np.allclose(over, 100 * np.exp(-zetas * np.pi / np.sqrt(1 - zetas**2)), rtol=1e-12)
+    _, ts = settle_ax.get_lines()[0].get_data()
+    envelope = np.log(1 / (0.02 * np.sqrt(1 - zetas**2))) / zetas
+    assert np.all(ts <= envelope * (1 + 1e-12))
+    wd = np.sqrt(1 - zetas**2)
+    n = np.floor(np.log(50) * wd / (zetas * np.pi))  # exp(-n zeta pi / w_d) >= 0.02
+    assert np.all(ts >= n * np.pi / wd)
+    assert settle_ax.get_yscale() == "log"
+
+
+def test_step_specs_refuses_bad_zeta():
+    with pytest.raises(ValueError, match="zeta must be damping ratios strictly between 0 and 1"):
+        plots.plot_step_specs([0.5, 1.0])
