@@ -658,7 +658,7 @@ def plot_step_specs(
     Parameters
     ----------
     zeta : array_like, optional
-        Damping ratios in ``(0, 1)``; default 397 of them from 0.005 to 0.995.
+        Damping ratios in ``(0, 1)``; default 199 of them from 0.005 to 0.995.
     settling : number
         The settling band, a fraction of the steady state.
     ax : (Axes, Axes), optional
@@ -676,7 +676,7 @@ def plot_step_specs(
     >>> over.round(3)
     array([72.925, 16.303,  0.152])
     """
-    z = np.asarray(np.linspace(0.005, 0.995, 397) if zeta is None else zeta, dtype=float)
+    z = np.asarray(np.linspace(0.005, 0.995, 199) if zeta is None else zeta, dtype=float)
     if z.ndim != 1 or z.size < 1 or not np.all((z > 0) & (z < 1)):
         raise ValueError(f"zeta must be damping ratios strictly between 0 and 1, got {zeta!r}")
     band = float(settling)
