@@ -10,6 +10,9 @@ parts:
       - file: book/free
       - file: book/impulse
       - file: book/resonance
+      - file: book/step_response
+      - file: book/measuring_damping
+      - file: book/isolation
       - file: book/summary
       - file: book/paper_notes
       - file: book/api
