@@ -427,7 +427,9 @@ def plot_transmissibility(
     Examples
     --------
     >>> import oscillation as osc
-    >>> ax = plot_transmissibility([osc.Oscillator.from_natural(2.0, z) for z in (0.1, 0.5)])
+    >>> from oscillation.style import new_figure
+    >>> systems = [osc.Oscillator.from_natural(2.0, z) for z in (0.1, 0.5)]
+    >>> ax = plot_transmissibility(systems, ax=new_figure((6, 4), 50).add_subplot())
     >>> [line.get_label() for line in ax.get_lines()[:2]]
     ['ζ = 0.1', 'ζ = 0.5']
     >>> w, mag = ax.get_lines()[0].get_data()

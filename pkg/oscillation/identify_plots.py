@@ -8,9 +8,11 @@ Examples
 --------
 >>> import numpy as np
 >>> from oscillation import Oscillator, identify
+>>> from oscillation.style import new_figure
 >>> t = np.linspace(0, 20, 801)
 >>> x = Oscillator.from_natural(3.0, 0.05).response(t, x0=1.0)
->>> ax = plot_record(t, x, peaks=identify.find_peaks(t, x))
+>>> ax = new_figure((6, 4), 50).add_subplot()
+>>> ax = plot_record(t, x, peaks=identify.find_peaks(t, x), ax=ax)
 >>> [line.get_label() for line in ax.get_lines()][:2]
 ['record', 'peaks']
 """
@@ -59,7 +61,10 @@ def plot_record(
     Examples
     --------
     >>> from oscillation.identify import FreeFit
-    >>> ax = plot_record([0, 1, 2], [1.0, 0.2, -0.5], fit=FreeFit(2.0, 0.1, 1.0, 0.0, {}, 0.0))
+    >>> from oscillation.style import new_figure
+    >>> fit = FreeFit(2.0, 0.1, 1.0, 0.0, {}, 0.0)
+    >>> ax = new_figure((6, 4), 50).add_subplot()
+    >>> ax = plot_record([0, 1, 2], [1.0, 0.2, -0.5], fit=fit, ax=ax)
     >>> ax.get_lines()[1].get_label()
     'fit: ω0 = 2, ζ = 0.1'
     """
@@ -102,7 +107,8 @@ def plot_decrement(estimate: DecrementEstimate, *, ax: Axes | None = None) -> Ax
     >>> from oscillation import identify
     >>> t = np.linspace(0, 30, 3001)
     >>> est = identify.decrement_estimate(t, np.exp(-0.1 * t) * np.cos(2 * t))
-    >>> ax = plot_decrement(est)
+    >>> from oscillation.style import new_figure
+    >>> ax = plot_decrement(est, ax=new_figure((6, 4), 50).add_subplot())
     >>> ax.get_lines()[1].get_label()
     'slope −δ, δ = 0.3142'
     """

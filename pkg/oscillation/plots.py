@@ -600,7 +600,8 @@ def plot_step_info(
     Examples
     --------
     >>> import oscillation as osc
-    >>> ax = plot_step_info(osc.Oscillator(1, 0.4, 4))
+    >>> from oscillation.style import new_figure
+    >>> ax = plot_step_info(osc.Oscillator(1, 0.4, 4), ax=new_figure((6, 4), 50).add_subplot())
     >>> [line.get_label() for line in ax.get_lines()][:2]
     ['x(t)', 'x_ss = 0.25 m']
     >>> ax.get_lines()[3].get_label()
@@ -671,7 +672,9 @@ def plot_step_specs(
 
     Examples
     --------
-    >>> over_ax, settle_ax = plot_step_specs([0.1, 0.5, 0.9])
+    >>> from oscillation.style import new_figure
+    >>> axes = new_figure((6, 5), 50).subplots(2)
+    >>> over_ax, settle_ax = plot_step_specs([0.1, 0.5, 0.9], ax=axes)
     >>> z, over = over_ax.get_lines()[0].get_data()
     >>> over.round(3)
     array([72.925, 16.303,  0.152])
