@@ -319,3 +319,16 @@ def test_transmissibility_method_delegates():
     w = np.linspace(0, 10, 11)
     for ours, ref in zip(system.transmissibility(w), transmissibility(system, w), strict=True):
         assert np.array_equal(ours, ref)
+
+
+@pytest.mark.parametrize("params", SYSTEMS)
+def test_transmissibility_matches_python_control(params):
+    """python-control's frequency response of (r s + k) / (m s^2 + r s + k)."""
+    control = pytest.importorskip("control")
+    m, r, k = params
+    w0 = math.sqrt(k / m)
+    omega = np.geomspace(w0 * 1e-3, w0 * 1e3, 61)
+    mag_c, phase_c, _ = control.frequency_response(control.tf([r, k], [m, r, k]), omega)
+    mag, phase = transmissibility(Oscillator(*params), omega)
+    assert np.allclose(mag, mag_c, rtol=1e-9)
+    assert np.allclose(phase, phase_c, atol=1e-9)
