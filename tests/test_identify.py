@@ -155,3 +155,16 @@ def test_bad_guesses_are_refused():
         fit_free_response(t, x, guess=(-2.0, 0.1))
     with pytest.raises(TypeError, match="guess must be a pair"):
         fit_free_response(t, x, guess=2.0)
+
+
+def test_every_peak_of_a_coarse_exact_record():
+    """14 samples per period and no noise: every one of the 19 maxima of the closed form
+    (at t_n = (n pi - phi) / w_d, one per damped period) is found, not only the tall ones."""
+    w0, zeta = 3.0, 0.05
+    t = np.linspace(0, 41, 205)
+    x = record(w0, zeta, 10.0, 0.0, t)
+    wd = w0 * math.sqrt(1 - zeta**2)
+    expected = np.arange(1, 41 * wd / (2 * math.pi))  # maxima of x0 e^{-at}(...) at n T_d
+    p = find_peaks(t, x)
+    assert p.times.size == expected.size == 19
+    assert np.allclose(p.times, expected * 2 * math.pi / wd, atol=0.05)

@@ -79,9 +79,13 @@ def _record(t: np.typing.ArrayLike, x: np.typing.ArrayLike) -> tuple[np.ndarray,
 
 
 def _noise_level(x: np.ndarray) -> float:
-    """A robust estimate of white noise in ``x``: the MAD of its second differences."""
-    d2 = np.diff(x, 2)
-    return float(1.4826 * np.median(np.abs(d2 - np.median(d2))) / math.sqrt(6.0))
+    """A robust estimate of white noise in ``x``: the MAD of its sixth differences.
+
+    They multiply the variance of white noise by ``C(12, 6) = 924`` and a smooth signal
+    by about ``(w dt)^6``, so the signal hardly counts unless it is sampled very coarsely.
+    """
+    d6 = np.diff(x, 6)
+    return float(1.4826 * np.median(np.abs(d6 - np.median(d6))) / math.sqrt(924.0))
 
 
 def find_peaks(
