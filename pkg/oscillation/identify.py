@@ -328,6 +328,24 @@ def _basis(t: np.ndarray, w0: float, zeta: float) -> np.ndarray:
     return np.column_stack([_free(t, w0, zeta, 1.0, 0.0), _free(t, w0, zeta, 0.0, 1.0)])
 
 
+def _guess(
+    t: np.ndarray, x: np.ndarray, guess: tuple[Number, Number] | None
+) -> tuple[float, float]:
+    """The starting ``(w0, zeta)``: ``guess`` checked, or the decrement estimate."""
+    if guess is None:
+        est = decrement_estimate(t, x)
+        return est.natural_frequency, min(max(est.damping_ratio, 0.0), 0.99)
+    try:
+        w0, zeta = guess
+    except (TypeError, ValueError):
+        raise TypeError(f"guess must be a pair (w0, zeta), got {guess!r}") from None
+    w0 = float(check_number("guess[0]", w0, positive=True))
+    zeta = float(check_number("guess[1]", zeta, nonnegative=True))
+    if not zeta < 1:
+        raise ValueError(f"guess[1] (zeta) must be below 1, got {guess[1]!r}")
+    return w0, zeta
+
+
 def fit_free_response(
     t: np.typing.ArrayLike,
     x: np.typing.ArrayLike,
@@ -372,18 +390,7 @@ def fit_free_response(
     from scipy.optimize import least_squares
 
     ta, xa = _record(t, x)
-    if guess is None:
-        est = decrement_estimate(ta, xa)
-        w0, zeta = est.natural_frequency, min(max(est.damping_ratio, 0.0), 0.99)
-    else:
-        try:
-            w0, zeta = guess
-        except (TypeError, ValueError):
-            raise TypeError(f"guess must be a pair (w0, zeta), got {guess!r}") from None
-        w0 = float(check_number("guess[0]", w0, positive=True))
-        zeta = float(check_number("guess[1]", zeta, nonnegative=True))
-        if not zeta < 1:
-            raise ValueError(f"guess[1] (zeta) must be below 1, got {guess[1]!r}")
+    w0, zeta = _guess(ta, xa, guess)
     start, *_ = np.linalg.lstsq(_basis(ta, w0, zeta), xa, rcond=None)
 
     def residuals(p: np.ndarray) -> np.ndarray:

@@ -48,6 +48,8 @@ from .style import (
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
+    from .stepinfo import StepInfo
+
 __all__ = [
     "PAPER_R",
     "STYLES",
@@ -621,7 +623,24 @@ def plot_step_info(
     ax.axhline(ss, color=grey, linestyle="--", linewidth=1.0, label=f"x_ss = {ss:.3g} m")
     ax.axhspan(ss * (1 - band), ss * (1 + band), color=PALETTE["green"], alpha=0.18,
                label=f"±{100 * band:g} % band")  # fmt: skip
-    y = x / ss  # rises monotonically to its first peak (or for good)
+    _mark_step_info(ax, info, tt, x / ss, lo, hi)
+    ax.axhline(0.0, color=grey, linewidth=0.6, zorder=0.5)
+    ax.set_xlim(tt[0], tt[-1])
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("x(t) (m)")
+    ax.legend(fontsize=text_size(0.85), loc="lower right")
+    return ax
+
+
+def _mark_step_info(
+    ax: Axes, info: StepInfo, tt: np.ndarray, y: np.ndarray, lo: float, hi: float
+) -> None:
+    """The rise crossings, the peak with its overshoot and the settling time on ``ax``.
+
+    ``y = x / x_ss`` rises monotonically up to its first peak (or for good), so the lower
+    crossing is read off the curve and the upper one is ``rise_time`` later.
+    """
+    ss = info.steady_state_value
     top = int(np.argmax(y)) + 1 if math.isfinite(info.peak_time) else y.size
     t_lo = float(np.interp(lo, y[:top], tt[:top]))
     t_hi = t_lo + info.rise_time
@@ -635,12 +654,6 @@ def plot_step_info(
     if math.isfinite(info.settling_time):
         ax.axvline(info.settling_time, color=PALETTE["purple"], linestyle=":", linewidth=1.4,
                    label=f"settled: t_s = {info.settling_time:.3g} s")  # fmt: skip
-    ax.axhline(0.0, color=grey, linewidth=0.6, zorder=0.5)
-    ax.set_xlim(tt[0], tt[-1])
-    ax.set_xlabel("t (s)")
-    ax.set_ylabel("x(t) (m)")
-    ax.legend(fontsize=text_size(0.85), loc="lower right")
-    return ax
 
 
 def plot_step_specs(
