@@ -59,11 +59,11 @@ def test_heavy_packages_load_on_first_use():
 # The layers of CONTRIBUTING.md, lowest first. A module may import from its own layer
 # and the layers below; the rules below are checked on the source (every import
 # statement, also those inside functions, which is how heavy packages load on use).
-PARAMETERS = {"model", "forcing", "_numbers", "_optional"}
-NUMERIC = {"response", "sampled", "frequency", "energy", "convergence", "stepinfo"}
+PARAMETERS = {"model", "forcing", "_numbers", "_optional", "_near_critical"}
+NUMERIC = {"response", "sampled", "frequency", "energy", "convergence", "stepinfo", "identify"}
 PICTURES = {
     "style", "_format", "drawing", "plots", "frequency_plots", "player", "animation", "sweeps",
-    "figures", "cli", "explore",
+    "figures", "cli", "explore", "identify_plots",
 }  # fmt: skip
 PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"
 

@@ -42,6 +42,8 @@ __all__ = [
 _SUBMODULES = {
     "response",
     "frequency",
+    "identify",
+    "identify_plots",
     "symbolic",
     "lti",
     "energy",
