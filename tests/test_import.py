@@ -63,7 +63,7 @@ PARAMETERS = {"model", "forcing", "_numbers", "_optional"}
 NUMERIC = {"response", "sampled", "frequency", "energy", "convergence", "stepinfo"}
 PICTURES = {
     "style", "_format", "drawing", "plots", "frequency_plots", "player", "animation", "sweeps",
-    "figures", "cli", "explore",
+    "figures", "cli", "explore", "superposition",
 }  # fmt: skip
 PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"
 

@@ -58,6 +58,7 @@ _SUBMODULES = {
     "cli",
     "explore",
     "sampled",
+    "superposition",
 }
 _SYMBOLS = {"t", "s", "omega"}
 
