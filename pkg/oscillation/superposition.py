@@ -78,7 +78,8 @@ def _check_span(span: Any) -> tuple[float, float]:
     try:
         a, b = (float(check_number("span", v, nonnegative=True)) for v in span)
     except (TypeError, ValueError) as error:
-        raise type(error)(f"span must be (start, stop) with 0 <= start < stop, got {span!r}")
+        message = f"span must be (start, stop) with 0 <= start < stop, got {span!r}"
+        raise type(error)(message) from None
     if not a < b:
         raise ValueError(f"span must be (start, stop) with 0 <= start < stop, got {span!r}")
     return a, b
@@ -283,7 +284,8 @@ def _blows_force_panel(ax: Axes, force: Force, train: ForceSum, t: np.ndarray) -
     ax.tick_params(labelbottom=False)
 
     def update(i: int) -> None:
-        stems.set_segments([[(tau, 0.0), (tau, h)] for tau, h in zip(taus[: i + 1], heights)])
+        done = zip(taus[: i + 1], heights[: i + 1], strict=True)
+        stems.set_segments([[(tau, 0.0), (tau, h)] for tau, h in done])
         current.set_data([taus[i]], [heights[i]])
 
     return Panel([stems, current], update)
@@ -395,20 +397,20 @@ def blows(
 # -- beats ---------------------------------------------------------------------------------
 def _slow_amplitude(system: Oscillator, force: Harmonic, t: np.ndarray) -> np.ndarray:
     """``Z(t)`` with ``x(t) = Re(Z(t) e^{iωt})`` for the response from rest (complex)."""
-    m, r, k = system.floats
+    m, r = system.floats[:2]
     w, w0 = float(force.omega), system.natural_frequency
-    if r == 0 and math.isclose(w, w0, rel_tol=1e-15):  # the secular F0 t sin(w0 t + phi)/(2 m w0)
+    if not math.isfinite(float(system.frequency_response(w)[0])):  # undamped, at resonance
         phi = float(force.phase) - (math.pi / 2 if force.kind == "sin" else 0.0)
-        f0 = float(force.amplitude)
-        return f0 * t / (2 * m * w0) * np.exp(1j * (phi - math.pi / 2)) + 1j * f0 * math.sin(
-            phi
-        ) / (2 * m * w0**2)
+        f0 = float(force.amplitude)  # F0 t sin(w0 t + phi)/(2 m w0) minus a free motion
+        secular = f0 * t / (2 * m * w0) * np.exp(1j * (phi - math.pi / 2))
+        return secular + 1j * f0 * math.sin(phi) / (2 * m * w0**2)
     steady = system.steady_state(force)
     big_x = steady.amplitude * np.exp(1j * steady.phase)  # x_ss = Re(X e^{iωt})
     a, wd = r / (2 * m), system.damped_frequency
     c = -big_x.real  # the transient starts at -x_ss(0) with velocity -x_ss'(0)
-    d = (w * big_x.imag + a * c) / wd
-    return big_x + (c - 1j * d) * np.exp((-a + 1j * (wd - w)) * t)
+    b = c - 1j * (w * big_x.imag + a * c) / wd
+    # X + B e^{zt} as (X + B) + B (e^{zt} - 1): no cancellation while the beat is young
+    return (big_x + b) + b * np.expm1((-a + 1j * (wd - w)) * t)
 
 
 def beat_envelope(system: Oscillator, force: Harmonic, t: np.typing.ArrayLike) -> np.ndarray:
@@ -564,11 +566,15 @@ class BeatsAnimation(Animation):
 
 
 def _check_omegas(omegas: Any) -> np.ndarray:
-    arr = np.asarray(omegas, dtype=float) if not isinstance(omegas, str) else np.array([])
-    if arr.ndim != 1 or arr.size == 0 or not np.all(np.isfinite(arr) & (arr > 0)):
-        raise ValueError(
-            f"omegas must be a non-empty sequence of positive numbers, got {omegas!r}"
-        )
+    message = f"omegas must be a non-empty sequence of positive numbers, got {omegas!r}"
+    try:
+        arr = np.asarray(omegas, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(message) from None
+    if isinstance(omegas, str) or arr.ndim != 1 or arr.size == 0:
+        raise TypeError(message)
+    if not np.all(np.isfinite(arr) & (arr > 0)):
+        raise ValueError(message)
     return arr
 
 
