@@ -158,8 +158,11 @@ def _draw_force(ax: Axes, force: Force, train: ForceSum, t: np.ndarray) -> None:
     ax.set_ylabel("f(t) (N)")
 
 
-def _draw_exact(ax: Axes, t: np.ndarray, exact: np.ndarray, curves: np.ndarray) -> None:
-    ax.plot(t, exact, color="black", linestyle="--", linewidth=1.4, label="exact response")
+def _draw_exact(
+    ax: Axes, t: np.ndarray, exact: np.ndarray, curves: np.ndarray, zorder: float = 2
+) -> None:
+    ax.plot(t, exact, color="black", linestyle="--", linewidth=1.4, label="exact response",
+            zorder=zorder)  # fmt: skip
     lo = min(float(exact.min()), float(curves.min()))
     hi = max(float(exact.max()), float(curves.max()))
     pad = 0.08 * (hi - lo or 1.0)
@@ -219,12 +222,12 @@ def plot_blows(
     taus = np.array([b.at for b in train.terms])
     ax_f.plot(taus, force(taus), "o", color=PALETTE["blue"], markersize=3.5,
               label=f"{count} blows at the midpoints τ_j")  # fmt: skip
-    ax_f.legend(loc="upper right", fontsize=text_size(0.8))
+    ax_f.legend(loc="best", fontsize=text_size(0.8))
     exact = system.response(t, force=force)
     total = system.response(t, force=train)
-    _draw_exact(ax_x, t, exact, total[None, :])
-    ax_x.plot(t, total, color=PALETTE["blue"], linewidth=2.0, label=f"sum of {count} blows")
-    ax_x.legend(loc="upper right", fontsize=text_size(0.8))
+    _draw_exact(ax_x, t, exact, total[None, :], zorder=3)  # dashed, on top of the sum
+    ax_x.plot(t, total, color=PALETTE["blue"], linewidth=2.2, label=f"sum of {count} blows")
+    ax_x.legend(loc="best", fontsize=text_size(0.8))
     return ax_f, ax_x
 
 
