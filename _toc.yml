@@ -10,6 +10,8 @@ parts:
       - file: book/free
       - file: book/impulse
       - file: book/resonance
+      - file: book/convolution
+      - file: book/beats
       - file: book/summary
       - file: book/paper_notes
       - file: book/api

@@ -26,6 +26,8 @@ CHAPTERS = [
     "free",
     "impulse",
     "resonance",
+    "convolution",
+    "beats",
     "summary",
     "paper_notes",
     "api",

@@ -214,7 +214,7 @@ def test_beats_sweep_curves_are_the_textbook_ones(sweep):
 
 def test_beats_sweep_label_and_default_time_axis(sweep):
     sweep.set_frame(1)
-    assert sweep.moving[3].get_text() == "ω = 1.800 rad/s, beat period 62.8 s"
+    assert sweep.moving[3].get_text() == "ω = 1.800 rad/s, beat period 31.4 s"
     assert beats_sweep([1.5, 1.9], dpi=20).t[-1] == pytest.approx(4 * math.pi / 0.5)
     assert np.array_equal(sweep.frame(2), sweep.redraw_frame(2))
 

@@ -598,7 +598,7 @@ def _beats_panel(
         upper.set_ydata(envelopes[i])
         lower.set_ydata(-envelopes[i])
         gap = abs(w0 - omegas[i])
-        period = f"beat period {4 * math.pi / gap:.1f} s" if gap > 1e-12 else "no beats"
+        period = f"beat period {2 * math.pi / gap:.1f} s" if gap > 1e-12 else "no beats"
         label.set_text(f"ω = {omegas[i]:.3f} rad/s, {period}")
 
     return Panel([line, upper, lower, label], update)
@@ -621,7 +621,8 @@ def beats_sweep(
 
     Each frame shows ``x(t)`` for ``m x'' + r x' + k x = F0 cos ωt`` from rest at the
     frame's ``ω``, inside its envelope ``±|Z(t)|`` (:func:`beat_envelope`), which for
-    ``r = 0`` is ``2 F0/(k − mω²) |sin((ω0 − ω)t/2)|``; the dotted lines
+    ``r = 0`` is ``2 F0/(k − mω²) |sin((ω0 − ω)t/2)|``, with its beat period
+    ``2π/|ω0 − ω|`` (the time from one silence to the next); the dotted lines
     ``±F0 t/(2 m ω0)`` are the limit ``ω → ω0``, the secular growth at resonance.
 
     Parameters
@@ -634,7 +635,8 @@ def beats_sweep(
     amplitude : float
         ``F0``, the amplitude of the force (N).
     t_max : float, optional
-        End of the time axis (default one beat period, ``4π/|ω0 − ω|``, of the first ω).
+        End of the time axis (default two beat periods of the first ω, ``4π/|ω0 − ω|``,
+        a whole period of the slow factor ``sin((ω0 − ω)t/2)``).
     fps, dpi : float
         Playback rate and resolution.
     title : str, optional
