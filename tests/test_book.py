@@ -33,11 +33,14 @@ TITLES = {
     "free": "3. Free oscillations",
     "impulse": "4. The response to a sharp blow",
     "resonance": "5. Displacement resonance",
-    "summary": "6. Summary",
-    "paper_notes": "7. Notes on the printed paper",
-    "api": "8. API reference",
+    "convolution": "6. Any force as a sum of blows",
+    "beats": "7. Beats and the approach to resonance",
+    "summary": "8. Summary",
+    "paper_notes": "9. Notes on the printed paper",
+    "api": "10. API reference",
 }
 EXERCISES = {"animation": 2, "free": 3, "impulse": 3, "resonance": 3}  # solutions per chapter
+EXERCISES |= {"convolution": 3, "beats": 2}
 
 
 # -- the sources name only files that are in the repository (no build needed) ------------
@@ -232,6 +235,7 @@ def test_paper_figure_present(pages: dict[str, str], n: int) -> None:
 # Images per chapter: the static figures, the book's own (drawings, energy, phase portrait,
 # cancellation, error plot, Bode plot, explorers) and the exercises' (formulas are never images).
 IMAGES = {"animation": 2, "free": 9, "impulse": 4, "resonance": 7}
+IMAGES |= {"convolution": 3, "beats": 2}
 
 
 @pytest.mark.parametrize("chapter", CHAPTERS)

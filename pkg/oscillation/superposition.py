@@ -386,8 +386,9 @@ def blows(
     n = len(train.terms)
     if caption is None:
         caption = (
-            f"Animation: the force {describe_force(force)} on {system_text(system)} at rest, "
-            f"cut into {n} blows; one by one each blow's response is added to the sum, "
+            f"Animation: the response of {system_text(system)}, at rest, to the force "
+            f"f(t) = {describe_force(force)} cut into {n} blows; one by one each blow's "
+            "response is added to the sum, "
             "which approaches the exact response (dashed)."
         )
     return BlowsAnimation(
