@@ -140,7 +140,8 @@ def _blow_curves(system: Oscillator, train: ForceSum, t: np.ndarray) -> np.ndarr
     return np.cumsum(each, axis=0)
 
 
-def _time_axis(system: Oscillator, force: Force, train: ForceSum, t_max: Any) -> np.ndarray:
+def _time_axis(system: Oscillator, train: ForceSum, t_max: Any) -> np.ndarray:
+    """The curves' grid: to ``t_max``, by default two natural periods after the last blow."""
     if t_max is None:
         end = max(blow.at for blow in train.terms)
         t_max = float(end) + 2.0 * (2.0 * math.pi / system.natural_frequency)
@@ -213,7 +214,7 @@ def plot_blows(
     """
     system = check_system(system)
     train = as_blows(force, count, span=span)
-    t = _time_axis(system, force, train, t_max)
+    t = _time_axis(system, train, t_max)
     if axes is None:
         plt = require("matplotlib.pyplot", purpose="the plots")
         _, axes = plt.subplots(2, 1, sharex=True, layout="constrained", figsize=(6.4, 4.4))
@@ -367,7 +368,7 @@ def blows(
     """
     system = check_system(system)
     train = as_blows(force, count, span=span)
-    t = _time_axis(system, force, train, t_max)
+    t = _time_axis(system, train, t_max)
     sums = _blow_curves(system, train, t)
     exact = system.response(t, force=force)
     fig = animation_figure((6.4, 4.0), dpi)
