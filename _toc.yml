@@ -10,8 +10,10 @@ parts:
       - file: book/free
       - file: book/impulse
       - file: book/resonance
+      - file: book/convolution
       - file: book/step_response
       - file: book/measuring_damping
+      - file: book/beats
       - file: book/isolation
       - file: book/summary
       - file: book/paper_notes

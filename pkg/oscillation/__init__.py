@@ -60,6 +60,7 @@ _SUBMODULES = {
     "cli",
     "explore",
     "sampled",
+    "superposition",
 }
 _SYMBOLS = {"t", "s", "omega"}
 
