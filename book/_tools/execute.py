@@ -29,6 +29,7 @@ from notebooks import ROOT, write_notebooks  # noqa: E402
 
 def main(cache_dir: Path) -> int:
     config = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))["execute"]
+    cache_dir = cache_dir.resolve()  # the cache records absolute paths
     cache = get_cache(str(cache_dir))
     written = [p for p in write_notebooks(cache_dir.parent / "notebooks") if p.stem != "index"]
     for path in written:
