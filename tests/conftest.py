@@ -85,6 +85,10 @@ SLOW = re.compile(
             r"tests/test_paper\.py::test_fig4_overdamped_output_corrected\b",
             r"tests/test_superposition\.py::test_(response_is_the_real_part_of_z_times_the_carrier|beats_sweep_label_and_default_time_axis)\b",
             r"tests/test_identify\.py::test_noisy_fit_errors_are_honest\b",
+            r"tests/test_symbolic\.py::test_(expression_force_at_undamped_resonance|steady_state_is_a_particular_solution)\b",
+            r"tests/test_response\.py::test_pulse_as_a_difference_of_steps_keeps_its_digits\b",
+            r"tests/test_figures\.py::test_sweeps_run_over_r_005_to_14\b",
+            r"tests/test_stepinfo\.py::test_against_mpmath\b",
             r"tests/test_animation\.py::test_(energy_bar_adds_up_to_the_initial_energy|sweeps_and_pulse_blit_equal_redraw|blitted_frames_equal_full_redraw|save_formats|jshtml_fallback_keeps_every_frame_past_the_embed_limit)\b",
         ]
     )
