@@ -22,8 +22,11 @@ exclude_patterns:
   - "**.ipynb_checkpoints"
 
 execute:
-  # Executed at build time; the jupyter cache in _build/.jupyter_cache makes a no-change
-  # rebuild fast. `make book` clears it when OSC_BOOK_FRESH is set (CI).
+  # Executed at build time: `make book` first runs book/_tools/execute.py, which executes
+  # the chapters' notebooks one per core into the jupyter cache in _build/.jupyter_cache;
+  # the build reads their outputs from it (and would run a chapter missing from it itself),
+  # which also makes a no-change rebuild fast. `make book` clears it when OSC_BOOK_FRESH
+  # is set (CI).
   execute_notebooks: cache
   timeout: 300
   allow_errors: false
