@@ -4,8 +4,8 @@ Time responses on 1e6 points (lightly damped free motion, x(0) = 1): our ``respo
 against (a) the bare numpy floor ``exp(-a t) cos(w t)``, (b) python-control's
 ``initial_response`` / ``forced_response``, (c) scipy's ``solve_ivp`` (DOP853,
 rtol 1e-10, atol 1e-12, ``t_eval`` on the grid). Each row gives the other tool's max
-error against ours; the accuracy table gives everyone's max error against the 50-digit
-mpmath reference (tests/reference.py) on 25 of the points. Then the frequency response
+error against ours; the accuracy table gives everyone's max error against the ball-
+arithmetic reference (tests/reference.py) on 25 of the points. Then the frequency response
 on 1e6 frequencies against the numpy complex floor and ``control.frequency_response``.
 """
 
@@ -22,7 +22,7 @@ import oscillation as osc
 from oscillation.response import _consts
 
 HERE = Path(__file__).resolve().parent
-TESTS = str(HERE.parent / "tests")  # tests/reference.py, the 50-digit mpmath reference
+TESTS = str(HERE.parent / "tests")  # tests/reference.py, the Arb reference
 if TESTS not in sys.path:
     sys.path.append(TESTS)
 N = 1_000_000
@@ -128,7 +128,7 @@ def _time_responses() -> None:
         floor[sample] - _reference(params, t[sample].tolist(), x0=1.0, v0=-a)
     ).max()
     print(
-        "  max error vs 50-digit mpmath on 25 points: "
+        "  max error vs the reference (Arb, 30 digits) on 25 points: "
         + ", ".join(f"{name} {err:.1e}" for name, err in errors.items()),
         flush=True,
     )

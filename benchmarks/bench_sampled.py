@@ -3,8 +3,8 @@
 Speed: 1e5 uniform samples of a measured-looking force (a sine plus a faster ripple and
 noise) on a lightly damped system, the response on the same 1e5 times; python-control
 holds the input piecewise linear between samples too (its default), so both answer the
-same question. Accuracy: 200 samples, both against the 50-digit mpmath reference
-(``tests/reference.py``, the matrix exponential of the state augmented by the force and
+same question. Accuracy: 200 samples, both against the ball-arithmetic
+reference (``tests/reference.py``, the matrix exponential of the state augmented by the force and
 its slope).
 """
 

@@ -53,12 +53,10 @@ def book(tmp_path_factory: pytest.TempPathFactory) -> BookBuild:
 #: The expensive end of the other test files (each case about a second or more: sympy's
 #: dsolve and checkodesol, video encoding, all twenty figures), left to ``make test``.
 #: Measured with ``--durations=0``; matched against node ids. (An explicit
-#: ``@pytest.mark.slow`` in the test file does the same.) Of the 50-digit reference
-#: matrix, ``make check`` keeps the free motion, the impulse and the step of every system.
+#: ``@pytest.mark.slow`` in the test file does the same.)
 SLOW = re.compile(
     "|".join(
         [
-            r"tests/test_response\.py::test_matches_mpmath_reference\[.*-(?!free\]|impulse\]|step\])[^-]*\]$",
             r"tests/test_figures\.py::test_(embedded_animation_stays_small|animated_figure_builds_with_requested_frames)\b",
             r"tests/test_cli\.py::test_(all_twenty_figures_in_one_command|animate_writes_a_video|only_and_other_formats|module_entry_point_exit_status)\b",
             r"tests/test_paper\.py::test_(fig4_fig6_printed_equations_lack_kx|fig3_5_7_solutions_equal_dsolve|critical_general_solution|underdamped_general_solution_in_m|overdamped_general_solution|fig13_exact_solution|general_solutions_specialise_to_the_figures|underdamped_general_solution_sign_misprint|phase_goes_from_0_to_minus_pi)\b",

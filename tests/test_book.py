@@ -9,7 +9,6 @@ The first tests, on the sources (every file the pages name exists), need no buil
 from __future__ import annotations
 
 import ast
-import base64
 import functools
 import io
 import json
@@ -26,7 +25,7 @@ import pytest
 from _book import ANIMATED, CHAPTERS, ROOT, BookBuild, rebuild
 
 PAGE_LIMIT = 5 * 1024 * 1024  # bytes per chapter page
-ANIMATION_LIMIT = 400 * 1024  # bytes per embedded animation (the decoded video)
+ANIMATION_LIMIT = 400 * 1024  # bytes per embedded animation, as the page carries it (base64)
 TITLES = {
     "intro": "1. Introduction",
     "animation": "2. Animating a mass-spring system",
@@ -272,19 +271,19 @@ def test_animation_within_budget(pages: dict[str, str], n: int) -> None:
     fig = _figure_html(page, n)
     videos = re.findall(r"data:video/mp4;base64,([A-Za-z0-9+/=\s]+)", fig)
     if videos:
-        sizes = [len(base64.b64decode(v)) for v in videos]
+        sizes = [len("".join(v.split())) for v in videos]
         assert len(sizes) == 1, f"Fig. {n}: {len(sizes)} videos"
         assert sizes[0] <= ANIMATION_LIMIT, f"Fig. {n}: {sizes[0]} bytes"
     else:  # the frame-by-frame fallback: all its PNG frames together
         frames = re.findall(r"data:image/png;base64,([A-Za-z0-9+/=\\n]+)", fig)
-        total = sum(len(base64.b64decode(f.replace("\\n", ""))) for f in frames)
+        total = sum(len(f.replace("\\n", "")) for f in frames)
         assert total <= ANIMATION_LIMIT, f"Fig. {n}: {total} bytes in {len(frames)} frames"
 
 
 def test_every_animation_embedded_in_a_page(pages: dict[str, str]) -> None:
     for name, page in pages.items():
         for video in re.findall(r"data:video/mp4;base64,([A-Za-z0-9+/=\s]+)", page):
-            size = len(base64.b64decode(video))
+            size = len("".join(video.split()))
             assert size <= ANIMATION_LIMIT, f"{name}: an animation of {size} bytes"
 
 
@@ -392,27 +391,33 @@ kernelspec: {display_name: Python 3, language: python, name: python3}
 """
 
 
+#: Cells that must fail the build, and what the build then reports. A raising cell stops
+#: the build (``raise_on_error``), so it comes last: Sphinx reads the chapters in the
+#: order of their names, and ``--keep-going`` goes on past the warning before it.
+FAILING_CELLS = {
+    "1_stderr": ('import warnings; warnings.warn("a stray warning")', "stderr was found"),
+    "2_exception": ('raise RuntimeError("a failing cell")', "Executing notebook failed"),
+}
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize(
-    ("cell", "message"),
-    [
-        ('raise RuntimeError("a deliberately failing cell")', "Executing notebook failed"),
-        ('import warnings; warnings.warn("a stray warning")', "stderr was found"),
-    ],
-    ids=["exception", "stderr"],
-)
-def test_a_failing_cell_fails_the_build(tmp_path: Path, cell: str, message: str) -> None:
-    """The book's own configuration, on a one-chapter book whose cell fails or warns."""
+def test_a_failing_cell_fails_the_build(tmp_path: Path) -> None:
+    """The book's own configuration, on a book with one chapter per kind of failing cell.
+
+    One build (``--keep-going`` reports every chapter's failure); each message is a
+    warning, and ``-W`` makes any warning fail the build."""
     for name in ("_config.yml", "references.bib"):
         shutil.copy(ROOT / name, tmp_path / name)
     shutil.copytree(ROOT / "book" / "_ext", tmp_path / "book" / "_ext")
-    (tmp_path / "_toc.yml").write_text(
-        "format: jb-book\nroot: book/index\nchapters:\n  - file: book/chapter\n"
-    )
+    toc = "format: jb-book\nroot: book/index\nchapters:\n"
+    toc += "".join(f"  - file: book/{kind}\n" for kind in FAILING_CELLS)
+    (tmp_path / "_toc.yml").write_text(toc)
     (tmp_path / "book" / "index.md").write_text("# A book\n\nSee {cite}`pleym`.\n")
-    chapter = f"{HEADER}\n# A chapter\n\n```{{code-cell}} ipython3\n{cell}\n```\n"
-    chapter += "\n```{bibliography}\n```\n"
-    (tmp_path / "book" / "chapter.md").write_text(chapter)
+    for kind, (cell, _) in FAILING_CELLS.items():
+        chapter = f"{HEADER}\n# A chapter: {kind}\n\n```{{code-cell}} ipython3\n{cell}\n```\n"
+        if kind == "2_exception":
+            chapter += "\n```{bibliography}\n```\n"
+        (tmp_path / "book" / f"{kind}.md").write_text(chapter)
     cmd = [str(Path(sys.executable).with_name("jupyter-book")), "build", str(tmp_path)]
     env = {key: value for key, value in os.environ.items() if key != "MPLBACKEND"}
     proc = subprocess.run(
@@ -421,8 +426,11 @@ def test_a_failing_cell_fails_the_build(tmp_path: Path, cell: str, message: str)
         text=True,
         env=env,
     )
-    assert proc.returncode != 0, "the build passed despite the cell"
-    assert message in proc.stdout + proc.stderr
+    log = proc.stdout + proc.stderr
+    assert proc.returncode != 0, "the build passed despite the cells"
+    for kind, (_, message) in FAILING_CELLS.items():
+        assert message in log, f"{kind}: {message!r} not reported"
+        assert f"book/{kind}" in log, f"{kind}: its chapter is not named"
 
 
 # -- the chapters' figure cells draw what figures.figure(n) draws (no build needed) -------

@@ -43,28 +43,32 @@ def browser():
         chromium.close()
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")
 def open_page(browser, book: BookBuild):
-    """Open a chapter offline; yields (page, blocked requests, console errors)."""
+    """Open a chapter offline, once for all the tests here: its (page, blocked requests,
+    JavaScript errors). Each page records what it tried to fetch from the network."""
     context = browser.new_context(viewport={"width": 1280, "height": 900})
-    blocked: list[str] = []
-
-    def route(request_route) -> None:
-        url = request_route.request.url
-        if url.startswith(LOCAL):
-            request_route.continue_()
-        else:
-            blocked.append(url)
-            request_route.abort()
-
-    context.route("**/*", route)
+    opened: dict[str, tuple] = {}
 
     def opener(chapter: str):
-        page = context.new_page()
-        errors: list[str] = []
-        page.on("pageerror", lambda exc: errors.append(str(exc)))
-        page.goto(book.page(chapter).as_uri(), wait_until="load")
-        return page, blocked, errors
+        if chapter not in opened:
+            page = context.new_page()
+            blocked: list[str] = []
+            errors: list[str] = []
+
+            def route(request_route) -> None:
+                url = request_route.request.url
+                if url.startswith(LOCAL):
+                    request_route.continue_()
+                else:
+                    blocked.append(url)
+                    request_route.abort()
+
+            page.route("**/*", route)
+            page.on("pageerror", lambda exc: errors.append(str(exc)))
+            page.goto(book.page(chapter).as_uri(), wait_until="load")
+            opened[chapter] = (page, blocked, errors)
+        return opened[chapter]
 
     yield opener
     context.close()

@@ -241,13 +241,15 @@ def test_sweeps_run_over_r_005_to_14(n):
     assert (anim.parameter[0], anim.parameter[-1]) == pytest.approx((0.05, 1.4))
 
 
-@pytest.mark.parametrize("n", ANIMATED)
+@pytest.mark.parametrize("n", [16, 18])
 def test_embedded_animation_stays_small(n):
-    # What the book embeds, at 100 dpi and at least 100 frames.
-    anim = figure(n, dpi=100)
-    if anim.frame_count < 100:
-        anim = figure(n, frames=100, dpi=100)
-    assert anim.frame_count >= 100
+    """The sweeps (28 frames by default) stay within the budget at 100 frames and 100 dpi.
+
+    The other animations have 100 frames or more by default, the frames the book embeds:
+    tests/test_book.py's test_animation_within_budget measures those on the built pages.
+    """
+    anim = figure(n, frames=100, dpi=100)
+    assert anim.frame_count == 100
     assert anim.size[0] >= 640
     html = anim._repr_html_()
     assert html.startswith("<video controls")

@@ -2,8 +2,8 @@
 
 The expected values are the equation itself (``m x'' + r x' + k x = f``, checked with
 central finite differences of ``response`` and ``velocity``), the initial conditions,
-linearity, and for forces that start late the 50-digit mpmath reference
-(tests/reference.py) at the shifted times; none comes from our own output at another
+linearity, and for forces that start late the reference (tests/reference.py) at
+the shifted times; none comes from our own output at another
 point.
 """
 
@@ -194,7 +194,7 @@ def _described(force):
 
 
 def _matches_reference_late(system, force, at, taus):
-    """x and x' at t = at + tau against the 50-digit reference, within the bound of
+    """x and x' at t = at + tau against the reference, within the bound of
     test_response.py: (1e-12 + 1e-15 w t) * amplitude, the amplitude being the largest
     reference value over the sampled times (two fixed ones among them, a slow time
     scale apart, so that it is never the size of a near-zero sample alone)."""
@@ -210,7 +210,7 @@ def _matches_reference_late(system, force, at, taus):
 @settings(max_examples=60)
 @given(data=st.data())
 def test_impulse_time_shift(data):
-    """An impulse at T: exactly zero before T, and after it the 50-digit reference at T + tau."""
+    """An impulse at T: exactly zero before T, and after it the reference at T + tau."""
     system = data.draw(systems())
     m = system.floats[0]
     fast, slow = _rates(system)
@@ -228,7 +228,7 @@ def test_impulse_time_shift(data):
 @settings(max_examples=60)
 @given(data=st.data())
 def test_pulse_and_step_time_shift(data):
-    """Steps, pulses and blows starting at T: the 50-digit reference at T + tau, zero before T.
+    """Steps, pulses and blows starting at T: the reference at T + tau, zero before T.
 
     The sampled times include both edges of a pulse and points just after them."""
     system = data.draw(systems())

@@ -1,11 +1,11 @@
-"""Time responses against the independent 50-digit mpmath reference (tests/reference.py).
+"""Time responses against the independent ball-arithmetic reference (tests/reference.py).
 
 Every expected value here comes from ``reference.state`` (matrix exponentials of the
-state equations at 50 digits), from python-control or scipy, or from the paper; none
-is copied from our own output. The accuracy bound is the issue's:
-``|error| <= (1e-12 + 1e-15 w t) * amplitude``, with ``w`` the larger of the natural
-and the forcing frequency and ``amplitude = max |reference|`` over the sampled times
-(the times of the force events are always sampled).
+state equations in Arb's ball arithmetic, exact to some 30 digits), from python-control
+or scipy, or from the paper; none is copied from our own output. The accuracy bound is
+the issue's: ``|error| <= (1e-12 + 1e-15 w t) * amplitude``, with ``w`` the larger of
+the natural and the forcing frequency and ``amplitude = max |reference|`` over the
+sampled times (the times of the force events are always sampled).
 """
 
 from __future__ import annotations
@@ -115,7 +115,7 @@ def _forces(params):
         (),
     )
     # a pulse written as a difference of steps: one piecewise-constant force, exact (the
-    # reference adds the two steps at 50 digits: their cancellation costs it nothing)
+    # reference adds the two steps at 128 bits or more: their cancellation costs it nothing)
     height, end = 2.0 / 1e-6, at + 1e-6
     yield (
         "steps-1e-6",
@@ -173,8 +173,8 @@ def _assert_close(ours, theirs, times, w, what, least=0.0):
 
 
 @pytest.mark.parametrize(("params", "fid", "force", "desc", "wf", "events"), CASES)
-def test_matches_mpmath_reference(params, fid, force, desc, wf, events):
-    """x(t) and x'(t) within (1e-12 + 1e-15 w t) * amplitude of the 50-digit reference."""
+def test_matches_the_reference(params, fid, force, desc, wf, events):
+    """x(t) and x'(t) within (1e-12 + 1e-15 w t) * amplitude of the reference."""
     system = Oscillator(*params)
     x0, v0 = (1.0, -0.5) if fid == "free" else (0.0, 0.0)
     times = _times(params, events)
@@ -186,6 +186,29 @@ def test_matches_mpmath_reference(params, fid, force, desc, wf, events):
     least_v = sum(ref.steady_amplitude(params, h[1], h[2]) * h[2] for h in harmonic)
     _assert_close(system.response(t, x0, v0, force), xr, t, w, "x", least_x)
     _assert_close(system.velocity(t, x0, v0, force), vr, t, w, "v", least_v)
+
+
+@pytest.mark.parametrize(
+    ("sid", "params"),
+    [(sid, p) for sid, p in SYSTEMS if sid in ("light-fast", "d=+1e-9r2", "zeta-1e4", "zeta-1e8")],
+)
+def test_reference_is_mpmaths_matrix_exponential(sid, params):
+    """The Arb reference against a second one: mpmath's ``expm`` at 60 digits of the free
+    motion plus a ``cos`` force (the 4x4 augmented state), at every time of the matrix."""
+    import mpmath
+
+    force = [("harmonic", 1.0, 1.3 * math.sqrt(params[2] / params[0]), "cos")]
+    with mpmath.workdps(60):
+        m, r, k = (mpmath.mpf(p) for p in params)
+        w = mpmath.mpf(force[0][2])
+        a = [[0, 1, 0, 0], [-k / m, -r / m, 1 / m, 0], [0, 0, 0, -w], [0, 0, w, 0]]
+        big = mpmath.matrix(a)
+        for t in _times(params):
+            want = mpmath.expm(big * mpmath.mpf(t)) * mpmath.matrix([1, -0.5, 1, 0])
+            x, v = ref.state(params, t, 1.0, -0.5, force)
+            scale = max(abs(want[0]), abs(want[1]))
+            assert abs(x - want[0]) <= 1e-28 * scale, (sid, t, x, want[0])
+            assert abs(v - want[1]) <= 1e-28 * scale, (sid, t, v, want[1])
 
 
 @pytest.mark.parametrize(("sid", "params"), SYSTEMS, ids=[s for s, _ in SYSTEMS])
@@ -208,7 +231,7 @@ def test_undamped_resonance_is_t_sin():
 
 
 def test_light_damping_at_resonance_does_not_cancel():
-    """zeta = 1e-10 driven at w_d: no 1/zeta amplification of rounding (mpmath reference)."""
+    """zeta = 1e-10 driven at w_d: no 1/zeta amplification of rounding (the reference)."""
     params = (1.0, 2e-10, 1.0)
     system = Oscillator(*params)
     w = system.damped_frequency
@@ -282,7 +305,7 @@ def test_impulse_acts_at_its_instant():
 
 
 def test_callable_force_is_integrated():
-    """A Python callable is integrated by solve_ivp: it matches the mpmath reference."""
+    """A Python callable is integrated by solve_ivp: it matches the reference."""
     system = Oscillator(1, 0.3, 2)
     times = [0.0, 0.5, 2.0, 9.0]
     xr, vr = ref.states((1, 0.3, 2), times, 0.5, 0.0, [("harmonic", 2.0, 1.3, "sin")])
@@ -336,7 +359,7 @@ def test_steady_state_amplitude_and_phase():
 
 
 def test_steady_state_plus_transient_is_the_response():
-    """ss(t) + transient(t) equals the mpmath reference of the full response."""
+    """ss(t) + transient(t) equals the reference's full response."""
     params = (1.0, 0.3, 2.0)
     system = Oscillator(*params)
     force = Harmonic(2.0, 1.7, kind="sin")
@@ -488,7 +511,7 @@ def test_two_subtracted_steps_would_fail_the_bound():
     """The bound is sharp enough to see the cancellation of two subtracted steps.
 
     A pulse of width 1e-6 written as the difference of two steps loses about six digits;
-    our pulse meets (1e-12 + 1e-15 w t) * amplitude against the mpmath reference.
+    our pulse meets (1e-12 + 1e-15 w t) * amplitude against the reference.
     """
     params = (1.0, 0.25, 4.0)
     system = Oscillator(*params)

@@ -1,8 +1,8 @@
-"""Sampled forces (forcing.Sampled, sampled.py) against the 50-digit reference.
+"""Sampled forces (forcing.Sampled, sampled.py) against the reference (tests/reference.py).
 
 The reference (``reference.sampled_states``) integrates the same piecewise-linear input
-with mpmath's matrix exponential of the state augmented by the force and its slope; it
-shares no code with the package.
+with Arb's matrix exponential (ball arithmetic) of the state augmented by the force and
+its slope; it shares no code with the package.
 """
 
 from __future__ import annotations
@@ -97,7 +97,7 @@ def test_zero_outside_the_samples():
 
 
 def test_sums_and_multiples_superpose():
-    """Sampled + Harmonic, and 2 * Sampled: the reference of each part, added at 50 digits."""
+    """Sampled + Harmonic, and 2 * Sampled: each part's reference, added."""
     params = (1.0, 0.25, 4.0)
     system = Oscillator(*params)
     times, values, out, _ = _case(params, n=9)

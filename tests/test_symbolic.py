@@ -735,7 +735,7 @@ def test_floats_next_to_critical_damping(r_value, damping):
     ids=["issue", "under", "step", "harmonic", "impulse"],
 )
 def test_solve_next_to_critical_is_well_conditioned(params, force, ref_force):
-    """The printed formula, evaluated with mpmath at 50 digits, against the 50-digit reference.
+    """The printed formula, evaluated with mpmath at 50 digits, against tests/reference.py.
 
     In the two exponentials' form the coefficients (about 5e7 here) cancel and leave
     7 digits; the hyperbolic form keeps every digit the 15-digit floats carry.
