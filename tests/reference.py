@@ -104,8 +104,7 @@ def _terms(params, t: float, x0: float, v0: float, force: Iterable[tuple]) -> li
                 terms.append(_constant_force(a, m, amp, t - at))
         elif kind == "pulse":
             at, width, strength = arb(term[1]), arb(term[2]), arb(term[3])
-            end = at + width  # exact (checked): the pulse's area is strength
-            assert end.rad() == 0, f"the end of {term!r} is not exact at {ctx.prec} bits"
+            end = _exact_sum(at, width)  # the pulse's area is strength
             height = strength / width
             if at <= t < end:
                 terms.append(_constant_force(a, m, height, t - at))
@@ -125,6 +124,18 @@ def _terms(params, t: float, x0: float, v0: float, force: Iterable[tuple]) -> li
         else:  # pragma: no cover - a typo in a test
             raise ValueError(f"unknown force term {term!r}")
     return terms
+
+
+def _exact_sum(a: arb, b: arb) -> arb:
+    """``a + b`` of two floats, exactly (the exponents of floats differ by under 2100)."""
+    saved = ctx.prec
+    ctx.prec = 4096
+    try:
+        total = a + b
+    finally:
+        ctx.prec = saved
+    assert total.rad() == 0, (a, b)
+    return total
 
 
 def _state_balls(params, t, x0=0.0, v0=0.0, force=()) -> tuple[arb, arb]:

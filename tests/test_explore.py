@@ -321,10 +321,13 @@ def test_blitted_update_matches_a_full_redraw(explorer):
 
 
 def test_partly_redrawn_axes_match_a_full_redraw(explorer):
-    """Axes redrawn into the background (new limits, a new case) leave no trace behind."""
+    """Axes redrawn into the background (new limits, a new case) leave no trace behind.
+
+    Each control goes to the top of its range (the limits grow), then near its bottom
+    (they shrink back; small r, k or m change the case)."""
     partly = 0
     for name, control in explorer.controls.items():
-        for where in (0.02, 1.0, 0.5):
+        for where in (1.0, 0.02):
             control.value = control.min + where * (control.max - control.min)
             partly += explorer.timings["full"]  # some axes redrawn, not the whole figure
             assert _mismatch(explorer) < 1e-3, (name, where)

@@ -111,8 +111,11 @@ def test_satisfies_the_equation_of_motion(data):
     grid = np.linspace(0.0, t.max() + h, 400)
     xs = np.abs(system.response(grid, x0, v0, force)).max()
     vs = np.abs(system.velocity(grid, x0, v0, force)).max()
-    v_scale = vs + w * xs
-    a_scale = np.abs(acc).max() + w * vs + w * w * xs
+    # the differences' truncation error h^2 |x'''| / 6 has a term f'/m (and |x''''| one in
+    # r f'/m^2): a sampled force's slope, steep next to the motion of a slow system
+    slope = np.abs(force(t + h) - force(t - h)).max() / (2 * h)
+    v_scale = vs + w * xs + slope / (m * w * w)
+    a_scale = np.abs(acc).max() + w * vs + w * w * xs + slope / (m * w)
     # the floor: a relative tolerance means nothing for subnormal motions (v0 = 5e-324)
     assert np.all(np.abs(dx - v) <= 1e-5 * v_scale + 1e-300)
     assert np.all(np.abs(dv - acc) <= 1e-5 * a_scale + 1e-300)
