@@ -60,10 +60,13 @@ def test_heavy_packages_load_on_first_use():
 # and the layers below; the rules below are checked on the source (every import
 # statement, also those inside functions, which is how heavy packages load on use).
 PARAMETERS = {"model", "forcing", "_numbers", "_optional", "_near_critical"}
-NUMERIC = {"response", "sampled", "frequency", "energy", "convergence", "stepinfo", "identify"}
+NUMERIC = {
+    "response", "sampled", "frequency", "energy", "convergence", "stepinfo", "identify",
+    "superposition",
+}  # fmt: skip
 PICTURES = {
     "style", "_format", "drawing", "plots", "frequency_plots", "player", "animation", "sweeps",
-    "figures", "cli", "explore", "identify_plots", "superposition",
+    "figures", "cli", "explore", "identify_plots", "superposition_plots",
 }  # fmt: skip
 PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"
 

@@ -61,6 +61,7 @@ _SUBMODULES = {
     "explore",
     "sampled",
     "superposition",
+    "superposition_plots",
 }
 _SYMBOLS = {"t", "s", "omega"}
 

@@ -116,6 +116,36 @@ def check_number(
     return value
 
 
+def check_count(name: str, value: object) -> int:
+    """``value`` as an ``int >= 1`` (a number of frames, blows, samples), else raise.
+
+    A non-integer (a bool or a float too) is a ``TypeError``, a count below 1 a
+    ``ValueError``; both messages name the parameter and the value. numpy integers are
+    integers (``numbers.Integral``).
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, used in the error message.
+    value : object
+        What the user gave.
+
+    Examples
+    --------
+    >>> check_count("count", 3)
+    3
+    >>> check_count("count", 2.0)
+    Traceback (most recent call last):
+    ...
+    TypeError: count must be a positive integer, got 2.0
+    """
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be a positive integer, got {value!r}")
+    if value < 1:
+        raise ValueError(f"{name} must be a positive integer, got {value!r}")
+    return int(value)
+
+
 def as_array(name: str, value: Any, *, nonnegative: bool = True) -> tuple[Any, bool]:
     """``value`` (times or frequencies) as a float64 array, and whether it was a scalar.
 

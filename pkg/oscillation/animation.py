@@ -5,7 +5,8 @@ handles on what it draws): a matplotlib figure (never shown by pyplot, so a note
 shows no stray static image), the artists that move, and a function that puts them in
 the state of frame ``i``. The player itself (blitted frames, embedded videos, file
 export) is :mod:`oscillation.player`, the frequency sweeps are :mod:`oscillation.sweeps`,
-the blows and the beats :mod:`oscillation.superposition`; their names stay importable from here.
+the blows and the beats :mod:`oscillation.superposition_plots`; their names stay
+importable from here.
 
 :func:`mass_spring` is composed of panels: the mechanism, the ``x(t)`` curve, the
 ``f(t)`` force and the energy bar. Each panel builder takes its Axes and the
@@ -36,7 +37,7 @@ from .forcing import Force, Impulse
 from .model import check_system
 from .player import VIDEO_OPTIONS, Animation, Panel, compose, find_ffmpeg
 from .style import PALETTE, SWEEP_R, animation_figure, frame_count, text_size
-from .superposition import BeatsAnimation, BlowsAnimation, beats_sweep, blows
+from .superposition_plots import BeatsAnimation, BlowsAnimation, beats_sweep, blows
 from .sweeps import SweepAnimation, phase_sweep, resonance_sweep
 
 if TYPE_CHECKING:

@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ._numbers import check_count
 from ._optional import require
 
 if TYPE_CHECKING:
@@ -352,10 +353,8 @@ def axes_or_new(ax: Axes | None) -> Axes:
 
 
 def frame_count(frames: Any, name: str = "frames") -> int:
-    """``frames`` as an ``int >= 1``; the one check of a frame count, for every caller.
-
-    A non-integer (a bool or a float too) is a ``TypeError``, a count below 1 a
-    ``ValueError``; both messages name the parameter and the value.
+    """``frames`` as an ``int >= 1``: :func:`~oscillation._numbers.check_count`, for the
+    pictures' counts (frames, points), the parameter named ``frames`` unless told.
 
     Parameters
     ----------
@@ -373,8 +372,4 @@ def frame_count(frames: Any, name: str = "frames") -> int:
     ...
     TypeError: frames must be a positive integer, got True
     """
-    if isinstance(frames, bool) or not isinstance(frames, int | np.integer):
-        raise TypeError(f"{name} must be a positive integer, got {frames!r}")
-    if frames < 1:
-        raise ValueError(f"{name} must be a positive integer, got {frames!r}")
-    return int(frames)
+    return check_count(name, frames)

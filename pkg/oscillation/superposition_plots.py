@@ -1,0 +1,551 @@
+"""Superposition pictured: a force as a sum of blows, and beats near resonance.
+
+:func:`plot_blows` draws a force with its blows (:func:`~oscillation.superposition.as_blows`)
+and their summed response beside the exact one, and :func:`blows` animates the blows
+accumulating. :func:`plot_beats` draws a harmonically driven response inside its
+envelope (:func:`~oscillation.superposition.beat_envelope`) and :func:`beats_sweep`
+animates the beats as the driving frequency approaches ``ω0``. The animations are
+importable from :mod:`oscillation.animation` too.
+
+Examples
+--------
+>>> import oscillation as osc
+>>> from oscillation.style import new_figure
+>>> ax = new_figure((6, 4), 50).add_subplot()
+>>> ax = plot_beats(osc.Oscillator(1, 0, 4), osc.Harmonic(2, 1.8), t=(0, 30), ax=ax)
+>>> [line.get_label() for line in ax.get_lines()][:2]
+['x(t)', 'envelope ±|Z(t)|']
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ._format import describe_force, fmt, system_text
+from ._numbers import check_number
+from ._optional import require
+from .forcing import Force, ForceSum, Harmonic, check_harmonic
+from .model import Oscillator, check_system
+from .player import Animation, Panel, compose
+from .style import PALETTE, animation_figure, axes_or_new, frame_count, text_size
+from .superposition import as_blows, beat_envelope
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
+
+__all__ = [
+    "BeatsAnimation",
+    "BlowsAnimation",
+    "beats_sweep",
+    "blows",
+    "plot_beats",
+    "plot_blows",
+]
+
+
+#: The white box behind the moving labels, so that no curve runs through them.
+_BOX = {"boxstyle": "round,pad=0.25", "facecolor": "white", "edgecolor": "none", "alpha": 0.85}
+
+
+def _blow_curves(system: Oscillator, train: ForceSum, t: np.ndarray) -> np.ndarray:
+    """The running sums of the blows' responses on ``t``: row ``i`` holds blows 0..i."""
+    each = np.array([system.response(t, force=blow) for blow in train.terms])
+    return np.cumsum(each, axis=0)
+
+
+def _time_axis(system: Oscillator, train: ForceSum, t_max: Any) -> np.ndarray:
+    """The curves' grid: to ``t_max``, by default two natural periods after the last blow."""
+    if t_max is None:
+        end = max(blow.at for blow in train.terms)
+        t_max = float(end) + 2.0 * (2.0 * math.pi / system.natural_frequency)
+    t_max = float(check_number("t_max", t_max, positive=True))
+    return np.linspace(0.0, t_max, 601)
+
+
+def _draw_force(ax: Axes, force: Force, train: ForceSum, t: np.ndarray) -> None:
+    """The static force panel: f(t), and every blow as a grey stem of height f(τ_j)."""
+    taus = np.array([b.at for b in train.terms])
+    ax.plot(t, force(t), color=PALETTE["orange"], linewidth=2.0, label="f(t)")
+    ax.vlines(taus, 0.0, force(taus), color="#c8c8c8", linewidth=1.2, zorder=1)
+    ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    ax.set_xlim(t[0], t[-1])
+    ax.set_ylabel("f(t) (N)")
+
+
+def _draw_exact(
+    ax: Axes, t: np.ndarray, exact: np.ndarray, curves: np.ndarray, zorder: float = 2
+) -> None:
+    ax.plot(t, exact, color="black", linestyle="--", linewidth=1.4, label="exact response",
+            zorder=zorder)  # fmt: skip
+    lo = min(float(exact.min()), float(curves.min()))
+    hi = max(float(exact.max()), float(curves.max()))
+    pad = 0.08 * (hi - lo or 1.0)
+    ax.set_ylim(lo - pad, hi + pad)
+    ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    ax.set_xlim(t[0], t[-1])
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("x(t) (m)")
+
+
+def plot_blows(
+    system: Oscillator,
+    force: Force,
+    count: int = 20,
+    *,
+    span: tuple[float, float] | None = None,
+    t_max: float | None = None,
+    axes: Sequence[Axes] | None = None,
+) -> tuple[Axes, Axes]:
+    """The force with its ``count`` blows, and their summed response beside the exact one.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator, at rest before the force.
+    force : Force
+        The force.
+    count : int
+        The number of blows (:func:`as_blows`).
+    span : (float, float), optional
+        The interval cut into blows, as for :func:`as_blows`.
+    t_max : float, optional
+        End of the time axis (default: two natural periods after the last blow).
+    axes : (Axes, Axes), optional
+        Where to draw the force and the responses (default: a new figure).
+
+    Returns
+    -------
+    (Axes, Axes)
+        The force panel and the response panel.
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> ax_f, ax_x = plot_blows(osc.Oscillator(1, 0.2, 4), osc.Pulse(1, width=1), 10)
+    >>> [line.get_label() for line in ax_x.get_lines() if line.get_label()[0] != "_"]
+    ['exact response', 'sum of 10 blows']
+    """
+    system = check_system(system)
+    train = as_blows(force, count, span=span)
+    t = _time_axis(system, train, t_max)
+    if axes is None:
+        plt = require("matplotlib.pyplot", purpose="the plots")
+        _, axes = plt.subplots(2, 1, sharex=True, layout="constrained", figsize=(6.4, 4.4))
+    ax_f, ax_x = axes
+    _draw_force(ax_f, force, train, t)
+    taus = np.array([b.at for b in train.terms])
+    ax_f.plot(taus, force(taus), "o", color=PALETTE["blue"], markersize=3.5,
+              label=f"{count} blows at the midpoints τ_j")  # fmt: skip
+    ax_f.legend(loc="best", fontsize=text_size(0.8))
+    exact = system.response(t, force=force)
+    total = system.response(t, force=train)
+    _draw_exact(ax_x, t, exact, total[None, :], zorder=3)  # dashed, on top of the sum
+    ax_x.plot(t, total, color=PALETTE["blue"], linewidth=2.2, label=f"sum of {count} blows")
+    ax_x.legend(loc="best", fontsize=text_size(0.8))
+    return ax_f, ax_x
+
+
+class BlowsAnimation(Animation):
+    """What :func:`blows` returns: an :class:`Animation` with the blows and their sums.
+
+    Parameters
+    ----------
+    figure, update, moving, times
+        As for :class:`Animation`.
+    t : array_like
+        The time grid of the curves.
+    train : ForceSum
+        The blows (:func:`as_blows`).
+    sums : ndarray
+        Row ``i``: the response to blows ``0..i`` on ``t``.
+    exact : ndarray
+        The exact response to the force on ``t``.
+    sum_line : matplotlib.lines.Line2D
+        The running sum (the moving curve).
+    **options
+        The keywords of :class:`Animation` (``fps``, ``caption``, ...).
+
+    Each keyword parameter is kept as the attribute of the same name.
+    """
+
+    def __init__(
+        self,
+        figure: Figure,
+        update: Callable[[int], None],
+        moving: Sequence[Any],
+        times: np.typing.ArrayLike,
+        *,
+        t: np.typing.ArrayLike,
+        train: ForceSum,
+        sums: np.ndarray,
+        exact: np.ndarray,
+        sum_line: Line2D,
+        **options: Any,
+    ) -> None:
+        super().__init__(figure, update, moving, times, **options)
+        self.t = np.asarray(t, dtype=float)
+        self.train = train
+        self.sums = sums
+        self.exact = exact
+        self.sum_line = sum_line
+
+
+def _blows_force_panel(ax: Axes, force: Force, train: ForceSum, t: np.ndarray) -> Panel:
+    """The blows so far (blue stems) over the grey ones still to come."""
+    _draw_force(ax, force, train, t)
+    taus = np.array([b.at for b in train.terms])
+    heights = force(taus)
+    stems = ax.vlines([], [], [], color=PALETTE["blue"], linewidth=2.0, zorder=10)
+    (current,) = ax.plot([], [], "o", color=PALETTE["vermillion"], markeredgecolor="black",
+                         zorder=10.1)  # fmt: skip
+    ax.tick_params(labelbottom=False)
+
+    def update(i: int) -> None:
+        done = zip(taus[: i + 1], heights[: i + 1], strict=True)
+        stems.set_segments([[(tau, 0.0), (tau, h)] for tau, h in done])
+        current.set_data([taus[i]], [heights[i]])
+
+    return Panel([stems, current], update)
+
+
+def _blows_response_panel(
+    ax: Axes, t: np.ndarray, sums: np.ndarray, exact: np.ndarray, train: ForceSum
+) -> Panel:
+    """The newest blow's response (thin), the running sum (thick) and the count."""
+    _draw_exact(ax, t, exact, sums)
+    (newest,) = ax.plot(t, sums[0], color=PALETTE["vermillion"], linewidth=1.0,
+                        label="the newest blow's response", zorder=10)  # fmt: skip
+    (total,) = ax.plot(t, sums[0], color=PALETTE["blue"], linewidth=2.2,
+                       label="sum of the blows so far", zorder=10.1)  # fmt: skip
+    ax.legend(loc="upper right", fontsize=text_size(0.8))
+    label = ax.text(0.02, 0.95, "", transform=ax.transAxes, ha="left", va="top",
+                    fontsize=text_size(1), zorder=10.2, bbox=_BOX)  # fmt: skip
+    n = len(train.terms)
+
+    def update(i: int) -> None:
+        newest.set_ydata(sums[i] - (sums[i - 1] if i else 0.0))
+        total.set_ydata(sums[i])
+        label.set_text(f"blow {i + 1} of {n}")
+
+    return Panel([newest, total, label], update)
+
+
+def blows(
+    system: Oscillator,
+    force: Force,
+    count: int = 40,
+    *,
+    span: tuple[float, float] | None = None,
+    t_max: float | None = None,
+    fps: float = 8.0,
+    dpi: float = 100,
+    title: str | None = None,
+    caption: str | None = None,
+) -> BlowsAnimation:
+    """The blows accumulating into the response: the convolution integral, animated.
+
+    The force is cut into ``count`` blows (:func:`as_blows`). Frame ``i`` marks blows
+    ``0..i`` on the force (above) and shows, below, the response to the newest blow
+    alone (thin), the sum of the responses to all blows so far (thick) and the exact
+    response to the force (dashed); in the last frame the sum is the midpoint rule of
+    ``∫ h(t − τ) f(τ) dτ``.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator, at rest before the force.
+    force : Force
+        The force.
+    count : int
+        The number of blows, one per frame.
+    span, t_max
+        As for :func:`plot_blows`.
+    fps, dpi : float
+        Playback rate and resolution.
+    title : str, optional
+        Figure title (default: the system and the force).
+    caption : str, optional
+        Alternative text.
+
+    Returns
+    -------
+    BlowsAnimation
+        With ``sums`` the running sums and ``exact`` the exact response on ``t``.
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> anim = blows(osc.Oscillator(1, 0.2, 4), osc.Pulse(1, width=1), 5, dpi=30)
+    >>> anim.frame_count, anim.parameter.tolist()
+    (5, [1.0, 2.0, 3.0, 4.0, 5.0])
+    """
+    system = check_system(system)
+    train = as_blows(force, count, span=span)
+    t = _time_axis(system, train, t_max)
+    sums = _blow_curves(system, train, t)
+    exact = system.response(t, force=force)
+    fig = animation_figure((6.4, 4.0), dpi)
+    grid = fig.add_gridspec(2, 1, height_ratios=[1.0, 1.6])
+    ax_f = fig.add_subplot(grid[0])
+    ax_x = fig.add_subplot(grid[1], sharex=ax_f)
+    default = f"The response as a sum of blows: {system_text(system)}"
+    fig.suptitle(title or default, fontsize=text_size(1))
+    whole = compose(
+        [
+            _blows_force_panel(ax_f, force, train, t),
+            _blows_response_panel(ax_x, t, sums, exact, train),
+        ]
+    )
+    whole.update(0)
+    n = len(train.terms)
+    if caption is None:
+        caption = (
+            f"Animation: the response of {system_text(system)}, at rest, to the force "
+            f"f(t) = {describe_force(force)} cut into {n} blows; one by one each blow's "
+            "response is added to the sum, "
+            "which approaches the exact response (dashed)."
+        )
+    return BlowsAnimation(
+        fig, whole.update, whole.moving, np.arange(n) / fps, fps=fps,
+        parameter=np.arange(1, n + 1), parameter_name="blows", caption=caption,
+        t=t, train=train, sums=sums, exact=exact, sum_line=whole.moving[3],
+    )  # fmt: skip
+
+
+def _secular(system: Oscillator, amplitude: float, t: np.ndarray) -> np.ndarray:
+    """``F0 t/(2 m ω0)``, the envelope of the undamped resonance from rest."""
+    m = system.floats[0]
+    return abs(float(amplitude)) * t / (2 * m * system.natural_frequency)
+
+
+def plot_beats(
+    system: Oscillator,
+    force: Harmonic,
+    *,
+    t: tuple[float, float] = (0.0, 60.0),
+    secular: bool = False,
+    ax: Axes | None = None,
+    num: int = 3001,
+) -> Axes:
+    """``x(t)`` from rest under a harmonic force, inside its envelope ``±|Z(t)|``.
+
+    Parameters
+    ----------
+    system : Oscillator
+        An undamped or underdamped oscillator (:func:`beat_envelope`).
+    force : Harmonic
+        The driving force.
+    t : (start, stop)
+        The time span.
+    secular : bool
+        Also draw ``±F0 t/(2 m ω0)``, the envelope of the undamped resonance (dotted).
+    ax : Axes, optional
+        Where to draw.
+    num : int
+        Points per curve.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> ax = plot_beats(osc.Oscillator(1, 0, 4), osc.Harmonic(2, 1.8), t=(0, 40))
+    >>> [line.get_label() for line in ax.get_lines()[:2]]
+    ['x(t)', 'envelope ±|Z(t)|']
+    """
+    system = check_system(system)
+    force = check_harmonic(force)
+    ax = axes_or_new(ax)
+    tt = np.linspace(float(t[0]), float(t[1]), frame_count(num, "num"))
+    env = beat_envelope(system, force, tt)
+    ax.plot(tt, system.response(tt, force=force), color=PALETTE["blue"], linewidth=1.2,
+            label="x(t)")  # fmt: skip
+    ax.plot(tt, env, color=PALETTE["vermillion"], linestyle="--", linewidth=1.6,
+            label="envelope ±|Z(t)|")  # fmt: skip
+    ax.plot(tt, -env, color=PALETTE["vermillion"], linestyle="--", linewidth=1.6)
+    if secular:
+        line = _secular(system, force.amplitude, tt)
+        ax.plot(tt, line, color="black", linestyle=":", linewidth=1.4, label="±F0 t/(2mω0)")
+        ax.plot(tt, -line, color="black", linestyle=":", linewidth=1.4)
+    ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    ax.set(xlim=(tt[0], tt[-1]), xlabel="t (s)", ylabel="x(t) (m)")
+    ax.legend(loc="upper left", fontsize=text_size(0.8))
+    return ax
+
+
+class BeatsAnimation(Animation):
+    """What :func:`beats_sweep` returns: an :class:`Animation` with its curves.
+
+    Parameters
+    ----------
+    figure, update, moving, times
+        As for :class:`Animation`.
+    t : array_like
+        The time grid of the curves.
+    responses, envelopes : ndarray
+        Row ``i``: ``x(t)`` and ``|Z(t)|`` at the ``i``-th driving frequency.
+    secular : ndarray
+        ``F0 t/(2 m ω0)`` on ``t``.
+    line : matplotlib.lines.Line2D
+        The moving ``x(t)``.
+    **options
+        The keywords of :class:`Animation` (``fps``, ``caption``, ...).
+
+    Each keyword parameter is kept as the attribute of the same name.
+    """
+
+    def __init__(
+        self,
+        figure: Figure,
+        update: Callable[[int], None],
+        moving: Sequence[Any],
+        times: np.typing.ArrayLike,
+        *,
+        t: np.typing.ArrayLike,
+        responses: np.ndarray,
+        envelopes: np.ndarray,
+        secular: np.ndarray,
+        line: Line2D,
+        **options: Any,
+    ) -> None:
+        super().__init__(figure, update, moving, times, **options)
+        self.t = np.asarray(t, dtype=float)
+        self.responses = responses
+        self.envelopes = envelopes
+        self.secular = secular
+        self.line = line
+
+
+def _check_omegas(omegas: Any) -> np.ndarray:
+    message = f"omegas must be a non-empty sequence of positive numbers, got {omegas!r}"
+    try:
+        arr = np.asarray(omegas, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(message) from None
+    if isinstance(omegas, str) or arr.ndim != 1 or arr.size == 0:
+        raise TypeError(message)
+    if not np.all(np.isfinite(arr) & (arr > 0)):
+        raise ValueError(message)
+    return arr
+
+
+def _beats_panel(
+    ax: Axes, t: np.ndarray, data: tuple[np.ndarray, np.ndarray], omegas: np.ndarray, w0: float
+) -> Panel:
+    responses, envelopes = data
+    (line,) = ax.plot(t, responses[0], color=PALETTE["blue"], linewidth=1.2, zorder=10)
+    style = {"color": PALETTE["vermillion"], "linestyle": "--", "linewidth": 1.6}
+    (upper,) = ax.plot(t, envelopes[0], zorder=10.1, label="envelope ±|Z(t)|", **style)
+    (lower,) = ax.plot(t, -envelopes[0], zorder=10.2, **style)
+    ax.legend(loc="upper left", fontsize=text_size(0.8))
+    label = ax.text(0.98, 0.04, "", transform=ax.transAxes, ha="right", va="bottom",
+                    fontsize=text_size(1), zorder=10.3, bbox=_BOX)  # fmt: skip
+
+    def update(i: int) -> None:
+        line.set_ydata(responses[i])
+        upper.set_ydata(envelopes[i])
+        lower.set_ydata(-envelopes[i])
+        gap = abs(w0 - omegas[i])
+        period = f"beat period {2 * math.pi / gap:.1f} s" if gap > 1e-12 else "no beats"
+        label.set_text(f"ω = {omegas[i]:.3f} rad/s, {period}")
+
+    return Panel([line, upper, lower, label], update)
+
+
+def beats_sweep(
+    omegas: Sequence[float],
+    m: float = 1,
+    k: float = 4,
+    amplitude: float = 2,
+    r: float = 0,
+    *,
+    t_max: float | None = None,
+    fps: float = 8.0,
+    dpi: float = 100,
+    title: str | None = None,
+    caption: str | None = None,
+) -> BeatsAnimation:
+    """Beats from rest as the driving frequency runs through ``omegas`` towards ``ω0``.
+
+    Each frame shows ``x(t)`` for ``m x'' + r x' + k x = F0 cos ωt`` from rest at the
+    frame's ``ω``, inside its envelope ``±|Z(t)|`` (:func:`beat_envelope`), which for
+    ``r = 0`` is ``2 F0/(k − mω²) |sin((ω0 − ω)t/2)|``, with its beat period
+    ``2π/|ω0 − ω|`` (the time from one silence to the next); the dotted lines
+    ``±F0 t/(2 m ω0)`` are the limit ``ω → ω0``, the secular growth at resonance.
+
+    Parameters
+    ----------
+    omegas : sequence of float
+        The driving frequencies (rad/s), one per frame.
+    m, k, r : float
+        Mass, spring constant and a damping constant small enough for an
+        underdamped system (default 0, undamped).
+    amplitude : float
+        ``F0``, the amplitude of the force (N).
+    t_max : float, optional
+        End of the time axis (default two beat periods of the first ω, ``4π/|ω0 − ω|``,
+        a whole period of the slow factor ``sin((ω0 − ω)t/2)``).
+    fps, dpi : float
+        Playback rate and resolution.
+    title : str, optional
+        Axes title (default: the equation).
+    caption : str, optional
+        Alternative text.
+
+    Returns
+    -------
+    BeatsAnimation
+        ``parameter`` holds the ω values.
+
+    Examples
+    --------
+    >>> anim = beats_sweep([1.6, 1.9, 2.0], dpi=30)
+    >>> anim.frame_count, round(float(anim.t[-1]), 4)  # 4π/(2 − 1.6)
+    (3, 31.4159)
+    >>> bool(np.allclose(anim.envelopes[-1], anim.secular))  # at ω = ω0
+    True
+    """
+    omegas = _check_omegas(omegas)
+    system = Oscillator(m, r, k)
+    if system.damping not in (system.damping.UNDAMPED, system.damping.UNDERDAMPED):
+        raise ValueError(f"r must give an underdamped system (r**2 < 4 m k), got r = {r!r}")
+    w0 = system.natural_frequency
+    if t_max is None:
+        gap = abs(w0 - omegas[0])
+        t_max = 4 * math.pi / gap if gap > 1e-12 else 20 * math.pi / w0
+    t = np.linspace(0.0, float(check_number("t_max", t_max, positive=True)), 1201)
+    forces = [Harmonic(amplitude, float(w)) for w in omegas]
+    responses = np.array([system.response(t, force=f) for f in forces])
+    envelopes = np.array([beat_envelope(system, f, t) for f in forces])
+    secular = _secular(system, amplitude, t)
+    fig = animation_figure((6.4, 3.6), dpi)
+    ax = fig.add_subplot()
+    ax.plot(t, secular, color="black", linestyle=":", linewidth=1.4, label="±F0 t/(2mω0)")
+    ax.plot(t, -secular, color="black", linestyle=":", linewidth=1.4)
+    top = 1.05 * max(float(np.max(envelopes)), float(np.max(np.abs(responses))))
+    ax.set(xlim=(0.0, t[-1]), ylim=(-top, top), xlabel="t (s)", ylabel="x(t) (m)")
+    ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
+    default = f"Beats as ω → ω0 = {w0:.3g} rad/s ({system_text(system)}, F0 = {fmt(amplitude)})"
+    ax.set_title(title or default, fontsize=text_size(1))
+    panel = _beats_panel(ax, t, (responses, envelopes), omegas, w0)
+    panel.update(0)
+    if caption is None:
+        caption = (
+            f"Animation: the response from rest of {system_text(system)} to "
+            f"{fmt(amplitude)} cos ωt as ω runs from {omegas[0]:g} to {omegas[-1]:g} rad/s "
+            f"(ω0 = {w0:g}); the beats inside the dashed envelope grow longer and taller, "
+            "towards the dotted secular growth F0 t/(2 m ω0)."
+        )
+    return BeatsAnimation(
+        fig, panel.update, panel.moving, np.arange(len(omegas)) / fps, fps=fps,
+        parameter=omegas, parameter_name="omega", caption=caption, t=t,
+        responses=responses, envelopes=envelopes, secular=secular, line=panel.moving[0],
+    )  # fmt: skip
