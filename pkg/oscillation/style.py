@@ -353,8 +353,8 @@ def axes_or_new(ax: Axes | None) -> Axes:
 
 
 def frame_count(frames: Any, name: str = "frames") -> int:
-    """``frames`` as an ``int >= 1``: :func:`~oscillation._numbers.check_count`, for the
-    pictures' counts (frames, points), the parameter named ``frames`` unless told.
+    """``frames`` as an ``int >= 1`` (``_numbers.check_count``, the package's one check of
+    a count), for the pictures' counts; the parameter is named ``frames`` unless told.
 
     Parameters
     ----------

@@ -111,9 +111,9 @@ def plot_blows(
     force : Force
         The force.
     count : int
-        The number of blows (:func:`as_blows`).
+        The number of blows (:func:`~oscillation.superposition.as_blows`).
     span : (float, float), optional
-        The interval cut into blows, as for :func:`as_blows`.
+        The interval cut into blows, as for :func:`~oscillation.superposition.as_blows`.
     t_max : float, optional
         End of the time axis (default: two natural periods after the last blow).
     axes : (Axes, Axes), optional
@@ -161,7 +161,7 @@ class BlowsAnimation(Animation):
     t : array_like
         The time grid of the curves.
     train : ForceSum
-        The blows (:func:`as_blows`).
+        The blows (:func:`~oscillation.superposition.as_blows`).
     sums : ndarray
         Row ``i``: the response to blows ``0..i`` on ``t``.
     exact : ndarray
@@ -250,11 +250,11 @@ def blows(
 ) -> BlowsAnimation:
     """The blows accumulating into the response: the convolution integral, animated.
 
-    The force is cut into ``count`` blows (:func:`as_blows`). Frame ``i`` marks blows
-    ``0..i`` on the force (above) and shows, below, the response to the newest blow
-    alone (thin), the sum of the responses to all blows so far (thick) and the exact
-    response to the force (dashed); in the last frame the sum is the midpoint rule of
-    ``∫ h(t − τ) f(τ) dτ``.
+    The force is cut into ``count`` blows (:func:`~oscillation.superposition.as_blows`).
+    Frame ``i`` marks blows ``0..i`` on the force (above) and shows, below, the response
+    to the newest blow alone (thin), the sum of the responses to all blows so far (thick)
+    and the exact response to the force (dashed); in the last frame the sum is the
+    midpoint rule of ``∫ h(t − τ) f(τ) dτ``.
 
     Parameters
     ----------
@@ -338,7 +338,7 @@ def plot_beats(
     Parameters
     ----------
     system : Oscillator
-        An undamped or underdamped oscillator (:func:`beat_envelope`).
+        An undamped or underdamped oscillator (:func:`~oscillation.superposition.beat_envelope`).
     force : Harmonic
         The driving force.
     t : (start, stop)
@@ -476,10 +476,11 @@ def beats_sweep(
     """Beats from rest as the driving frequency runs through ``omegas`` towards ``ω0``.
 
     Each frame shows ``x(t)`` for ``m x'' + r x' + k x = F0 cos ωt`` from rest at the
-    frame's ``ω``, inside its envelope ``±|Z(t)|`` (:func:`beat_envelope`), which for
-    ``r = 0`` is ``2 F0/(k − mω²) |sin((ω0 − ω)t/2)|``, with its beat period
-    ``2π/|ω0 − ω|`` (the time from one silence to the next); the dotted lines
-    ``±F0 t/(2 m ω0)`` are the limit ``ω → ω0``, the secular growth at resonance.
+    frame's ``ω``, inside its envelope ``±|Z(t)|``
+    (:func:`~oscillation.superposition.beat_envelope`), which for ``r = 0`` is
+    ``2 F0/(k − mω²) |sin((ω0 − ω)t/2)|``, with its beat period ``2π/|ω0 − ω|`` (the time
+    from one silence to the next); the dotted lines ``±F0 t/(2 m ω0)`` are the limit
+    ``ω → ω0``, the secular growth at resonance.
 
     Parameters
     ----------
