@@ -173,7 +173,8 @@ def state(
 
 
 def steady_amplitude(params: tuple[float, float, float], amplitude: float, omega: float) -> float:
-    """``|amplitude / (k - m w^2 + i r w)|`` (exact balls); 0.0 where it is infinite."""
+    """``|amplitude / (k - m w^2 + i r w)|`` as a float; 0.0 where it is infinite (the
+    denominator's balls decide that exactly)."""
     m, r, k = (arb(p) for p in params)
     w = arb(omega)
     re, im = _precise(lambda: ([[k - m * w * w, r * w]], (k - m * w * w, r * w)))

@@ -6,7 +6,8 @@ content wraps or scrolls inside it (``book/_static/book.css``).
 Needs Debian's chromium (``apt-get install -y chromium``) and the Playwright Python
 package; the pages are opened from ``file://`` and every request to anything but a
 local file (or an inline ``data:``/``blob:`` URL) is blocked and recorded. A screenshot
-of each chapter (JPEG, its top 30 000 px) goes to ``_build/screenshots/``.
+of each chapter (JPEG, its top 30 000 px at half resolution) goes to
+``_build/screenshots/``.
 """
 
 from __future__ import annotations
@@ -47,7 +48,9 @@ def browser():
 def open_page(browser, book: BookBuild):
     """Open a chapter offline, once for all the tests here: its (page, blocked requests,
     JavaScript errors). Each page records what it tried to fetch from the network."""
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    # Half the device pixels: the layout (CSS pixels, which the checks measure) is that of
+    # a 1280 px window, and the screenshots, 640 px wide, take 40 % less time to encode.
+    context = browser.new_context(viewport={"width": 1280, "height": 900}, device_scale_factor=0.5)
     opened: dict[str, tuple] = {}
 
     def opener(chapter: str):
