@@ -60,7 +60,6 @@ SLOW = re.compile(
             r"tests/test_figures\.py::test_(embedded_animation_stays_small|animated_figure_builds_with_requested_frames)\b",
             r"tests/test_cli\.py::test_(all_twenty_figures_in_one_command|animate_writes_a_video|only_and_other_formats|module_entry_point_exit_status)\b",
             r"tests/test_paper\.py::test_(fig4_fig6_printed_equations_lack_kx|fig3_5_7_solutions_equal_dsolve|critical_general_solution|underdamped_general_solution_in_m|overdamped_general_solution|fig13_exact_solution|general_solutions_specialise_to_the_figures|underdamped_general_solution_sign_misprint|phase_goes_from_0_to_minus_pi)\b",
-            r"tests/test_properties\.py::test_(pulse_and_step_time_shift|impulse_time_shift)\b",
             r"tests/test_symbolic\.py::test_(general_solutions_solve_their_case|delta_eps_response_solves_the_equation|general_solution_specialised_matches_dsolve|lambdified_solution_matches_solve_ivp|floats_at_critical_damping_give_the_critical_form|expression_forces|free_and_harmonic_pass_checkodesol|delta_eps_transform_with_symbols_matches_sympy|float_expression_force|matches_dsolve_on_a_forced_case|expression_and_class_forces_agree|inverse_laplace_round_trip|lambdify_refuses_general_solutions|floats_next_to_critical_damping)\b",
             r"tests/test_symbolic\.py::test_bad_forces\[.*no Laplace transform",
             # rendering checks and cross-checks of a second or so each (make test runs them)
@@ -73,7 +72,6 @@ SLOW = re.compile(
             r"tests/test_figures\.py::test_(static_figures_keep_their_text_inside_at_any_font_size|sweep_damping_constants_are_the_papers_rounded_values)\b",
             r"tests/test_plots\.py::test_text_follows_font_size_and_is_not_clipped\b",
             r"tests/test_response\.py::test_breakpoints_find_a_short_burst\b",
-            r"tests/test_sampled\.py::test_200_samples_irregular_times\b",
             r"tests/test_cli\.py::test_(animate_progress_bar_on_a_terminal_only|plot_formats|plot_kinds_draw_the_system)\b",
             r"tests/test_symbolic\.py::test_(harmonic_phase_matches_dsolve_and_prints_exactly|harmonic_phase_solves_the_equation|a_students_own_t_is_the_time|impulse_at_zero_acts_in_full)\b",
             r"tests/test_book\.py::test_chapter_figure_is_the_papers\b",
@@ -85,7 +83,6 @@ SLOW = re.compile(
             r"tests/test_superposition_plots\.py::test_beats_sweep_label_and_default_time_axis\b",
             r"tests/test_identify\.py::test_noisy_fit_errors_are_honest\b",
             r"tests/test_symbolic\.py::test_(expression_force_at_undamped_resonance|steady_state_is_a_particular_solution)\b",
-            r"tests/test_response\.py::test_pulse_as_a_difference_of_steps_keeps_its_digits\b",
             r"tests/test_figures\.py::test_sweeps_run_over_r_005_to_14\b",
             r"tests/test_stepinfo\.py::test_against_mpmath\b",
             r"tests/test_animation\.py::test_(energy_bar_adds_up_to_the_initial_energy|sweeps_and_pulse_blit_equal_redraw|blitted_frames_equal_full_redraw|save_formats|jshtml_fallback_keeps_every_frame_past_the_embed_limit)\b",
