@@ -88,7 +88,7 @@ def _accuracy(n: int = 200) -> None:
         amp = np.abs(xr).max()
         print(
             f"Sampled accuracy, {n} samples, {label}: max |error| / amplitude against "
-            f"mpmath (50 digits): ours {np.abs(ours - xr).max() / amp:.2e}  "
+            f"the reference (Arb, 30 digits): ours {np.abs(ours - xr).max() / amp:.2e}  "
             f"python-control {np.abs(theirs - xr).max() / amp:.2e}",
             flush=True,
         )
