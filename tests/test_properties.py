@@ -3,8 +3,7 @@
 The expected values are the equation itself (``m x'' + r x' + k x = f``, checked with
 central finite differences of ``response`` and ``velocity``), the initial conditions,
 linearity, and for forces that start late the reference (tests/reference.py) at
-the shifted times; none comes from our own output at another
-point.
+the shifted times; none comes from our own output at another point.
 """
 
 from __future__ import annotations
@@ -197,10 +196,10 @@ def _described(force):
 
 
 def _matches_reference_late(system, force, at, taus):
-    """x and x' at t = at + tau against the reference, within the bound of
-    test_response.py: (1e-12 + 1e-15 w t) * amplitude, the amplitude being the largest
-    reference value over the sampled times (two fixed ones among them, a slow time
-    scale apart, so that it is never the size of a near-zero sample alone)."""
+    """x and x' at t = at + tau against the reference, within the bound of test_response.py:
+    (1e-12 + 1e-15 w t) * amplitude, the amplitude being the largest reference value over
+    the sampled times (two fixed ones among them, a slow time scale apart, so that it is
+    never the size of a near-zero sample alone)."""
     fast, slow = _rates(system)
     t = np.array(sorted({at + tau for tau in taus} | {at + 0.37 * slow, at + 1.3 * slow}))
     xr, vr = ref.states(system.floats, t.tolist(), force=_described(force))
