@@ -22,8 +22,8 @@ import numpy as np
 from _timing import best_time, report
 from matplotlib.animation import AbstractMovieWriter, FFMpegWriter
 
+from oscillation.animation import VIDEO_OPTIONS, find_ffmpeg
 from oscillation.figures import figure
-from oscillation.player import VIDEO_OPTIONS, find_ffmpeg
 
 FRAMES = 100
 DPI = 100

@@ -13,18 +13,17 @@ import pytest
 from PIL import Image
 
 import oscillation as osc
-from oscillation import plots
 from oscillation.animation import (
     Animation,
     MassSpringAnimation,
     PulseAnimation,
     SweepAnimation,
-    describe_force,
     mass_spring,
     phase_sweep,
     pulse_convergence,
     resonance_sweep,
 )
+from oscillation.plots._format import describe_force
 
 DPI = 40  # small frames keep these tests fast
 
@@ -282,15 +281,15 @@ def test_builders_return_their_documented_subclasses():
     assert isinstance(phase_sweep([0.5], dpi=DPI), SweepAnimation)
 
 
-def test_pulse_convergence_errors_are_plots_pulse_errors():
-    # Fig. 11's animation and plots.pulse_errors measure the same thing, on the same grid.
+def test_pulse_convergence_errors_are_convergence_pulse_errors():
+    # Fig. 11's animation and convergence.pulse_errors measure the same thing, on the same grid.
     system, widths = osc.Oscillator(1, 3, 1), [3.0, 0.5, 0.1]
     anim = pulse_convergence(system, math.pi, widths, 5, dpi=DPI)
     assert anim.t[-1] == pytest.approx(5 * math.pi)  # the default t_max, 5 at
-    errors = plots.pulse_errors(system, math.pi, widths, 5, num=anim.t.size)
+    errors = osc.convergence.pulse_errors(system, math.pi, widths, 5, num=anim.t.size)
     assert np.array_equal(errors, anim.errors)
     with pytest.raises(ValueError, match="widths"):
-        plots.pulse_errors(system, math.pi, [0.1, 0.0])
+        osc.convergence.pulse_errors(system, math.pi, [0.1, 0.0])
 
 
 @pytest.mark.parametrize("r", [0.25, 1.0, 2.0, 2.5, 3.0])
@@ -329,18 +328,16 @@ def test_not_a_system_is_a_type_error():
             build()
 
 
-def test_the_player_names_stay_importable_from_animation():
-    from oscillation import animation, player
+def test_the_animation_namespace_holds_its_names():
+    from oscillation import animation
+    from oscillation.animation import _player
 
-    for name in ("Animation", "find_ffmpeg", "VIDEO_OPTIONS"):
-        assert getattr(animation, name) is getattr(player, name)
-        assert name in animation.__all__
     assert all(hasattr(animation, name) for name in animation.__all__)
-    assert "matplotlib" not in player.__dict__  # the engine imports matplotlib on use only
+    assert "matplotlib" not in _player.__dict__  # the engine imports matplotlib on use only
 
 
 def test_handles_come_through_the_constructor():
-    from oscillation.style import new_figure
+    from oscillation.plots import new_figure
 
     fig = new_figure((2.0, 1.0), dpi=20)
     ax = fig.add_axes((0, 0, 1, 1), xlim=(0, 3), ylim=(0, 3))
@@ -408,7 +405,7 @@ def _layout_cases():
 
 @pytest.mark.parametrize("case", list(_layout_cases()))
 def test_labels_clear_the_controls_band_and_each_other(case):
-    from oscillation.style import CONTROLS_BAND_PX
+    from oscillation.animation._frame import CONTROLS_BAND_PX
 
     with mpl.rc_context({"font.size": 14 if "14 pt" in case else 10}):
         anim = _layout_cases()[case]()  # at the book's 100 dpi: a frame pixel is a CSS pixel
@@ -452,7 +449,7 @@ def test_energy_legend_and_ticks_are_legible():
 def test_a_layout_engine_runs_once_then_the_layout_is_fixed():
     from matplotlib.layout_engine import ConstrainedLayoutEngine
 
-    from oscillation.style import animation_figure
+    from oscillation.animation import animation_figure
 
     fig = animation_figure((3.0, 2.0), 50)
     ax = fig.add_subplot()

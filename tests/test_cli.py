@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from oscillation.animation._frame import CONTROLS_BAND_PX
 from oscillation.cli import build_parser, main, parse_figure_list, parse_number
 from oscillation.figures import ANIMATED, STATIC
-from oscillation.style import CONTROLS_BAND_PX
 
 
 @pytest.mark.parametrize(

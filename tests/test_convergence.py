@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 import oscillation as osc
-from oscillation import plots
 from oscillation.convergence import pulse_errors, pulse_responses
 
 
@@ -39,7 +38,3 @@ def test_bad_input():
         pulse_errors(osc.Oscillator(1, 3, 1), math.pi, [0.1, 0.0])
     with pytest.raises(TypeError, match="system must be an Oscillator"):
         pulse_errors((1, 3, 1), math.pi, [0.1])
-
-
-def test_plots_keeps_the_old_name():
-    assert plots.pulse_errors is pulse_errors  # the book imports it from oscillation.plots

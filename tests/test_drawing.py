@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
-from oscillation.drawing import MassSpringDrawing, arrow_polygon, spring_path
+from oscillation.animation import MassSpringDrawing, arrow_polygon, spring_path
 
 
 @pytest.mark.parametrize(("left", "right"), [(0.0, 5.0), (0.0, 2.5), (0.0, 8.7), (1.0, 1.4)])

@@ -96,18 +96,14 @@ def test_not_a_system_is_a_type_error():
         plots.plot_energy((1, 2, 3))
 
 
-def test_plots_keeps_the_old_name():
-    assert plots.energies is energies  # the book imports it from oscillation.plots
-
-
-def test_the_numeric_modules_load_numpy_only():
+def test_the_numeric_modules_and_the_picture_packages_load_numpy_only():
     import json
     import subprocess
     import sys
 
     code = (
         "import sys, json, numpy as np, oscillation as osc\n"
-        "from oscillation import convergence, energy, player, style\n"
+        "from oscillation import animation, convergence, energy, plots\n"
         "energy.energies(osc.Oscillator(1, 1, 1), np.linspace(0, 1, 5), x0=1)\n"
         "convergence.pulse_errors(osc.Oscillator(1, 3, 1), 1.0, [0.1])\n"
         "print(json.dumps(sorted(sys.modules)))"

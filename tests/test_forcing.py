@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from oscillation import Force, ForceSum, Harmonic, Impulse, Oscillator, Pulse, Step
-from oscillation._format import describe_force
 from oscillation.forcing import check_force
+from oscillation.plots._format import describe_force
 
 
 def test_sum_flattens_and_keeps_order():

@@ -13,12 +13,12 @@ import pytest
 from _plot_helpers import curves
 
 import oscillation as osc
-from oscillation import frequency_plots, plots
+from oscillation import plots
 
 
 def test_transmissibility_chart_is_the_closed_form():
     systems = [osc.Oscillator.from_natural(10.0, z) for z in (0.02, 0.1, 0.7)]
-    ax = frequency_plots.plot_transmissibility(systems, omega=(1, 100))
+    ax = plots.plot_transmissibility(systems, omega=(1, 100))
     lines = curves(ax)
     assert [line.get_label() for line in lines] == ["ζ = 0.02", "ζ = 0.1", "ζ = 0.7"]
     for system, line in zip(systems, lines, strict=True):
@@ -33,12 +33,11 @@ def test_transmissibility_chart_is_the_closed_form():
     refs = [line.get_data() for line in ax.get_lines() if line.get_label().startswith("_")]
     assert any(np.allclose(y, 1.0) for _, y in refs)  # |T| = 1
     assert any(np.allclose(x, 10 * math.sqrt(2)) for x, _ in refs)  # the crossing
-    assert plots.plot_transmissibility is frequency_plots.plot_transmissibility
 
 
 def test_transmissibility_chart_in_db_and_mixed_systems():
     systems = [osc.Oscillator(1, 0.5, 4), osc.Oscillator(2, 0.5, 4)]
-    ax = frequency_plots.plot_transmissibility(systems, omega=(0.1, 10), dB=True)
+    ax = plots.plot_transmissibility(systems, omega=(0.1, 10), dB=True)
     lines = curves(ax)
     assert lines[0].get_label() == "m = 1, r = 0.5, k = 4"
     w, db = lines[1].get_data()
@@ -48,9 +47,9 @@ def test_transmissibility_chart_in_db_and_mixed_systems():
 
 def test_transmissibility_chart_refuses_bad_input():
     with pytest.raises(TypeError, match="systems"):
-        frequency_plots.plot_transmissibility([1, 2])
+        plots.plot_transmissibility([1, 2])
     with pytest.raises(ValueError, match="omega must be positive on a log axis"):
-        frequency_plots.plot_transmissibility(osc.Oscillator(1, 1, 1), omega=(0, 10))
+        plots.plot_transmissibility(osc.Oscillator(1, 1, 1), omega=(0, 10))
 
 
 def test_bode_asymptotes():

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from oscillation import identify, identify_plots
+from oscillation import identify, plots
 
 
 def test_record_with_peaks_and_fit():
@@ -12,7 +12,7 @@ def test_record_with_peaks_and_fit():
     x = np.exp(-0.15 * t) * np.cos(3 * t)  # w0 = sqrt(9 + 0.0225), zeta = 0.15 / w0
     fit = identify.fit_free_response(t, x)
     peaks = identify.find_peaks(t, x)
-    ax = identify_plots.plot_record(t, x, peaks=peaks, fit=fit)
+    ax = plots.plot_record(t, x, peaks=peaks, fit=fit)
     record, curve, marks = ax.get_lines()[:3]
     assert np.array_equal(record.get_data()[1], x)
     tt, xx = curve.get_data()
@@ -23,7 +23,7 @@ def test_record_with_peaks_and_fit():
 def test_decrement_line_has_slope_minus_delta():
     t = np.linspace(0, 30, 3001)
     est = identify.decrement_estimate(t, np.exp(-0.1 * t) * np.cos(2 * t))
-    ax = identify_plots.plot_decrement(est)
+    ax = plots.plot_decrement(est)
     points, line = ax.get_lines()[:2]
     _, logs = points.get_data()
     assert np.allclose(logs, np.log(est.peaks.values))

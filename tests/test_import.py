@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ast
 import json
+import pkgutil
 import subprocess
 import sys
 from pathlib import Path
@@ -60,15 +61,15 @@ def test_heavy_packages_load_on_first_use():
 # and the layers below; the rules below are checked on the source (every import
 # statement, also those inside functions, which is how heavy packages load on use).
 PARAMETERS = {"model", "forcing", "_numbers", "_optional", "_near_critical"}
-NUMERIC = {
-    "response", "sampled", "frequency", "energy", "convergence", "stepinfo", "identify",
-    "superposition",
-}  # fmt: skip
-PICTURES = {
-    "style", "_format", "drawing", "plots", "frequency_plots", "player", "animation", "sweeps",
-    "figures", "cli", "explore", "identify_plots", "superposition_plots",
-}  # fmt: skip
+#: The pictures are the two picture packages and the applications on top of them.
+PICTURES = {"plots", "animation", "figures", "cli", "explore"}
 PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"
+#: Every other module or package at the top of the folder is numeric (found, not listed).
+NUMERIC = {
+    info.name
+    for info in pkgutil.iter_modules([str(PACKAGE)])
+    if info.name not in PARAMETERS | PICTURES | {"symbolic", "lti", "__main__"}
+}
 
 
 def _imports(module: str) -> tuple[set[str], set[str]]:
@@ -135,10 +136,7 @@ def test_symbolic_and_control_layers_never_draw(module):
 
 
 def test_layer_lists_name_existing_modules():
-    """The lists above follow the package: every module is in one layer."""
-    modules = {p.stem for p in PACKAGE.glob("*.py")} | {
-        p.name for p in PACKAGE.iterdir() if (p / "__init__.py").is_file()
-    }
-    modules -= {"__init__", "__main__"}
-    unplaced = modules - PARAMETERS - NUMERIC - PICTURES - {"symbolic", "lti"}
-    assert not unplaced, f"modules in no layer of CONTRIBUTING.md: {sorted(unplaced)}"
+    """The layers follow the folder: the named modules exist and the numeric ones are found."""
+    modules = {info.name for info in pkgutil.iter_modules([str(PACKAGE)])}
+    assert PARAMETERS | PICTURES | {"symbolic", "lti"} <= modules
+    assert {"response", "sampled", "frequency", "energy", "stepinfo", "identify"} <= NUMERIC

@@ -6,8 +6,8 @@ import sys
 
 import pytest
 
-from oscillation import style
 from oscillation._optional import require
+from oscillation.plots import _style as style
 
 
 @pytest.mark.parametrize(

@@ -14,6 +14,7 @@ from _plot_helpers import curves
 
 import oscillation as osc
 from oscillation import plots
+from oscillation.figures import PAPER_R
 
 
 def overdamped(r, t, x0=2.0):
@@ -53,8 +54,8 @@ def test_fractions_are_labelled_as_fractions():
 
 def test_plot_uses_the_given_axes_and_opens_no_other_figure():
     fig, ax = plt.subplots()
-    assert plots.plot_amplitude(ax=ax) is ax
-    assert plots.plot_phase(ax=ax) is ax
+    assert plots.plot_amplitude(PAPER_R, ax=ax) is ax
+    assert plots.plot_phase(PAPER_R, ax=ax) is ax
     assert plt.get_fignums() == [fig.number]
 
 
@@ -73,8 +74,8 @@ def test_comparison_names_the_damping_cases():
 @pytest.mark.parametrize(
     "make",
     [
-        lambda: plots.plot_amplitude(),
-        lambda: plots.plot_phase(),
+        lambda: plots.plot_amplitude(PAPER_R),
+        lambda: plots.plot_phase(PAPER_R),
         lambda: plots.plot_comparison(),
         lambda: plots.plot_displacement([osc.Oscillator(1, r, 1) for r in (4, 7, 10)], x0=2),
     ],
@@ -192,7 +193,7 @@ def test_phase_portrait_is_a_circle_when_undamped():
 def test_pulse_error_is_first_order_in_eps():
     system = osc.Oscillator(1, 3, 1)
     widths = np.logspace(-3, -1, 5)
-    err = plots.pulse_errors(system, math.pi, widths, 5, num=20001)
+    err = osc.convergence.pulse_errors(system, math.pi, widths, 5, num=20001)
     slope = np.polyfit(np.log(widths), np.log(err), 1)[0]
     assert slope == pytest.approx(1.0, abs=0.1)
     ax = plots.plot_pulse_error(system, math.pi, widths, 5)
@@ -336,12 +337,12 @@ def test_text_follows_font_size_and_is_not_clipped(name, tmp_path):
 
 # -- one vocabulary: the system(s) first, then the same keyword-only names everywhere --------
 def _public_functions():
-    from oscillation import animation, frequency_plots, sweeps
+    from oscillation import animation
 
-    for module in (plots, frequency_plots, animation, sweeps):
-        for name in module.__all__:
-            obj = getattr(module, name)
-            if inspect.isfunction(obj) and obj.__module__ == module.__name__:
+    for package in (plots, animation):
+        for name in package.__all__:
+            obj = getattr(package, name)
+            if inspect.isfunction(obj) and obj.__module__.startswith(package.__name__ + "."):
                 yield obj
 
 

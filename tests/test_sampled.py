@@ -14,7 +14,7 @@ import pytest
 import reference as ref
 
 from oscillation import Harmonic, Oscillator, Sampled, Step
-from oscillation._format import describe_force
+from oscillation.plots._format import describe_force
 
 
 def _near_critical(eps: float) -> tuple[float, float, float]:

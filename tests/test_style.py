@@ -1,4 +1,4 @@
-"""The shared picture conventions: one definition each, found under the old names too."""
+"""The picture conventions (``plots._style``) and the pictures' inputs (``_inputs``)."""
 
 from __future__ import annotations
 
@@ -7,14 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from oscillation import animation, drawing, figures, plots, style
-
-
-def test_old_names_are_the_style_objects():
-    assert drawing.PALETTE is style.PALETTE
-    assert plots.PAPER_R is style.PAPER_R is figures.PAPER_R
-    assert animation.SWEEP_R is style.SWEEP_R is figures.SWEEP_R
-    assert plots.STYLES is style.STYLES
+from oscillation import _inputs, _numbers
+from oscillation.plots import _style as style
 
 
 def test_line_styles_differ_without_colour():
@@ -24,11 +18,11 @@ def test_line_styles_differ_without_colour():
 
 
 def test_omega_grid_holds_the_natural_frequency():
-    w = style.omega_grid((1.0, 3.0), 10, m=1, k=4)
+    w = _inputs.omega_grid((1.0, 3.0), 10, m=1, k=4)
     assert len(w) == 11
     assert 2.0 in w
     assert np.all(np.diff(w) > 0)
-    assert len(style.omega_grid((2.5, 3.0), 10, m=1, k=4)) == 10  # sqrt(k/m) = 2 lies outside
+    assert len(_inputs.omega_grid((2.5, 3.0), 10, m=1, k=4)) == 10  # sqrt(k/m) = 2 lies outside
 
 
 def test_phase_axis():
@@ -39,9 +33,9 @@ def test_phase_axis():
 
 @pytest.mark.parametrize(("bad", "error"), [(0, ValueError), (-2, ValueError), (True, TypeError),
                                             (2.0, TypeError), ("3", TypeError)])  # fmt: skip
-def test_frame_count_names_its_parameter(bad, error):
+def test_a_count_names_its_parameter(bad, error):
     with pytest.raises(error, match=f"steps must be a positive integer, got {bad!r}"):
-        style.frame_count(bad, "steps")
+        _numbers.check_count("steps", bad)
 
 
 def test_new_figure_is_outside_pyplot():
@@ -53,18 +47,27 @@ def test_new_figure_is_outside_pyplot():
 
 
 def test_no_picture_module_hard_codes_a_text_size():
+    import pkgutil
     import re
     from pathlib import Path
 
-    package = Path(style.__file__).parent
-    names = ["plots", "style", "animation", "sweeps", "drawing", "figures", "player"]
+    import oscillation
+
     pattern = re.compile(r"\b(fontsize|labelsize|title_fontsize|size)\s*=\s*[\d'\"]")
-    hits = [
-        f"{name}.py: {line.strip()}"
-        for name in names
-        for line in (package / f"{name}.py").read_text().splitlines()
-        if pattern.search(line)
+    pictures = ("oscillation.plots", "oscillation.animation", "oscillation.explore",
+                "oscillation.figures", "oscillation.cli")  # fmt: skip
+    modules = [
+        info.name
+        for info in pkgutil.walk_packages(oscillation.__path__, "oscillation.")
+        if info.name.startswith(pictures)
     ]
+    assert len(modules) > 15  # the walk found the picture packages' modules
+    hits = []
+    for name in modules:
+        spec = pkgutil.resolve_name(name).__spec__
+        for line in Path(spec.origin).read_text().splitlines():
+            if pattern.search(line):
+                hits.append(f"{name}: {line.strip()}")
     assert hits == []
 
 

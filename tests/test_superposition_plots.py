@@ -15,8 +15,8 @@ from test_superposition import HALF_SINE, SYSTEM, UNDAMPED, _quadrature
 
 import oscillation as osc
 from oscillation.animation import BeatsAnimation, BlowsAnimation, beats_sweep, blows
+from oscillation.plots import plot_beats, plot_blows
 from oscillation.superposition import as_blows
-from oscillation.superposition_plots import plot_beats, plot_blows
 
 
 @pytest.fixture(scope="module")

@@ -40,28 +40,23 @@ __all__ = [
 # import *`` must not replace a student's own ``t`` (a time array, say)
 
 _SUBMODULES = {
+    # the numeric layer
     "response",
+    "sampled",
+    "energy",
     "frequency",
+    "stepinfo",
     "identify",
-    "identify_plots",
+    "superposition",
+    "convergence",
     "symbolic",
     "lti",
-    "energy",
-    "convergence",
-    "style",
-    "drawing",
+    # the pictures, the paper's figures, the live sliders, the command line
     "plots",
-    "frequency_plots",
-    "player",
     "animation",
-    "sweeps",
-    "stepinfo",
     "figures",
-    "cli",
     "explore",
-    "sampled",
-    "superposition",
-    "superposition_plots",
+    "cli",
 }
 _SYMBOLS = {"t", "s", "omega"}
 

@@ -95,11 +95,11 @@ def parse_number(text: str) -> int | float | Fraction:
 
 
 def _frames(text: str) -> int:
-    """``--frames``: a number, checked as every frame count is (style.frame_count)."""
-    from .style import frame_count
+    """``--frames``: a number, checked as every frame count is (``_numbers.check_count``)."""
+    from ._numbers import check_count
 
     try:
-        count = frame_count(parse_number(text))
+        count = check_count("frames", parse_number(text))
     except (TypeError, ValueError) as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
     if count > MAX_FRAMES:
@@ -289,8 +289,8 @@ def _figures(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
 
     tqdm = require("tqdm", purpose="the progress bar").tqdm
 
+    from .animation import find_ffmpeg
     from .figures import FIGURES, figure
-    from .player import find_ffmpeg
 
     if args.format == "mp4" and find_ffmpeg() is None:
         parser.error("no ffmpeg found for --format mp4: use --format gif, webp or png")
@@ -356,8 +356,7 @@ def _check_out(path: Path, suffixes: Sequence[str], parser: argparse.ArgumentPar
 
 
 def _animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
-    from .animation import mass_spring
-    from .player import find_ffmpeg
+    from .animation import find_ffmpeg, mass_spring
 
     suffix = _check_out(args.out, (".mp4", ".gif", ".webp"), parser)
     if suffix == ".mp4" and find_ffmpeg() is None:
@@ -380,7 +379,7 @@ def _plot(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     import matplotlib.pyplot as plt
 
     from . import plots
-    from ._format import describe_force, system_text
+    from .plots._format import describe_force, system_text
 
     _check_out(args.out, (".png", ".svg", ".pdf"), parser)
     system, force = _system_and_force(args, parser)

@@ -2,7 +2,7 @@
 
 ``figure(n)`` returns a :class:`PaperFigure` (a matplotlib ``Figure``) for the static
 figures 1, 3, 5, 7, 9, 10, 13, 14, 15, 17 and an
-:class:`~oscillation.player.Animation` for the animated ones 2, 4, 6, 8, 11, 12,
+:class:`~oscillation.animation.Animation` for the animated ones 2, 4, 6, 8, 11, 12,
 16, 18, 19, 20. Both carry a ``caption`` (alternative text saying what the figure
 shows) and display themselves in a notebook: the figure as a PNG image with that
 text as its ``alt``, the animation as a video with play, pause and scrubbing.
@@ -34,10 +34,12 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from . import animation, plots
+from ._numbers import check_count
+from .animation import Animation
+from .animation._sweeps import PAPER_R, SWEEP_R
 from .forcing import Harmonic, Impulse, Pulse
 from .model import Oscillator
-from .player import Animation
-from .style import PAPER_R, SWEEP_R, frame_count, new_figure, text_size
+from .plots import new_figure, text_size
 
 __all__ = [
     "ANIMATED",
@@ -49,9 +51,6 @@ __all__ = [
     "figure",
     "figure_info",
 ]
-
-# The paper's damping constants are defined once, in oscillation.style: PAPER_R
-# (Figs. 15 and 17) and SWEEP_R (Figs. 16 and 18); both stay importable from here.
 
 
 @dataclass(frozen=True)
@@ -386,7 +385,7 @@ def figure(n: int, *, frames: int | None = None, dpi: float = 100) -> Any:
     -------
     PaperFigure or Animation
         A matplotlib Figure for static figures, an
-        :class:`~oscillation.player.Animation` for animated ones; both have
+        :class:`~oscillation.animation.Animation` for animated ones; both have
         ``caption``.
 
     Examples
@@ -404,7 +403,7 @@ def figure(n: int, *, frames: int | None = None, dpi: float = 100) -> Any:
     """
     info = figure_info(n)
     if frames is not None:
-        frames = frame_count(frames)
+        frames = check_count("frames", frames)
     if info.animated:
         return _animated(info.number, frames, dpi)
     return _static(info.number, dpi)

@@ -5,7 +5,7 @@ The equation of motion is linear, so responses add. :func:`as_blows` replaces a 
 ``x(t) = ∫ h(t − τ) f(τ) dτ``); the response to them tends to the exact one as ``count``
 grows. :func:`beat_envelope` is the slowly varying amplitude ``|Z(t)|`` of a
 harmonically driven response written as ``x(t) = Re(Z(t) e^{iωt})``. Their pictures and
-animations are in :mod:`oscillation.superposition_plots`.
+animations are in :mod:`oscillation.plots` and :mod:`oscillation.animation`.
 
 Examples
 --------

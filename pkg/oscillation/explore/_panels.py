@@ -41,9 +41,10 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .. import plots
-from ..drawing import PALETTE, MassSpringDrawing
+from ..animation import MassSpringDrawing
 from ..forcing import Force
 from ..model import Oscillator
+from ..plots import PALETTE
 from ._story import Story, readout
 
 if TYPE_CHECKING:
@@ -173,7 +174,7 @@ class Panels:
         )
         # The case as the drawing's title: drawn with the axes, so only a change of case
         # redraws them.
-        self.title = self.ax_drawing.set_title("", fontsize=10, loc="left")
+        self.title = self.ax_drawing.set_title("", fontsize=plots.text_size(1.0), loc="left")
         self.moving += [self.cursor, self.dot]
 
     def _x_axes(self, system: Oscillator, force: Force | None) -> None:
@@ -197,7 +198,7 @@ class Panels:
         self.moving.insert(len(self.drawing.moving), self.lines["x"])
         if len(self.lines) > 1:  # above the axes, out of the curves' way (and not redrawn)
             ax.legend(
-                fontsize=8, loc="lower right", bbox_to_anchor=(1.0, 1.0), ncol=3,
+                fontsize=plots.text_size(0.8), loc="lower right", bbox_to_anchor=(1.0, 1.0), ncol=3,
                 frameon=False, borderaxespad=0.1, handlelength=2.5,
             )  # fmt: skip
 

@@ -14,7 +14,7 @@ when no ffmpeg is found, as matplotlib's frame-by-frame ``to_jshtml`` player.
 
 Examples
 --------
->>> from oscillation.style import new_figure
+>>> from oscillation.plots import new_figure
 >>> fig = new_figure((2.0, 1.0), dpi=20)
 >>> ax = fig.add_axes((0, 0, 1, 1), xlim=(0, 2), ylim=(0, 2))
 >>> (dot,) = ax.plot([0], [0], "o", zorder=10)
@@ -40,7 +40,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
-from ._optional import require
+from .._optional import require
 
 if TYPE_CHECKING:
     from matplotlib.animation import FuncAnimation
@@ -91,12 +91,12 @@ class Animation:
     :mod:`oscillation.animation` return subclasses that take, in the same way, handles
     on what they draw: :class:`~oscillation.animation.MassSpringAnimation`,
     :class:`~oscillation.animation.PulseAnimation` and
-    :class:`~oscillation.sweeps.SweepAnimation`.
+    :class:`~oscillation.animation.SweepAnimation`.
 
     Parameters
     ----------
     figure : matplotlib.figure.Figure
-        The figure, with an Agg canvas (e.g. :func:`oscillation.style.animation_figure`,
+        The figure, with an Agg canvas (e.g. :func:`oscillation.animation.animation_figure`,
         which keeps a blank band at the bottom for the video's controls). A layout
         engine, if it has one, is run once here, in the state of frame 0, and then
         removed, so that every frame has the same layout.

@@ -31,16 +31,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from . import style as _style
+from ..plots._style import PALETTE
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.patches import Polygon
 
-__all__ = ["PALETTE", "MassSpringDrawing", "arrow_polygon", "spring_path"]
-
-#: The palette of :mod:`oscillation.style`, where it is defined (kept here as an alias).
-PALETTE = _style.PALETTE
+__all__ = ["MassSpringDrawing", "arrow_polygon", "spring_path"]
 
 
 def spring_path(

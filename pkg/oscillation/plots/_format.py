@@ -19,10 +19,10 @@ import math
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
-from .forcing import Force, Harmonic, Impulse, Pulse, Sampled, Step, unknown_term
+from ..forcing import Force, Harmonic, Impulse, Pulse, Sampled, Step, unknown_term
 
 if TYPE_CHECKING:
-    from .model import Oscillator
+    from ..model import Oscillator
 
 __all__ = ["describe_force", "fmt", "system_text"]
 

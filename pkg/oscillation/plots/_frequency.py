@@ -23,19 +23,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._inputs import as_systems, omega_grid
+from .._optional import require
+from ..model import Oscillator
 from ._format import fmt, system_text
-from ._optional import require
-from .model import Oscillator
-from .style import (
-    PALETTE,
-    PAPER_R,
-    as_systems,
-    axes_or_new,
-    line_style,
-    omega_grid,
-    phase_axis,
-    text_size,
-)
+from ._style import PALETTE, axes_or_new, line_style, phase_axis, text_size
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -148,7 +140,7 @@ def _is_log(ax: Axes | None) -> bool:
 
 
 def plot_amplitude(
-    systems: Oscillator | Sequence[Oscillator] | Sequence[float] = PAPER_R,
+    systems: Oscillator | Sequence[Oscillator] | Sequence[float],
     m: Any = None,
     k: Any = None,
     amplitude: float = 2,
@@ -212,7 +204,7 @@ def plot_amplitude(
 
 
 def plot_phase(
-    systems: Oscillator | Sequence[Oscillator] | Sequence[float] = PAPER_R,
+    systems: Oscillator | Sequence[Oscillator] | Sequence[float],
     m: Any = None,
     k: Any = None,
     *,
@@ -427,7 +419,7 @@ def plot_transmissibility(
     Examples
     --------
     >>> import oscillation as osc
-    >>> from oscillation.style import new_figure
+    >>> from oscillation.plots import new_figure
     >>> systems = [osc.Oscillator.from_natural(2.0, z) for z in (0.1, 0.5)]
     >>> ax = plot_transmissibility(systems, ax=new_figure((6, 4), 50).add_subplot())
     >>> [line.get_label() for line in ax.get_lines()[:2]]

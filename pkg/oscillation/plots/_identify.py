@@ -8,7 +8,7 @@ Examples
 --------
 >>> import numpy as np
 >>> from oscillation import Oscillator, identify
->>> from oscillation.style import new_figure
+>>> from oscillation.plots import new_figure
 >>> t = np.linspace(0, 20, 801)
 >>> x = Oscillator.from_natural(3.0, 0.05).response(t, x0=1.0)
 >>> ax = new_figure((6, 4), 50).add_subplot()
@@ -23,12 +23,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .style import PALETTE, axes_or_new, line_style, text_size
+from ._style import PALETTE, axes_or_new, line_style, text_size
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-    from .identify import DecrementEstimate, FreeFit, Peaks
+    from ..identify import DecrementEstimate, FreeFit, Peaks
 
 __all__ = ["plot_decrement", "plot_record"]
 
@@ -61,7 +61,7 @@ def plot_record(
     Examples
     --------
     >>> from oscillation.identify import FreeFit
-    >>> from oscillation.style import new_figure
+    >>> from oscillation.plots import new_figure
     >>> fit = FreeFit(2.0, 0.1, 1.0, 0.0, {}, 0.0)
     >>> ax = new_figure((6, 4), 50).add_subplot()
     >>> ax = plot_record([0, 1, 2], [1.0, 0.2, -0.5], fit=fit, ax=ax)
@@ -107,7 +107,7 @@ def plot_decrement(estimate: DecrementEstimate, *, ax: Axes | None = None) -> Ax
     >>> from oscillation import identify
     >>> t = np.linspace(0, 30, 3001)
     >>> est = identify.decrement_estimate(t, np.exp(-0.1 * t) * np.cos(2 * t))
-    >>> from oscillation.style import new_figure
+    >>> from oscillation.plots import new_figure
     >>> ax = plot_decrement(est, ax=new_figure((6, 4), 50).add_subplot())
     >>> ax.get_lines()[1].get_label()
     'slope −δ, δ = 0.3142'

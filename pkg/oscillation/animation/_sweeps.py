@@ -19,26 +19,26 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
-from ._format import fmt
-from .player import Animation, Panel
-from .style import (
-    PALETTE,
-    PAPER_R,
-    SWEEP_R,
-    animation_figure,
-    omega_grid,
-    phase_axis,
-    text_size,
-)
+from .._inputs import omega_grid
+from ..plots._format import fmt
+from ..plots._style import PALETTE, phase_axis, text_size
+from ._frame import animation_figure
+from ._player import Animation, Panel
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
 
-    from .model import Oscillator
+    from ..model import Oscillator
 
 __all__ = ["SweepAnimation", "phase_sweep", "resonance_sweep"]
+
+#: The paper's damping constants in Figs. 15 and 17 (N s/m), with m = 1, k = 4.
+PAPER_R = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41)
+
+#: The damping constants of the sweeps in Figs. 16 and 18: r = 0.05 i, i = 1..28 (N s/m).
+SWEEP_R = tuple(round(0.05 * i, 2) for i in range(1, 29))
 
 
 class SweepAnimation(Animation):
@@ -94,7 +94,7 @@ def _sweep_curves(
     omega_range: tuple[float, float],
 ) -> _SweepCurves:
     """The amplitude (or phase) curve of each damping constant, and its dot."""
-    from .model import Oscillator
+    from ..model import Oscillator
 
     w = omega_grid(omega_range, 601, m, k)
     w0 = math.sqrt(float(k) / float(m))
@@ -122,7 +122,7 @@ def _sweep_axes(
     kind: str, ax: Axes, data: _SweepCurves, m: float, k: float, amplitude: float
 ) -> str:
     """The static part: the paper's six curves in grey, the axes; returns the default title."""
-    from .model import Oscillator
+    from ..model import Oscillator
 
     w = data.omega
     for r in PAPER_R:

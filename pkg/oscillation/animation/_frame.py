@@ -1,0 +1,88 @@
+"""The frame of an animation: the picture above a blank band for the video's controls.
+
+Examples
+--------
+>>> controls_band(100) * 100
+44.0
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from ..plots._style import new_figure
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+__all__ = ["CONTROLS_BAND_PX", "VIDEO_DPI", "animation_figure", "controls_band"]
+
+
+#: The height (CSS pixels) of the controls a browser draws over the bottom of a
+#: ``<video controls>`` element; every animation's frame keeps a blank band this high.
+CONTROLS_BAND_PX = 44
+
+
+#: At this resolution a frame is shown at its own size (a 6.4-inch frame is 640 px wide,
+#: the book's text column about 700 px); above it the page scales the video down.
+VIDEO_DPI = 100
+
+
+def controls_band(dpi: float) -> float:
+    """The height (inches) of the blank band at the bottom of an animation's frame.
+
+    The browser's controls cover the bottom :data:`CONTROLS_BAND_PX` CSS pixels of a
+    video. Up to :data:`VIDEO_DPI` a frame pixel is a CSS pixel, so the band is that
+    many frame pixels; above it the video is shown scaled down to the page, and the
+    band grows in proportion (it stays ``CONTROLS_BAND_PX / VIDEO_DPI`` inches).
+
+    Parameters
+    ----------
+    dpi : float
+        The frame's resolution (dots per inch).
+
+    Examples
+    --------
+    >>> controls_band(100) * 100, controls_band(50) * 50, controls_band(200) * 200
+    (44.0, 44.0, 88.0)
+    """
+    dpi = float(dpi)
+    if not (math.isfinite(dpi) and dpi > 0):
+        raise ValueError(f"dpi must be a positive number, got {dpi!r}")
+    return CONTROLS_BAND_PX / min(dpi, VIDEO_DPI)
+
+
+def animation_figure(
+    figsize: tuple[float, float], dpi: float, figure_class: type[Figure] | None = None
+) -> Figure:
+    """A figure for an animation: ``figsize`` above a blank band for the video's controls.
+
+    The figure is :func:`controls_band` taller than ``figsize``; its constrained layout
+    places every Axes, label and title in the ``figsize`` part above the band, so no
+    label is clipped at the frame's edge or covered by the player's controls. The
+    :class:`~oscillation.animation.Animation` runs the layout once and then fixes it.
+
+    Parameters
+    ----------
+    figsize : (float, float)
+        Width and height (inches) of the picture above the band.
+    dpi : float
+        Dots per inch.
+    figure_class : type, optional
+        A subclass of ``matplotlib.figure.Figure``.
+
+    Examples
+    --------
+    >>> fig = animation_figure((6.4, 4.0), 100)
+    >>> fig.canvas.get_width_height()
+    (640, 444)
+    >>> [round(v, 3) for v in fig.get_layout_engine().get()["rect"]]
+    [0.0, 0.099, 1.0, 0.901]
+    """
+    band = controls_band(dpi)
+    width, height = float(figsize[0]), float(figsize[1])
+    fig = new_figure((width, height + band), dpi, figure_class)
+    low = band / (height + band)
+    fig.set_layout_engine("constrained", rect=(0.0, low, 1.0, 1.0 - low))
+    return fig
