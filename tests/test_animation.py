@@ -89,6 +89,7 @@ def test_hammer_flash_only_right_after_the_blow(blow):
     assert any(shown)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["forced", "blow"])
 def test_blitted_frames_equal_full_redraw(which, request):
     anim, _, _ = request.getfixturevalue(which)
@@ -104,6 +105,7 @@ def test_blitting_differs_between_frames(forced):
     assert not np.array_equal(anim.frames[0], anim.frames[5])
 
 
+@pytest.mark.slow
 def test_sweeps_and_pulse_blit_equal_redraw():
     system = osc.Oscillator(1, 3, 1)
     for anim in (
@@ -115,6 +117,7 @@ def test_sweeps_and_pulse_blit_equal_redraw():
             assert np.array_equal(anim.frame(i), anim.redraw_frame(i))
 
 
+@pytest.mark.slow
 def test_pulse_convergence_tends_to_the_impulse_response():
     system = osc.Oscillator(1, 3, 1)
     widths = [3.0, 1.0, 0.3, 0.1]
@@ -176,6 +179,7 @@ def test_repr_html_is_an_h264_video_with_controls():
     assert anim._repr_html_() is html  # encoded once
 
 
+@pytest.mark.slow
 def test_jshtml_fallback_keeps_every_frame_past_the_embed_limit(monkeypatch):
     monkeypatch.setenv("OSCILLATION_FFMPEG", "")
     anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=6, dpi=DPI)
@@ -195,6 +199,7 @@ def test_video_over_the_embed_limit_is_an_error():
         anim.to_html5_video()
 
 
+@pytest.mark.slow
 def test_save_formats(tmp_path, blow):
     anim, _, _ = blow
     gif = anim.save(tmp_path / "a.gif")
@@ -243,6 +248,7 @@ def test_describe_force_and_animation_repr():
     assert repr(resonance_sweep([0.5, 1], dpi=DPI)).startswith("<Animation: 2 frames")
 
 
+@pytest.mark.slow
 def test_energy_bar_adds_up_to_the_initial_energy():
     system = osc.Oscillator(1, 0.5, 1)
     anim = mass_spring(system, x0=2, duration=10, frames=6, dpi=DPI, energy=True)
@@ -271,6 +277,7 @@ def test_dropped_frames_in_the_player_are_an_error(monkeypatch):
         anim.to_jshtml()
 
 
+@pytest.mark.slow
 def test_builders_return_their_documented_subclasses():
     system = osc.Oscillator(1, 3, 1)
     anim = mass_spring(system, x0=1, frames=2, dpi=DPI)
@@ -360,6 +367,7 @@ def test_handles_come_through_the_constructor():
     assert mass_spring(osc.Oscillator(1, 1, 1), frames=2, dpi=DPI, number=4).number == 4
 
 
+@pytest.mark.slow
 def test_save_shows_a_progress_bar_when_asked(tmp_path, capsys):
     anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=4, dpi=DPI)
     anim.save(tmp_path / "a.gif", progress=True)
@@ -406,6 +414,7 @@ def _layout_cases():
     return cases
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", list(_layout_cases()))
 def test_labels_clear_the_controls_band_and_each_other(case):
     from oscillation.style import CONTROLS_BAND_PX
@@ -428,6 +437,7 @@ def test_labels_clear_the_controls_band_and_each_other(case):
             assert not box.overlaps(obox), (name, other)
 
 
+@pytest.mark.slow
 def test_the_scale_note_sits_under_the_mechanism_clear_of_the_titles():
     from oscillation.figures import figure
 

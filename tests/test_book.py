@@ -472,6 +472,7 @@ def _lines(figure) -> list:
     return data
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", range(1, 21))
 def test_chapter_figure_is_the_papers(n: int) -> None:
     """The figure a chapter's cell draws has the line data of ``figures.figure(n)``."""

@@ -44,6 +44,7 @@ def test_figure_lists():
             parse_figure_list(bad)
 
 
+@pytest.mark.slow
 def test_all_twenty_figures_in_one_command(tmp_path, capsys):
     out = tmp_path / "figs"
     assert main(["figures", str(out), "--format", "gif", "--frames", "3", "--dpi", "30"]) == 0
@@ -56,6 +57,7 @@ def test_all_twenty_figures_in_one_command(tmp_path, capsys):
     assert "20/20" in capsys.readouterr().err  # the progress bar
 
 
+@pytest.mark.slow
 def test_only_and_other_formats(tmp_path):
     assert main(["figures", str(tmp_path), "--only", "3,11", "--frames", "4", "--dpi", "30",
                  "--quiet"]) == 0  # fmt: skip
@@ -68,6 +70,7 @@ def test_only_and_other_formats(tmp_path):
         assert sheet.size == (2 * 192, 2 * (120 + CONTROLS_BAND_PX))
 
 
+@pytest.mark.slow
 def test_animate_writes_a_video(tmp_path, capsys):
     out = tmp_path / "motion.mp4"
     argv = ["animate", "--m", "1", "--r", "1/5", "--k", "1", "--x0", "2", "--frames", "8",
@@ -143,6 +146,7 @@ def test_bad_arguments_are_usage_errors(argv, message, capsys):
     assert "Traceback" not in err
 
 
+@pytest.mark.slow
 def test_module_entry_point_exit_status():
     proc = subprocess.run(
         [sys.executable, "-m", "oscillation", "animate", "--m=-1", "--k", "1", "--out", "a.gif"],
@@ -163,6 +167,7 @@ def test_version(capsys):
     assert main(["--version"]) == 0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("suffix", [".png", ".svg", ".pdf"])
 def test_plot_formats(tmp_path, suffix, capsys):
     out = tmp_path / f"x{suffix}"
@@ -174,6 +179,7 @@ def test_plot_formats(tmp_path, suffix, capsys):
     assert f"wrote {out}" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_plot_kinds_draw_the_system(tmp_path, monkeypatch):
     import matplotlib.figure
 
@@ -210,6 +216,7 @@ def test_plot_kinds_draw_the_system(tmp_path, monkeypatch):
     assert phase[0].get_ylabel().startswith("φ")
 
 
+@pytest.mark.slow
 def test_animate_progress_bar_on_a_terminal_only(tmp_path, capsys, monkeypatch):
     argv = ["animate", "--m", "1", "--k", "1", "--x0", "1", "--frames", "25", "--dpi", "20",
             "--out", str(tmp_path / "a.gif")]  # fmt: skip

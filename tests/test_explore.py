@@ -167,6 +167,7 @@ def test_controls_by_story(explorer):
     _check_panels(explorer)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("where", [0.37, 0.0, 1.0])
 def test_every_control_moves_every_panel(explorer, where):
     """Each control, set in code inside its range and at both ends, updates at once."""
@@ -187,6 +188,7 @@ def test_r_across_critical_damping():
     explorer.close()
 
 
+@pytest.mark.slow
 def test_undamped_resonance_has_no_steady_state():
     explorer = explore.forced()
     explorer.controls["r"].value = 0
@@ -210,6 +212,7 @@ def test_time_slider_moves_only_the_time_marker():
     explorer.close()
 
 
+@pytest.mark.slow
 def test_bad_values_are_refused_by_the_bounds():
     explorer = explore.forced()
     c = explorer.controls
@@ -242,6 +245,7 @@ def test_ranges_are_settable_and_checked():
         explore.free(ranges={"m": 2})
 
 
+@pytest.mark.slow
 def test_slider_range_set_later_moves_the_axes():
     explorer = explore.forced()
     explorer.controls["omega"].max = 10
@@ -274,6 +278,7 @@ def test_bad_arguments():
         explore.free(num=1)
 
 
+@pytest.mark.slow
 def test_explore_picks_the_story():
     system = osc.Oscillator(1, 0.5, 2)
     made = {
@@ -312,6 +317,7 @@ def _mismatch(explorer):
     return np.mean(np.any(shown != full, axis=-1))
 
 
+@pytest.mark.slow
 def test_blitted_update_matches_a_full_redraw(explorer):
     """The cached background plus the moving artists is the picture a full draw gives."""
     explorer.controls["r"].value = explorer.controls["r"].value * 1.1 + 0.01
@@ -320,6 +326,7 @@ def test_blitted_update_matches_a_full_redraw(explorer):
     assert _mismatch(explorer) < 1e-3
 
 
+@pytest.mark.slow
 def test_partly_redrawn_axes_match_a_full_redraw(explorer):
     """Axes redrawn into the background (new limits, a new case) leave no trace behind.
 
@@ -334,6 +341,7 @@ def test_partly_redrawn_axes_match_a_full_redraw(explorer):
     assert partly > 0
 
 
+@pytest.mark.slow
 def test_timings_split_compute_and_draw(explorer):
     explorer.controls["k"].value = explorer.controls["k"].value * 1.05
     assert set(explorer.timings) == {"compute", "draw", "full"}
@@ -342,6 +350,7 @@ def test_timings_split_compute_and_draw(explorer):
     assert explorer.view.value[:2] == b"\xff\xd8"  # the view shows the JPEG of the canvas
 
 
+@pytest.mark.slow
 def test_mimebundle_has_the_widget_and_a_png(explorer):
     bundle = explorer._repr_mimebundle_()
     assert "application/vnd.jupyter.widget-view+json" in bundle
@@ -351,6 +360,7 @@ def test_mimebundle_has_the_widget_and_a_png(explorer):
     _check_panels(explorer)
 
 
+@pytest.mark.slow
 def test_figure_keeps_every_artist_visible(explorer):
     """``explorer.figure.savefig`` shows the curves: no artist is left hidden or animated."""
     for artist in explorer.panels.moving:
@@ -358,6 +368,7 @@ def test_figure_keeps_every_artist_visible(explorer):
         assert not artist.get_animated()
 
 
+@pytest.mark.slow
 def test_no_figure_leaks():
     assert plt.get_fignums() == []
     for make in STORIES.values():
@@ -368,6 +379,7 @@ def test_no_figure_leaks():
 
 
 # ipympl's own toolbar trips a traitlets deprecation (not ours)
+@pytest.mark.slow
 @pytest.mark.filterwarnings(r"ignore:Passing unrecognized arguments to super\(Toolbar\)")
 def test_ipympl_canvas_when_it_is_the_backend():
     pytest.importorskip("ipympl")

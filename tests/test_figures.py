@@ -29,6 +29,7 @@ def test_the_paper_numbering():
     assert ANIMATED == (2, 4, 6, 8, 11, 12, 16, 18, 19, 20)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", STATIC)
 def test_static_figure_builds_with_caption_and_title(n):
     fig = figure(n, dpi=40)
@@ -47,6 +48,7 @@ def test_static_figure_builds_with_caption_and_title(n):
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", ANIMATED)
 def test_animated_figure_builds_with_requested_frames(n):
     anim = figure(n, **SMALL)
@@ -231,6 +233,7 @@ def test_fig11_widths_from_3_to_01():
     assert anim.t[-1] == pytest.approx(5 * math.pi)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", [16, 18])
 def test_sweeps_run_over_r_005_to_14(n):
     anim = figure(n, dpi=30)
@@ -241,6 +244,7 @@ def test_sweeps_run_over_r_005_to_14(n):
     assert (anim.parameter[0], anim.parameter[-1]) == pytest.approx((0.05, 1.4))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", [16, 18])
 def test_embedded_animation_stays_small(n):
     """The sweeps (28 frames by default) stay within the budget at 100 frames and 100 dpi.
@@ -267,6 +271,7 @@ def test_bad_figure_numbers():
             figure(2, frames=bad)
 
 
+@pytest.mark.slow
 def test_sweep_damping_constants_are_the_papers_rounded_values():
     # r = 0.05 i, i = 1..28, as decimals (0.15, not 0.15000000000000002)
     from oscillation.animation import SWEEP_R, phase_sweep, resonance_sweep
@@ -282,6 +287,7 @@ def test_sweep_damping_constants_are_the_papers_rounded_values():
     assert tuple(figure(16, dpi=20).parameter) == SWEEP_R
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("size", [10, 16])
 def test_static_figures_keep_their_text_inside_at_any_font_size(size, tmp_path):
     import matplotlib as mpl

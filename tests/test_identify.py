@@ -90,6 +90,7 @@ def test_noisy_records_within_the_stated_errors(seed):
     assert fit.residual == pytest.approx(sigma, rel=0.1)
 
 
+@pytest.mark.slow
 def test_noisy_fit_errors_are_honest():
     """Over 40 seeds, the fit's zeta falls within 2 standard errors about 95 % of the time
     (at least 32 of 40: a binomial tail below 1e-3 if the errors are right)."""

@@ -6,10 +6,13 @@ import ast
 import re
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 TABLE = ROOT / "book" / "_data" / "misprints.md"
 
 
+@pytest.mark.slow
 def test_every_misprint_names_an_existing_test():
     named = re.findall(r"`(test_\w+\.py)::(test_\w+)`", TABLE.read_text(encoding="utf-8"))
     assert len(named) >= 19  # the rows about formulas and outputs; Maple-code rows name none

@@ -87,6 +87,7 @@ def test_d_values_give_r_4_7_10():
         assert system.damping is Damping.OVERDAMPED
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("rv", [4, 7, 10, 2, Rational(1, 2), Rational(1, 5)])
 def test_fig3_5_7_solutions_equal_dsolve(rv):
     # expected: sympy's own dsolve of m x'' + r x' + k x = 0, x(0) = 2, x'(0) = 0
@@ -96,6 +97,7 @@ def test_fig3_5_7_solutions_equal_dsolve(rv):
     assert same(ours.rhs, ref.rhs)
 
 
+@pytest.mark.slow
 def test_fig4_overdamped_output_corrected():
     # paper, Fig. 4 printed (2/3) sqrt3 e^{(-2+sqrt3)t} + e^{(-2+sqrt3)t}
     #   - (2/3) sqrt3 e^{(-2+sqrt3)t} + e^{(-2+sqrt3)t}: both exponents read -2+sqrt(3),
@@ -110,6 +112,7 @@ def test_fig4_overdamped_output_corrected():
     assert printed.diff(t).subs(t, 0) != 0
 
 
+@pytest.mark.slow
 def test_fig4_fig6_printed_equations_lack_kx():
     # paper, Figs 4 and 6 print x'' + 4 x' = 0 and x'' + 2 x' = 0 (no k x(t) term,
     # and Fig. 4 a d/dx); the equations solved are x'' + r x' + x = 0.
@@ -179,6 +182,7 @@ def test_overdamped_general_solution_in_d():
     assert same(ours, paper)
 
 
+@pytest.mark.slow
 def test_overdamped_general_solution():
     # paper, subs(eq, dsol): in m, r, k with sqrt(r^2 - 4 m k)
     q = sqrt(r**2 - 4 * m * k)
@@ -194,6 +198,7 @@ def test_overdamped_general_solution():
     assert same(ours.diff(t).subs(t, 0), 0)
 
 
+@pytest.mark.slow
 def test_critical_general_solution():
     # paper: limit d -> 0 gives x0 (2 k t + r) e^{-2 k t / r} / r, then r = sqrt(4 m k):
     # (1/2) x0 (2 k t + 2 sqrt(m k)) e^{-k t / sqrt(m k)} / sqrt(m k)
@@ -205,6 +210,7 @@ def test_critical_general_solution():
     assert same(final, paper)
 
 
+@pytest.mark.slow
 def test_underdamped_general_solution_sign_misprint():
     # paper, d < 0, printed:
     #   x0 r e^{2rkt/(d-r^2)} sin(2 sqrt(-d) k t/(d - r^2)) / sqrt(-d)
@@ -227,6 +233,7 @@ def test_underdamped_general_solution_sign_misprint():
     assert not same(printed.diff(t).subs(t, 0).subs(d, dn), 0)
 
 
+@pytest.mark.slow
 def test_underdamped_general_solution_in_m():
     # paper, subs(eq, %): printed sin(-(1/2) sqrt(-r^2 + 4mkt)/m) -- t inside the root and
     # the sine's sign as above; corrected: sin(sqrt(4mk - r^2) t/(2m)).
@@ -240,6 +247,7 @@ def test_underdamped_general_solution_in_m():
     assert checkodesol(eq, Eq(x(t), ours))[0]
 
 
+@pytest.mark.slow
 def test_general_solutions_specialise_to_the_figures():
     # the general formulas at m = k = 1, x0 = 2 give the figure outputs typed in above
     cases = {
@@ -337,6 +345,7 @@ def test_fig13_forced_solution():
     assert close10(float(8 / beta), 4.007835463)  # v(0) = 0 fixes the coefficient to 8/beta
 
 
+@pytest.mark.slow
 def test_fig13_exact_solution():
     # the same problem with r = 1/4 exactly: 4 sin 2t - (64/sqrt(255)) e^{-t/8} sin(sqrt(255) t/8)
     sol = Oscillator(1, Rational(1, 4), 4).solve(force=Harmonic(2, 2))
@@ -410,6 +419,7 @@ def test_phase_formula_and_fig17_caption():
         assert abs(mpmath.atan((wm**2 - 4) / (rm * wm)) - ref) > 1e-3
 
 
+@pytest.mark.slow
 def test_phase_goes_from_0_to_minus_pi():
     # paper's text says the phase "increases from zero to pi/2" and, for r = 0, jumps "from
     # 0 to pi"; the angle arg H of its own formula decreases: 0 -> -pi/2 (at w = 2) -> -pi.

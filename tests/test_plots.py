@@ -319,6 +319,7 @@ SLIDE_PLOTS = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(SLIDE_PLOTS))
 def test_text_follows_font_size_and_is_not_clipped(name, tmp_path):
     import matplotlib as mpl

@@ -469,6 +469,7 @@ def test_callable_returning_numpy_scalars_and_0d_arrays():
     )
 
 
+@pytest.mark.slow
 def test_breakpoints_find_a_short_burst():
     """A burst shorter than the integrator's step is missed without breakpoints (documented),
     found with them or with max_step; the reference is the equivalent pulse."""

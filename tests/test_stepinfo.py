@@ -106,6 +106,7 @@ SYSTEMS = [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("params", SYSTEMS)
 def test_against_mpmath(params):
     info = step_info(Oscillator(*params))
@@ -174,6 +175,7 @@ def test_the_issue_example_is_exact_where_python_control_is_grid_limited():
     assert info.peak == pytest.approx(0.25 * (1 + float(overshoot) / 100), rel=1e-13)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("params", [(1, 0.4, 4), (1, 2, 1), (1, 4, 1)])
 def test_python_control_on_a_fine_grid_agrees_within_its_spacing(params):
     import control

@@ -131,6 +131,7 @@ def _ivp(system: osc.Oscillator, force: osc.Harmonic, t: np.ndarray) -> np.ndarr
     return sol.y[0]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("system", "force"),
     [

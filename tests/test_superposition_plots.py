@@ -76,6 +76,7 @@ def test_beats_sweep_curves_are_the_textbook_ones(sweep):
     assert "no beats" in sweep.moving[3].get_text()
 
 
+@pytest.mark.slow
 def test_beats_sweep_label_and_default_time_axis(sweep):
     sweep.set_frame(1)
     assert sweep.moving[3].get_text() == "ω = 1.800 rad/s, beat period 31.4 s"

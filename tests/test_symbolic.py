@@ -137,6 +137,7 @@ def test_solution_satisfies_equation_and_initial_values(system, force):
     assert_solves(system, x0, v0, force, sol)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("system", SYSTEMS.values(), ids=SYSTEMS.keys())
 def test_free_and_harmonic_pass_checkodesol(system):
     for force in (None, Harmonic(2, 2), Harmonic(1, Rational(1, 3), kind="sin")):
@@ -162,6 +163,7 @@ def test_undamped_resonance(system, force):
     assert sol.rhs.has(t * sin(2 * t)) or sol.rhs.has(t * cos(2 * t)) or sol.rhs.has(t * sin(t))
 
 
+@pytest.mark.slow
 def test_matches_dsolve_on_a_forced_case():
     # independent: sympy's dsolve on the same problem
     system = Oscillator(3, 1, 2)
@@ -171,6 +173,7 @@ def test_matches_dsolve_on_a_forced_case():
     assert sympy.simplify(ours.rhs - ref.rhs) == 0
 
 
+@pytest.mark.slow
 def test_impulse_at_zero_acts_in_full():
     # a blow S delta(t) at rest gives x'(0+) = S/m: the free motion from v0 = S/m (dsolve);
     # sympy's own dsolve with DiracDelta(t) would give half of it
@@ -192,6 +195,7 @@ def test_t_is_real_not_positive():
 
 
 # -- forces given as sympy expressions ------------------------------------------------------
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("expr", "breaks"),
     [
@@ -217,6 +221,7 @@ def test_expression_forces(expr, breaks):
     assert abs(_num(first.diff(t), 0)) < 1e-30
 
 
+@pytest.mark.slow
 def test_expression_and_class_forces_agree():
     # two routes: sympy's transforms for the expression, our closed forms for the classes
     system = Oscillator(1, 3, 1)
@@ -231,6 +236,7 @@ def test_expression_and_class_forces_agree():
             assert abs(_num(a - b, point)) < 1e-30
 
 
+@pytest.mark.slow
 def test_expression_force_at_undamped_resonance():
     system = Oscillator(1, 0, 4)
     sol = system.solve(force=2 * cos(2 * t))
@@ -253,6 +259,7 @@ def test_floats_give_floats_and_match_the_exact_solution():
         )
 
 
+@pytest.mark.slow
 def test_float_expression_force():
     sol = Oscillator(1, 2, 1).solve(force=0.5 * exp(-3 * t))
     assert sol.rhs.has(Float)
@@ -289,7 +296,7 @@ class Unknown(Force):
         (Eq(t, 1), TypeError, "Equality"),
         (sin(sympy.Symbol("w") * t), ValueError, "also in w"),
         (x(t), ValueError, "explicit expression"),
-        (1 / t, ValueError, "no Laplace transform"),
+        pytest.param(1 / t, ValueError, "no Laplace transform", marks=pytest.mark.slow),
     ],
 )
 def test_bad_forces(force, error, match):
@@ -338,6 +345,7 @@ def test_transfer_function_is_transform_of_impulse_response():
     assert sym.transfer_function(system) == 1 / (s**2 + 3 * s + 2)
 
 
+@pytest.mark.slow
 def test_inverse_laplace_round_trip():
     original = (s + 3) * exp(-2 * s) / ((s + 1) * (s**2 + 4))
     back = sympy.laplace_transform(sym.inverse_laplace(original), t, s, noconds=True)
@@ -358,6 +366,7 @@ def test_force_transform_matches_sympy():
 
 
 # -- general solutions ----------------------------------------------------------------------------
+@pytest.mark.slow
 @pytest.mark.parametrize("damping", list(Damping))
 def test_general_solutions_solve_their_case(damping):
     sol = sym.general_solution(damping)
@@ -372,6 +381,7 @@ def test_general_solutions_solve_their_case(damping):
     assert sympy.simplify(sol.rhs.diff(t).subs(t, 0) - v_0) == 0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("damping", "values"),
     [
@@ -543,6 +553,7 @@ def test_peak_amplitude_limits():
     assert float(peak) == pytest.approx((2 / np.hypot(4 - grid**2, 3 * grid)).max(), rel=1e-12)
 
 
+@pytest.mark.slow
 def test_steady_state_is_a_particular_solution():
     system = Oscillator(2, 1, 3)
     for force in (Harmonic(2, Rational(3, 2)), Harmonic(1, 2, kind="sin")):
@@ -565,6 +576,7 @@ def test_delta_eps_transform_matches_sympy():
         assert sympy.simplify(sym.delta_eps_transform(at, width) - ref) == 0
 
 
+@pytest.mark.slow
 def test_delta_eps_transform_with_symbols_matches_sympy():
     ref = sympy.laplace_transform(sym.delta_eps(), t, s, noconds=True)
     assert sympy.simplify(sym.delta_eps_transform() - ref) == 0
@@ -585,6 +597,7 @@ def test_delta_eps_area():
     assert sym.delta_eps_area(2, Rational(1, 7)) == 1
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("width", [3, 1, Rational(1, 10)])
 def test_delta_eps_response_solves_the_equation(width):
     system = Oscillator(1, 3, 1)
@@ -613,6 +626,7 @@ def _ivp(system, force, x0, v0, t_end):
     )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("system", "force"),
     [
@@ -642,6 +656,7 @@ def test_lambdified_solution_of_a_scalar_time_is_a_float64():
     assert rest([1.0, 2.0]).tolist() == [0.0, 0.0]
 
 
+@pytest.mark.slow
 def test_lambdify_refuses_general_solutions():
     with pytest.raises(ValueError, match="function of t only"):
         sym.lambdify_solution(sym.general_solution(Damping.OVERDAMPED))
@@ -668,6 +683,7 @@ def test_agrees_with_numeric_response(system, force):
     np.testing.assert_allclose(ours, theirs, rtol=1e-9, atol=1e-9)  # x is continuous
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("mv", "rv", "kv"),
     [(1, 0.2, 0.01), (0.1, 2.0, 10), (1, 1.4, 0.49), (0.1, 1.2, 3.6)],
@@ -694,6 +710,7 @@ def test_floats_at_critical_damping_give_the_critical_form(mv, rv, kv):
     np.testing.assert_allclose(sym.lambdify_solution(sol)(times), ivp.sol(times)[0], atol=1e-9)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("r_value", "damping"),
     [(2.0000000000000004, Damping.OVERDAMPED), (2 - 2e-16, Damping.UNDERDAMPED)],
@@ -758,6 +775,7 @@ def test_solve_next_to_critical_is_well_conditioned(params, force, ref_force):
 
 
 # -- the phase of a harmonic force (h6) -----------------------------------------------------
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("system", "wave", "force"),
     [
@@ -789,6 +807,7 @@ def test_harmonic_phase_solves_the_equation(system, wave, force):
     assert abs(sympy.N(xs.diff(t).subs(t, 0), 50)) < 1e-45
 
 
+@pytest.mark.slow
 def test_harmonic_phase_matches_dsolve_and_prints_exactly():
     system = Oscillator(1, 2, 5)
     force = Harmonic(2, 1, phase=pi / 3)
@@ -829,6 +848,7 @@ def test_float_phase_gives_floats_close_to_the_numeric_layer():
 
 
 # -- the student's own Symbol("t") (h6) ------------------------------------------------------
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "theirs",
     [sympy.Symbol("t"), sympy.Symbol("t", positive=True), sympy.Symbol("t", real=True)],

@@ -49,6 +49,9 @@ if TYPE_CHECKING:
 
 __all__ = ["Explorer", "explore", "forced", "free", "pulse"]
 
+#: Its doctests build explorers: slow, run by ``make test`` (see ``tests/conftest.py``).
+__slow_doctests__ = True
+
 #: How to get ipywidgets, for the ImportError.
 EXTRA = "pip install 'oscillation[notebook]'"
 

@@ -51,6 +51,9 @@ if TYPE_CHECKING:
 
 __all__ = ["Frame", "Panels"]
 
+#: Its doctests build explorers: slow, run by ``make test`` (see ``tests/conftest.py``).
+__slow_doctests__ = True
+
 #: Points on the frequency axis of the resonance curves.
 OMEGA_POINTS = 400
 

@@ -21,6 +21,9 @@ from ._story import CONTROLS, Story
 
 __all__ = ["Explorer"]
 
+#: Its doctests build explorers: slow, run by ``make test`` (see ``tests/conftest.py``).
+__slow_doctests__ = True
+
 #: The matplotlib backend names under which figures are ipympl canvases.
 IPYMPL_BACKENDS = {"module://ipympl.backend_nbagg", "widget", "ipympl"}
 
