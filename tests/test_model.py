@@ -6,9 +6,11 @@ defining formulas evaluated independently with mpmath at 50 digits.
 
 from __future__ import annotations
 
+import inspect
 import math
 import re
 from fractions import Fraction
+from pathlib import Path
 
 import mpmath
 import numpy as np
@@ -424,3 +426,80 @@ def test_exact_sqrt_is_correctly_rounded():
             expected = float(mpmath.sqrt(mpmath.mpf(q.numerator) / q.denominator))
             assert exact_sqrt(q) == expected, q
     assert exact_sqrt(Fraction(0)) == 0.0
+
+
+# -- the facade: each delegating method has its function's signature ----------------------
+def facade_delegations() -> list[tuple[str, str, str]]:
+    """``(method, module, function)`` for each method of model.py that delegates.
+
+    Found by parsing model.py: a method whose body imports ``from .module import function``
+    and calls ``function(self, ...)``. No list kept by hand, so a new method is checked too.
+    """
+    import ast
+    import importlib.util
+
+    from oscillation import model
+
+    tree = ast.parse(Path(model.__file__).read_text(encoding="utf-8"))
+    found = []
+    for cls in (node for node in tree.body if isinstance(node, ast.ClassDef)):
+        for method in (node for node in cls.body if isinstance(node, ast.FunctionDef)):
+            imported = {
+                alias.asname or alias.name: (
+                    importlib.util.resolve_name(
+                        "." * node.level + (node.module or ""), "oscillation"
+                    ),
+                    alias.name,
+                )
+                for node in ast.walk(method)
+                if isinstance(node, ast.ImportFrom) and node.level > 0
+                for alias in node.names
+            }
+            for call in ast.walk(method):
+                if (
+                    isinstance(call, ast.Call)
+                    and isinstance(call.func, ast.Name)
+                    and call.func.id in imported
+                    and call.args[:1]
+                    and isinstance(call.args[0], ast.Name)
+                    and call.args[0].id == "self"
+                ):
+                    module, function = imported[call.func.id]
+                    found.append((f"{cls.name}.{method.name}", module, function))
+    return found
+
+
+def signature_rows(signature: inspect.Signature, skip_first: bool) -> list[tuple]:
+    """Each parameter as ``(name, kind, default, annotation)``, then the return annotation."""
+    parameters = list(signature.parameters.values())[skip_first:]
+    rows = [(p.name, p.kind, repr(p.default), str(p.annotation)) for p in parameters]
+    return [*rows, ("return", str(signature.return_annotation))]
+
+
+def test_facade_delegations_are_found():
+    found = {(method, f"{module}.{function}") for method, module, function in facade_delegations()}
+    assert {
+        ("Oscillator.response", "oscillation.response.response"),
+        ("Oscillator.velocity", "oscillation.response.velocity"),
+        ("Oscillator.step_info", "oscillation.stepinfo.step_info"),
+        ("Oscillator.solve", "oscillation.symbolic.solve"),
+        ("Oscillator.to_control", "oscillation.lti.to_control"),
+    } <= found
+    assert len(found) >= 14
+
+
+@pytest.mark.parametrize(
+    ("method", "module", "function"), facade_delegations(), ids=lambda value: value
+)
+def test_facade_method_has_its_functions_signature(method, module, function):
+    """Names, kinds, defaults and annotations (as strings), the function's ``system`` dropped."""
+    import importlib
+
+    from oscillation import model
+
+    owner, name = method.split(".")
+    bound = inspect.signature(getattr(getattr(model, owner), name))
+    target = inspect.signature(getattr(importlib.import_module(module), function))
+    assert signature_rows(bound, skip_first=True) == signature_rows(target, skip_first=True), (
+        f"{method}{bound} != {module}.{function}{target}"
+    )

@@ -29,6 +29,8 @@ from ._numbers import (
 )
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
+
     import numpy as np
 
     from .energy import Energy
@@ -487,8 +489,10 @@ class Oscillator:
         t: np.typing.ArrayLike,
         x0: Number = 0,
         v0: Number = 0,
-        force: Force | Any | None = None,
-        **options: Any,
+        force: Force | Callable[[float], float] | None = None,
+        *,
+        max_step: Number | None = None,
+        breakpoints: np.typing.ArrayLike | None = None,
     ) -> np.ndarray:
         """The displacement ``x(t)`` from ``x(0) = x0``, ``x'(0) = v0`` under ``force``.
 
@@ -504,9 +508,12 @@ class Oscillator:
             The initial displacement (m) and velocity (m/s).
         force : Force, optional
             The driving force (N): a force class, a sum of them, or a Python callable ``f(t)``.
-        **options
-            ``max_step`` and ``breakpoints`` for a callable force, as in
-            :func:`oscillation.response.response`.
+        max_step : float, keyword-only
+            For a callable force only: the largest step of ``solve_ivp`` (no limit by
+            default).
+        breakpoints : array_like, keyword-only
+            For a callable force only: times (``>= 0``) where it jumps or starts a burst;
+            the integration restarts at each, so that no step straddles one.
 
         Examples
         --------
@@ -515,15 +522,19 @@ class Oscillator:
         """
         from .response import response
 
-        return response(self, t, x0=x0, v0=v0, force=force, **options)
+        return response(
+            self, t, x0=x0, v0=v0, force=force, max_step=max_step, breakpoints=breakpoints
+        )
 
     def velocity(
         self,
         t: np.typing.ArrayLike,
         x0: Number = 0,
         v0: Number = 0,
-        force: Force | Any | None = None,
-        **options: Any,
+        force: Force | Callable[[float], float] | None = None,
+        *,
+        max_step: Number | None = None,
+        breakpoints: np.typing.ArrayLike | None = None,
     ) -> np.ndarray:
         """The velocity ``x'(t)``; see :meth:`response` and :func:`oscillation.response.velocity`.
 
@@ -535,8 +546,10 @@ class Oscillator:
             The initial displacement (m) and velocity (m/s).
         force : Force, optional
             The driving force (N), as in :meth:`response`.
-        **options
-            ``max_step`` and ``breakpoints`` for a callable force, as in :meth:`response`.
+        max_step : float, keyword-only
+            As in :meth:`response` (callable forces only).
+        breakpoints : array_like, keyword-only
+            As in :meth:`response` (callable forces only).
 
         Examples
         --------
@@ -545,7 +558,9 @@ class Oscillator:
         """
         from .response import velocity
 
-        return velocity(self, t, x0=x0, v0=v0, force=force, **options)
+        return velocity(
+            self, t, x0=x0, v0=v0, force=force, max_step=max_step, breakpoints=breakpoints
+        )
 
     def steady_state(self, force: Harmonic) -> SteadyState:
         """The periodic part of the response to a :class:`~oscillation.Harmonic` force.
@@ -690,8 +705,8 @@ class Oscillator:
     def energy(
         self,
         t: np.typing.ArrayLike,
-        x0: Number = 0,
-        v0: Number = 0,
+        x0: Any = 0,
+        v0: Any = 0,
         force: Force | None = None,
     ) -> Energy:
         """Kinetic, potential and dissipated energy and the work of the force on ``t``.
@@ -718,7 +733,7 @@ class Oscillator:
         return energy(self, t, x0=x0, v0=v0, force=force)
 
     # -- symbolic (sympy, symbolic.py) ------------------------------------------------
-    def equation(self, force: Force | Any | None = None) -> Any:
+    def equation(self, force: Any = None) -> Any:
         """The equation of motion ``m x'' + r x' + k x = f(t)`` as a sympy ``Eq``.
 
         See :func:`oscillation.symbolic.equation`.
@@ -737,7 +752,7 @@ class Oscillator:
 
         return equation(self, force)
 
-    def solve(self, x0: Number = 0, v0: Number = 0, force: Force | Any | None = None) -> Any:
+    def solve(self, x0: Any = 0, v0: Any = 0, force: Any = None) -> Any:
         """The exact solution ``Eq(x(t), ...)``; exact for exact inputs.
 
         See :func:`oscillation.symbolic.solve`.
