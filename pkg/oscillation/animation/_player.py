@@ -46,6 +46,9 @@ if TYPE_CHECKING:
     from matplotlib.animation import FuncAnimation
     from matplotlib.figure import Figure
 
+#: Its doctests render and encode videos: slow, run by ``make test`` (see ``tests/conftest.py``).
+__slow_doctests__ = True
+
 __all__ = ["PROGRESS_FRAMES", "VIDEO_OPTIONS", "Animation", "Panel", "compose", "find_ffmpeg"]
 
 #: Embedded videos are encoded with these ffmpeg settings (H.264, 4:2:0, web-friendly).

@@ -201,7 +201,8 @@ class Panels:
         self.moving.insert(len(self.drawing.moving), self.lines["x"])
         if len(self.lines) > 1:  # above the axes, out of the curves' way (and not redrawn)
             ax.legend(
-                fontsize=plots.text_size(0.8), loc="lower right", bbox_to_anchor=(1.0, 1.0), ncol=3,
+                fontsize=plots.text_size(0.8), loc="lower right", bbox_to_anchor=(1.0, 1.0),
+                ncol=3,
                 frameon=False, borderaxespad=0.1, handlelength=2.5,
             )  # fmt: skip
 

@@ -38,9 +38,6 @@ __all__ = [
     "readout",
 ]
 
-#: Its doctests (fast) run with the other explore doctests, in ``make test`` (tests/conftest.py).
-__slow_doctests__ = True
-
 #: Every control an explorer may have: name -> (description, unit).
 CONTROLS = {
     "m": ("m", "kg"),
