@@ -181,4 +181,4 @@ def test_every_public_module_is_checked() -> None:
     assert not any(name.split(".")[-1].startswith("_") for name in names)
     modules = {name.split(".")[1] for name in PUBLIC if name.count(".") >= 2}
     assert {"model", "forcing", "symbolic"} <= modules
-    assert "oscillation.model.Oscillator.response" in PUBLIC
+    assert "oscillation._facade.Methods.response" in PUBLIC  # the base of Oscillator

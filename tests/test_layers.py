@@ -6,8 +6,9 @@ and every import of a package module is read: at module level and inside functio
 ``from ..x import y`` and ``from . import x``; the body of an ``if TYPE_CHECKING:`` is
 skipped (it never runs). A module's layer is decided by its dotted name (:func:`layer`),
 so a new module falls into place by where it lives. Two exceptions: ``oscillation``
-itself (``__init__``) may import anything, lazily; ``oscillation.model``, the facade,
-imports numeric, symbolic and lti modules inside its methods, never at module level.
+itself (``__init__``) may import anything, lazily; ``oscillation._facade``, the base of
+``Oscillator`` with its delegating methods, imports numeric, symbolic and lti modules
+inside its methods, never at module level.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ MODULES = {
     "oscillation._optional": PARAMETERS,
     "oscillation._near_critical": PARAMETERS,
     "oscillation.model": PARAMETERS,
+    "oscillation._facade": PARAMETERS,
     "oscillation.forcing": PARAMETERS,
     "oscillation.figures": APPLICATIONS,
     "oscillation.cli": APPLICATIONS,
@@ -49,7 +51,7 @@ PACKAGES = {
 }
 
 #: The facade and the highest layer it may import inside a function.
-FACADE = {"oscillation.model": NUMERIC}
+FACADE = {"oscillation._facade": NUMERIC}
 
 
 def layer(name: str) -> int:
@@ -203,10 +205,22 @@ SYNTHETIC = {"oscillation.plots", "oscillation.plots._bode", "oscillation.respon
         ("oscillation.plots", True, "from ..explore import explore", ["oscillation.explore"]),
         ("oscillation.response", False, "from . import __version__", ["oscillation"]),
         # the facade: numeric inside a method, never at module level, never pictures
-        ("oscillation.model", False, "from .response import response", ["oscillation.response"]),
-        ("oscillation.model", False, "def f():\n    from .plots import x", ["oscillation.plots"]),
-        ("oscillation.model", False, "def f():\n    from .response import response", []),
-        ("oscillation.model", False, "def f():\n    from .symbolic import solve", []),
+        ("oscillation._facade", False, "from .response import response", ["oscillation.response"]),
+        (
+            "oscillation._facade",
+            False,
+            "def f():\n    from .plots import x",
+            ["oscillation.plots"],
+        ),
+        ("oscillation._facade", False, "def f():\n    from .response import response", []),
+        ("oscillation._facade", False, "def f():\n    from .symbolic import solve", []),
+        # model is not the facade: not even inside a function
+        (
+            "oscillation.model",
+            False,
+            "def f():\n    from .response import r",
+            ["oscillation.response"],
+        ),
         # allowed: down or level, TYPE_CHECKING, other packages, the package's own names
         ("oscillation.model", False, "if TYPE_CHECKING:\n    from .response import S", []),
         ("oscillation.model", False, "if typing.TYPE_CHECKING:\n    from .plots import S", []),
@@ -249,11 +263,10 @@ def test_a_module_in_an_unknown_subpackage_has_no_layer():
 
 
 def test_the_facades_lazy_imports_are_read():
-    """The tree's check reads imports inside functions: model's methods import response."""
-    path, _ = MODULE_FILES["oscillation.model"]
-    found = package_imports(path.read_text(encoding="utf-8"), "oscillation.model", False, set())
+    """The tree's check reads imports inside functions: the facade's methods import response."""
+    path, _ = MODULE_FILES["oscillation._facade"]
+    found = package_imports(path.read_text(encoding="utf-8"), "oscillation._facade", False, set())
     assert {(i.target, i.in_function) for i in found} >= {
         ("oscillation.response", True),
         ("oscillation.lti", True),
-        ("oscillation._numbers", False),
     }

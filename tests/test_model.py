@@ -430,17 +430,18 @@ def test_exact_sqrt_is_correctly_rounded():
 
 # -- the facade: each delegating method has its function's signature ----------------------
 def facade_delegations() -> list[tuple[str, str, str]]:
-    """``(method, module, function)`` for each method of model.py that delegates.
+    """``(method, module, function)`` for each method of the facade that delegates.
 
-    Found by parsing model.py: a method whose body imports ``from .module import function``
-    and calls ``function(self, ...)``. No list kept by hand, so a new method is checked too.
+    Found by parsing ``_facade.py`` (the base of ``Oscillator``): a method whose body
+    imports ``from .module import function`` and calls ``function(self, ...)``. No list
+    kept by hand, so a new method is checked too.
     """
     import ast
     import importlib.util
 
-    from oscillation import model
+    from oscillation import _facade
 
-    tree = ast.parse(Path(model.__file__).read_text(encoding="utf-8"))
+    tree = ast.parse(Path(_facade.__file__).read_text(encoding="utf-8"))
     found = []
     for cls in (node for node in tree.body if isinstance(node, ast.ClassDef)):
         for method in (node for node in cls.body if isinstance(node, ast.FunctionDef)):
@@ -465,7 +466,7 @@ def facade_delegations() -> list[tuple[str, str, str]]:
                     and call.args[0].id == "self"
                 ):
                     module, function = imported[call.func.id]
-                    found.append((f"{cls.name}.{method.name}", module, function))
+                    found.append((f"Oscillator.{method.name}", module, function))
     return found
 
 

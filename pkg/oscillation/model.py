@@ -1,8 +1,8 @@
 """The mass-spring-dashpot oscillator ``m x'' + r x' + k x = f(t)`` and its derived numbers.
 
 The heavy work lives in other modules (``response``, ``frequency``, ``symbolic``,
-``lti``); the methods here only delegate to them, importing each on first use, so
-that ``import oscillation`` stays light.
+``lti``); the methods that delegate to them are in ``_facade.py``, the base class,
+which imports each on first use, so that ``import oscillation`` stays light.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ from fractions import Fraction
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
+from ._facade import Methods
 from ._near_critical import warn_near_critical
 from ._numbers import (
     Number,
@@ -29,14 +30,7 @@ from ._numbers import (
 )
 
 if TYPE_CHECKING:
-    from collections.abc import Callable
-
-    import numpy as np
-
-    from .energy import Energy
-    from .forcing import Force, Harmonic
-    from .response import SteadyState
-    from .stepinfo import StepInfo
+    pass
 
 __all__ = ["Damping", "NearCriticalWarning", "Oscillator"]
 
@@ -115,7 +109,7 @@ class ExactValues:
 
 
 @dataclass(frozen=True)
-class Oscillator:
+class Oscillator(Methods):
     """A body of mass ``m`` on a spring of constant ``k`` with a dashpot of constant ``r``.
 
     Parameters
@@ -482,321 +476,6 @@ class Oscillator:
         if values.r == 0:
             return math.inf
         return exact_sqrt(values.m * values.k / values.r**2)
-
-    # -- time responses (numpy, response.py) ----------------------------------------
-    def response(
-        self,
-        t: np.typing.ArrayLike,
-        x0: Number = 0,
-        v0: Number = 0,
-        force: Force | Callable[[float], float] | None = None,
-        *,
-        max_step: Number | None = None,
-        breakpoints: np.typing.ArrayLike | None = None,
-    ) -> np.ndarray:
-        """The displacement ``x(t)`` from ``x(0) = x0``, ``x'(0) = v0`` under ``force``.
-
-        Exact closed forms for free motion, every force class and their sums; a
-        Python callable ``force(t)`` is integrated numerically (``solve_ivp``).
-        See :func:`oscillation.response.response`.
-
-        Parameters
-        ----------
-        t : array_like
-            Times ``>= 0`` (s); a scalar gives a scalar.
-        x0, v0 : number
-            The initial displacement (m) and velocity (m/s).
-        force : Force, optional
-            The driving force (N): a force class, a sum of them, or a Python callable ``f(t)``.
-        max_step : float, keyword-only
-            For a callable force only: the largest step of ``solve_ivp`` (no limit by
-            default).
-        breakpoints : array_like, keyword-only
-            For a callable force only: times (``>= 0``) where it jumps or starts a burst;
-            the integration restarts at each, so that no step straddles one.
-
-        Examples
-        --------
-        >>> Oscillator(1, 0, 1).response([0.0, 3.141592653589793], x0=2).round(12)
-        array([ 2., -2.])
-        """
-        from .response import response
-
-        return response(
-            self, t, x0=x0, v0=v0, force=force, max_step=max_step, breakpoints=breakpoints
-        )
-
-    def velocity(
-        self,
-        t: np.typing.ArrayLike,
-        x0: Number = 0,
-        v0: Number = 0,
-        force: Force | Callable[[float], float] | None = None,
-        *,
-        max_step: Number | None = None,
-        breakpoints: np.typing.ArrayLike | None = None,
-    ) -> np.ndarray:
-        """The velocity ``x'(t)``; see :meth:`response` and :func:`oscillation.response.velocity`.
-
-        Parameters
-        ----------
-        t : array_like
-            Times ``>= 0`` (s); a scalar gives a scalar.
-        x0, v0 : number
-            The initial displacement (m) and velocity (m/s).
-        force : Force, optional
-            The driving force (N), as in :meth:`response`.
-        max_step : float, keyword-only
-            As in :meth:`response` (callable forces only).
-        breakpoints : array_like, keyword-only
-            As in :meth:`response` (callable forces only).
-
-        Examples
-        --------
-        >>> Oscillator(1, 0, 1).velocity([0.0], x0=0, v0=3)
-        array([3.])
-        """
-        from .response import velocity
-
-        return velocity(
-            self, t, x0=x0, v0=v0, force=force, max_step=max_step, breakpoints=breakpoints
-        )
-
-    def steady_state(self, force: Harmonic) -> SteadyState:
-        """The periodic part of the response to a :class:`~oscillation.Harmonic` force.
-
-        See :func:`oscillation.response.steady_state`.
-
-        Parameters
-        ----------
-        force : Harmonic
-            The periodic force.
-
-        Examples
-        --------
-        >>> from oscillation import Harmonic
-        >>> round(Oscillator(1, 0.25, 4).steady_state(Harmonic(2, 2)).amplitude, 12)
-        4.0
-        """
-        from .response import steady_state
-
-        return steady_state(self, force)
-
-    # -- frequency domain (numpy, frequency.py) -------------------------------------
-    def frequency_response(self, omega: np.typing.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-        """``(|H(i w)|, arg H(i w))`` with the phase in ``[-pi, 0]``.
-
-        See :func:`oscillation.frequency.frequency_response`.
-
-        Parameters
-        ----------
-        omega : array_like
-            Angular frequencies ``>= 0`` (rad/s).
-
-        Examples
-        --------
-        >>> mag, phase = Oscillator(1, 0, 4).frequency_response([2.0])
-        >>> float(phase[0])
-        -1.5707963267948966
-        """
-        from .frequency import frequency_response
-
-        return frequency_response(self, omega)
-
-    def transmissibility(self, omega: np.typing.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-        """``(|T(i w)|, arg T(i w))`` of base excitation, ``T = (k + i r w) H(i w)``.
-
-        See :func:`oscillation.frequency.transmissibility`.
-
-        Parameters
-        ----------
-        omega : array_like
-            Angular frequencies ``>= 0`` (rad/s).
-
-        Examples
-        --------
-        >>> round(float(Oscillator(1, 0, 4).transmissibility(8**0.5)[0]), 12)  # 1 at sqrt(2) w0
-        1.0
-        """
-        from .frequency import transmissibility
-
-        return transmissibility(self, omega)
-
-    def peak_amplitude(self, F0: Number = 1) -> float:
-        """The largest steady-state amplitude ``max_w F0 |H(i w)|`` (``inf`` when ``r == 0``).
-
-        See :func:`oscillation.frequency.peak_amplitude`.
-
-        Parameters
-        ----------
-        F0 : number
-            The force amplitude (N).
-
-        Examples
-        --------
-        >>> round(Oscillator(1, 0.25, 4).peak_amplitude(2), 6)
-        4.007835
-        """
-        from .frequency import peak_amplitude
-
-        return peak_amplitude(self, F0)
-
-    def half_power_band(self) -> tuple[float, float]:
-        """The frequencies where ``|H(i w)|`` is its peak divided by ``sqrt(2)``.
-
-        See :func:`oscillation.frequency.half_power_band`.
-
-        Examples
-        --------
-        >>> lo, hi = Oscillator(1, 0.25, 4).half_power_band()
-        >>> round(hi - lo, 3)
-        0.25
-        """
-        from .frequency import half_power_band
-
-        return half_power_band(self)
-
-    def half_power_bandwidth(self) -> float:
-        """The width ``hi - lo`` of :meth:`half_power_band`, without cancellation.
-
-        See :func:`oscillation.frequency.half_power_bandwidth`; about ``r/m`` for light
-        damping.
-
-        Examples
-        --------
-        >>> Oscillator(1, 0.25, 4).half_power_bandwidth()
-        0.25
-        """
-        from .frequency import half_power_bandwidth
-
-        return half_power_bandwidth(self)
-
-    # -- step-response specifications and energy (numpy) ------------------------------
-    def step_info(
-        self,
-        amplitude: Number = 1,
-        settling: Number = 0.02,
-        rise: tuple[Number, Number] = (0.1, 0.9),
-    ) -> StepInfo:
-        """Rise time, settling time, overshoot, peak... of the step response, exactly.
-
-        python-control's definitions, from the closed-form response (not a grid).
-        See :func:`oscillation.stepinfo.step_info`.
-
-        Parameters
-        ----------
-        amplitude : number
-            The height of the step (N), nonzero.
-        settling : number
-            The settling band as a fraction of the steady state, in ``(0, 1)``.
-        rise : (number, number)
-            The two levels of the rise time, fractions of the steady state.
-
-        Examples
-        --------
-        >>> info = Oscillator(1, 0.4, 4).step_info()
-        >>> round(info.overshoot, 2), round(info.peak_time, 3)  # 100 exp(-0.1 pi / sqrt(0.99))
-        (72.92, 1.579)
-        """
-        from .stepinfo import step_info
-
-        return step_info(self, amplitude=amplitude, settling=settling, rise=rise)
-
-    def energy(
-        self,
-        t: np.typing.ArrayLike,
-        x0: Any = 0,
-        v0: Any = 0,
-        force: Force | None = None,
-    ) -> Energy:
-        """Kinetic, potential and dissipated energy and the work of the force on ``t``.
-
-        See :func:`oscillation.energy.energy`; ``t`` must be sorted and start at 0.
-
-        Parameters
-        ----------
-        t : array_like
-            Times, 1-D, sorted and starting at 0 (s).
-        x0, v0 : number
-            The initial displacement (m) and velocity (m/s).
-        force : Force, optional
-            The driving force (N).
-
-        Examples
-        --------
-        >>> e = Oscillator(1, 0.2, 1).energy([0.0, 1.0], x0=2)
-        >>> e.initial, bool(abs(e.potential[0] - 2.0) < 1e-15)
-        (2.0, True)
-        """
-        from .energy import energy
-
-        return energy(self, t, x0=x0, v0=v0, force=force)
-
-    # -- symbolic (sympy, symbolic.py) ------------------------------------------------
-    def equation(self, force: Any = None) -> Any:
-        """The equation of motion ``m x'' + r x' + k x = f(t)`` as a sympy ``Eq``.
-
-        See :func:`oscillation.symbolic.equation`.
-
-        Parameters
-        ----------
-        force : Force, optional
-            The driving force (N): a force class, a sum of them, or a sympy expression in ``t``.
-
-        Examples
-        --------
-        >>> Oscillator(1, 0, 1).equation()
-        Eq(x(t) + Derivative(x(t), (t, 2)), 0)
-        """
-        from .symbolic import equation
-
-        return equation(self, force)
-
-    def solve(self, x0: Any = 0, v0: Any = 0, force: Any = None) -> Any:
-        """The exact solution ``Eq(x(t), ...)``; exact for exact inputs.
-
-        See :func:`oscillation.symbolic.solve`.
-
-        Parameters
-        ----------
-        x0, v0 : number
-            The initial displacement (m) and velocity (m/s).
-        force : Force, optional
-            The driving force (N): a force class, a sum of them, or a sympy expression in ``t``.
-
-        Examples
-        --------
-        >>> Oscillator(1, 0, 1).solve(x0=2)
-        Eq(x(t), 2*cos(t))
-        """
-        from .symbolic import solve
-
-        return solve(self, x0=x0, v0=v0, force=force)
-
-    def transfer_function(self) -> Any:
-        """``H(s) = 1/(m s^2 + r s + k)`` as a sympy expression in ``oscillation.s``.
-
-        Examples
-        --------
-        >>> Oscillator(1, 3, 1).transfer_function()
-        1/(s**2 + 3*s + 1)
-        """
-        from .symbolic import transfer_function
-
-        return transfer_function(self)
-
-    # -- python-control (lti.py) --------------------------------------------------------
-    def to_control(self) -> Any:
-        """This system as a ``control.TransferFunction`` from force to displacement.
-
-        Examples
-        --------
-        >>> Oscillator(1, 3, 1).to_control().poles().real.round(6)
-        array([-2.618034, -0.381966])
-        """
-        from .lti import to_control
-
-        return to_control(self)
 
 
 def check_system(system: Any) -> Oscillator:
