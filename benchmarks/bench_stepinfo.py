@@ -19,7 +19,7 @@ import numpy as np
 from _timing import best_time, report
 
 import oscillation as osc
-from oscillation.response import _consts
+from oscillation._kernel import consts as _consts
 
 HERE = Path(__file__).resolve().parent
 TESTS = str(HERE.parent / "tests")  # tests/test_stepinfo.py: the mpmath reference

@@ -62,7 +62,7 @@ def test_heavy_packages_load_on_first_use():
 PARAMETERS = {"model", "forcing", "_numbers", "_optional", "_near_critical"}
 NUMERIC = {
     "response", "sampled", "frequency", "energy", "convergence", "stepinfo", "identify",
-    "superposition",
+    "superposition", "_kernel",
 }  # fmt: skip
 PICTURES = {
     "style", "_format", "drawing", "plots", "frequency_plots", "player", "animation", "sweeps",

@@ -6,17 +6,9 @@ with scipy's ``solve_ivp``, DOP853, ``rtol=1e-10``).
 
 How the numbers are kept:
 
-- The free motion from a state ``(X, V)`` is ``X phi0(tau) + V phi1(tau)``, with
-  ``phi1`` the impulse response times ``m``. The case is decided by the exact sign of
-  ``d = r^2 - 4 m k`` only. Underdamped: ``e^{-a tau}(P cos(w_d tau) + Q sin(w_d tau)/w_d)``
-  (one cosine with an amplitude and a phase when ``w_d >= a``); critical:
-  ``e^{-a tau}(P + Q tau)``; overdamped: ``e^{s1 tau}(P + Q (1 - e^{-2 g tau})/(2 g))``
-  with the slow root ``s1 = -w0^2/(a + g)`` and ``expm1``: no difference of two
-  nearly equal roots, no overflow, smooth in ``d`` up to ``d = 0``.
-- A step's response is ``Psi(tau) = integral of phi1``. Next to critical damping it is
-  ``1 - phi0`` written as a sum of terms of one sign (with series for small
-  arguments, so narrow pulses keep their digits); far overdamped it is
-  ``(expm1(s1 tau)/s1 - expm1(s2 tau)/s2)/(s1 - s2)``.
+- The free motion ``X phi0 + V phi1``, the step response ``Psi / m`` and the ramp
+  response ``Psi2 / m`` are the stable basis functions of :mod:`oscillation._kernel`
+  (the case decided by the exact sign of ``d = r^2 - 4 m k`` only).
 - A pulse is never two subtracted steps: after the pulse the motion is free motion
   from the state it left, ``(strength/(width m)) (Psi(width), phi1(width))``. The
   steps of a force are summed into one piecewise-constant force carried from step to
@@ -40,11 +32,11 @@ import itertools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import lru_cache
 from typing import Any
 
 import numpy as np
 
+from ._kernel import Consts, check_horizon, consts, fastest, free_v, free_x, phi1, psi
 from ._numbers import Number, as_array, check_number, exact
 from .forcing import (
     Force,
@@ -58,6 +50,7 @@ from .forcing import (
     unknown_term,
 )
 from .model import Oscillator, check_system
+from .sampled import piecewise, sampled_pieces
 
 __all__ = ["SteadyState", "response", "steady_state", "velocity"]
 
@@ -65,179 +58,6 @@ __all__ = ["SteadyState", "response", "steady_state", "velocity"]
 # -- validation --------------------------------------------------------------------
 def _finish(out: np.ndarray, scalar: bool) -> np.ndarray:
     return out[()] if scalar else out
-
-
-# -- constants of one oscillator ---------------------------------------------------
-@dataclass(frozen=True)
-class _Consts:
-    m: float
-    r: float
-    k: float
-    a: float  # r / (2 m)
-    w0sq: float  # k / m
-    case: str  # "ap" (underdamped, amplitude-phase), "under", "crit", "over"
-    wd: float  # damped frequency (d < 0)
-    g: float  # sqrt(d) / (2 m) (d > 0)
-    s1: float  # slow root -w0^2 / (a + g) (d >= 0)
-    s2: float  # fast root -(a + g) (d >= 0)
-
-
-@lru_cache(maxsize=256)
-def _consts(system: Oscillator) -> _Consts:
-    m, r, k = system.floats
-    a = r / (2.0 * m)
-    w0sq = k / m
-    wd = g = 0.0
-    s1 = s2 = -a
-    if system.exact.sign < 0:  # also every undamped system: d = -4 m k
-        wd = system.damped_frequency
-        case = "ap" if wd >= a else "under"
-    elif system.exact.sign == 0:
-        case = "crit"
-    else:
-        g = math.sqrt(float(system.exact.discriminant)) / (2.0 * m)
-        s2 = -(a + g)
-        s1 = -w0sq / (a + g)
-        case = "over"
-    return _Consts(m, r, k, a, w0sq, case, wd, g, s1, s2)
-
-
-def _fastest(c: _Consts) -> float:
-    return max(math.sqrt(c.w0sq), -c.s2, c.wd)
-
-
-def _check_horizon(flat: np.ndarray, rates: list[float]) -> None:
-    """Refuse ``t`` with ``rate * t > 1e300``: the phase has no digit left long before."""
-    if flat.size:
-        rate = max(rates)
-        tmax = float(flat.max())
-        if tmax * rate > 1e300:
-            raise ValueError(
-                f"t must be below 1e300 / {rate:.6g} (the system's fastest rate) so that "
-                f"rate * t stays finite, got {tmax!r}"
-            )
-
-
-# -- the free-motion basis ---------------------------------------------------------
-def _basis(c: _Consts, tau: np.ndarray, p: float, q: float) -> np.ndarray:
-    """``e^{-a tau}(p cos(w_d tau) + q sin(w_d tau)/w_d)`` and its critical/overdamped forms.
-
-    Overdamped: ``e^{s1 tau}(p + q (1 - e^{-2 g tau})/(2 g))``.
-    """
-    if c.case == "ap":  # one sinusoid: absolute error ~ eps * amplitude, and fast
-        b = q / c.wd
-        amp = math.hypot(p, b)
-        arg = np.multiply(tau, c.wd)
-        if abs(p) >= abs(b):  # p cos + b sin = amp cos(y - atan2(b, p))
-            arg -= math.atan2(b, p)
-            out = np.cos(arg, out=arg)
-        else:  # = amp sin(y + atan2(p, b)): exact at tau = 0 either way
-            arg += math.atan2(p, b)
-            out = np.sin(arg, out=arg)
-        if c.a != 0.0:
-            decay = np.multiply(tau, -c.a)
-            np.exp(decay, out=decay)
-            out *= decay
-        out *= amp
-        return out
-    if c.case == "under":
-        arg = tau * c.wd
-        return np.exp(-c.a * tau) * (p * np.cos(arg) + (q / c.wd) * np.sin(arg))
-    if c.case == "crit":
-        return p * np.exp(-c.a * tau) + q * (tau * np.exp(-c.a * tau))
-    frac = -np.expm1((-2.0 * c.g) * tau) / (2.0 * c.g)
-    return np.exp(c.s1 * tau) * (p + q * frac)
-
-
-def _free_x(c: _Consts, tau: np.ndarray, x: float, v: float) -> np.ndarray:
-    if c.case == "over":
-        return _basis(c, tau, x, v - c.s1 * x)
-    return _basis(c, tau, x, v + c.a * x)
-
-
-def _free_v(c: _Consts, tau: np.ndarray, x: float, v: float) -> np.ndarray:
-    if c.case == "over":
-        if c.g > 0.5 * c.a:  # far from critical: the two exponentials, no late cancellation
-            # v = [s1 (v - s2 x) e^{s1 tau} - s2 (v - s1 x) e^{s2 tau}] / (s1 - s2)
-            slow = np.exp(c.s1 * tau)
-            fast = np.exp((-2.0 * c.g) * tau)
-            fast *= -c.s2 * (v - c.s1 * x)
-            fast += c.s1 * (v - c.s2 * x)
-            fast *= slow
-            fast /= 2.0 * c.g
-            return fast
-        return _basis(c, tau, v, c.s2 * (v - c.s1 * x))
-    return _basis(c, tau, v, -(c.a * v + c.w0sq * x))
-
-
-def _phi1(c: _Consts, tau: np.ndarray) -> np.ndarray:
-    """``phi1`` with full relative accuracy (also for tiny ``tau``: narrow pulses)."""
-    if c.case in ("ap", "under"):
-        return np.exp(-c.a * tau) * (np.sin(tau * c.wd) / c.wd)
-    return _basis(c, tau, 0.0, 1.0)
-
-
-# -- series for small arguments ----------------------------------------------------
-# 1 - e^{-x}(1 + x) = x^2 sum_j (-1)^j (j+1)/(j+2)! x^j
-_F2 = tuple((-1) ** j * (j + 1) / math.factorial(j + 2) for j in range(22))
-# 1 - sin(y)/y = y^2 sum_j (-1)^j y^(2j)/(2j+3)!, and sinh(y)/y - 1 without the signs
-_SINC = tuple(1.0 / math.factorial(2 * j + 3) for j in range(11))
-_SINC_ALT = tuple((-1) ** j * c for j, c in enumerate(_SINC))
-
-
-def _horner(coeffs: tuple[float, ...], x: np.ndarray) -> np.ndarray:
-    acc = np.full_like(x, coeffs[-1])
-    for c in coeffs[-2::-1]:
-        acc *= x
-        acc += c
-    return acc
-
-
-def _one_minus_exp_poly(x: np.ndarray) -> np.ndarray:
-    """``1 - e^{-x}(1 + x)`` for ``x >= 0``, with full relative accuracy."""
-    out = np.empty_like(x)
-    small = x < 1.0
-    xs = x[small]
-    out[small] = xs * xs * _horner(_F2, xs)
-    xl = x[~small]
-    out[~small] = -np.expm1(-xl) - xl * np.exp(-xl)
-    return out
-
-
-def _sinc_defect(y: np.ndarray) -> np.ndarray:
-    """``1 - sin(y)/y`` for ``y >= 0``, with its series for small ``y``."""
-    out = np.empty_like(y)
-    small = y < 1.0
-    y2 = y[small] ** 2
-    out[small] = y2 * _horner(_SINC_ALT, y2)
-    yl = y[~small]
-    out[~small] = 1.0 - np.sin(yl) / yl
-    return out
-
-
-def _psi(c: _Consts, tau: np.ndarray) -> np.ndarray:
-    """``Psi(tau) = integral_0^tau phi1``: the displacement under a unit force divided by m."""
-    if c.case == "over" and c.g > 0.5 * c.a:
-        return (np.expm1(c.s1 * tau) / c.s1 - np.expm1(c.s2 * tau) / c.s2) / (2.0 * c.g)
-    x = c.a * tau
-    total = _one_minus_exp_poly(x)
-    if c.case in ("ap", "under"):
-        half = np.sin(0.5 * c.wd * tau)
-        total += 2.0 * np.exp(-x) * half * half
-        if c.a != 0.0:
-            total += x * np.exp(-x) * _sinc_defect(c.wd * tau)
-    elif c.case == "over":  # next to critical: g <= a/2, so the first term dominates
-        y = c.g * tau
-        cosh_part = np.exp(-0.5 * (x - y)) * -np.expm1(-y)
-        total -= 0.5 * cosh_part * cosh_part
-        sinh_part = np.empty_like(y)
-        small = y < 1.0
-        ys = y[small]
-        sinh_part[small] = np.exp(-x[small]) * (ys * ys) * _horner(_SINC, ys * ys)
-        yl, xl = y[~small], x[~small]
-        sinh_part[~small] = np.exp(-(xl - yl)) * -np.expm1(-2.0 * yl) / (2.0 * yl) - np.exp(-xl)
-        total -= x * sinh_part
-    return total / c.w0sq
 
 
 # -- harmonic forcing --------------------------------------------------------------
@@ -271,7 +91,7 @@ def _phasor(force: Harmonic) -> complex:
 
 
 def _harmonic(
-    system: Oscillator, c: _Consts, force: Harmonic, t: np.ndarray, want: str
+    system: Oscillator, c: Consts, force: Harmonic, t: np.ndarray, want: str
 ) -> np.ndarray:
     w, detune, wd2_minus_w2 = _harmonic_numbers(system, force)
     cf = _phasor(force)  # f = Re[cf e^{iwt}]
@@ -304,9 +124,9 @@ def _harmonic(
         xs, vs = ch.real, -w * ch.imag  # steady state and its velocity at t = 0
         amp, phase = abs(ch), math.atan2(ch.imag, ch.real)
         if want == "x":
-            out[far] = amp * np.cos(w * tf + phase) + _free_x(c, tf, -xs, -vs)
+            out[far] = amp * np.cos(w * tf + phase) + free_x(c, tf, -xs, -vs)
         else:
-            out[far] = -w * amp * np.sin(w * tf + phase) + _free_v(c, tf, -xs, -vs)
+            out[far] = -w * amp * np.sin(w * tf + phase) + free_v(c, tf, -xs, -vs)
     return out
 
 
@@ -314,9 +134,7 @@ def _harmonic(
 def _closed_form(
     system: Oscillator, t: np.ndarray, x0: float, v0: float, force: Force | None, want: str
 ) -> np.ndarray:
-    from .sampled import _piecewise, _sampled_pieces
-
-    c = _consts(system)
+    c = consts(system)
     m = c.m
     free: dict[float, list[float]] = {0.0: [x0, v0]}
     steps: dict[float, float] = {}
@@ -334,7 +152,7 @@ def _closed_form(
                 at, width = float(term.at), float(term.width)
                 h = float(term.strength) / width / m
                 edge = np.array([width])
-                after = (h * float(_psi(c, edge)[0]), h * float(_phi1(c, edge)[0]))
+                after = (h * float(psi(c, edge)[0]), h * float(phi1(c, edge)[0]))
                 pulses.append((at, width, h, after))
             case Harmonic():
                 harmonics.append(term)
@@ -344,9 +162,9 @@ def _closed_form(
                 raise unknown_term(term)
 
     flat = t.reshape(-1)
-    _check_horizon(flat, [_fastest(c)] + [float(h.omega) for h in harmonics])
+    check_horizon(flat, [fastest(c)] + [float(h.omega) for h in harmonics])
     out: np.ndarray | None = None
-    basis = _free_x if want == "x" else _free_v
+    basis = free_x if want == "x" else free_v
 
     def add(at: float, fn: Callable[[np.ndarray], np.ndarray]) -> None:
         nonlocal out
@@ -367,14 +185,14 @@ def _closed_form(
     if len(steps) == 1:  # one step: its response directly, with no pieces to look up
         ((at, amplitude),) = steps.items()
         if amplitude != 0.0:
-            forced = _psi if want == "x" else _phi1
+            forced = psi if want == "x" else phi1
             add(at, lambda tau: (amplitude / m) * forced(c, tau))
     elif steps:  # one piecewise-constant force: a step that cancels leaves free motion
         knots = np.array(sorted(steps))
         level = np.cumsum([steps[at] for at in knots])
-        out += _piecewise(c, knots, level, np.zeros_like(level), flat, want)
+        out += piecewise(c, knots, level, np.zeros_like(level), flat, want)
     for term in sampled:
-        out += _piecewise(c, term.times, *_sampled_pieces(term.times, term.values), flat, want)
+        out += piecewise(c, term.times, *sampled_pieces(term.times, term.values), flat, want)
     for at, width, height, (xw, vw) in pulses:
         if height == 0.0:
             continue
@@ -382,7 +200,7 @@ def _closed_form(
         tau = flat - at
         during = (tau >= 0.0) & (tau < width)
         if during.any():
-            out[during] += height * (_psi if want == "x" else _phi1)(c, tau[during])
+            out[during] += height * (psi if want == "x" else phi1)(c, tau[during])
         later = tau >= width
         if later.any():
             out[later] += basis(c, tau[later] - width, xw, vw)
@@ -673,7 +491,7 @@ class SteadyState:
         array([-1.])
         """
         arr, scalar = as_array("t", t)
-        _check_horizon(arr.reshape(-1), [self.omega])
+        check_horizon(arr.reshape(-1), [self.omega])
         return _finish(self.amplitude * np.cos(self.omega * arr + self.phase), scalar)
 
     def velocity(self, t: np.typing.ArrayLike) -> np.ndarray:
@@ -693,7 +511,7 @@ class SteadyState:
         """
         arr, scalar = as_array("t", t)
         w = self.omega
-        _check_horizon(arr.reshape(-1), [w])
+        check_horizon(arr.reshape(-1), [w])
         return _finish(-w * self.amplitude * np.sin(w * arr + self.phase), scalar)
 
     def transient(self, t: np.typing.ArrayLike, x0: Number = 0, v0: Number = 0) -> np.ndarray:
@@ -722,9 +540,9 @@ class SteadyState:
         x = float(check_number("x0", x0)) - xs
         v = float(check_number("v0", v0)) - vs
         flat = arr.reshape(-1)
-        c = _consts(self.system)
-        _check_horizon(flat, [_fastest(c)])
-        out = _free_x(c, flat, x, v).reshape(arr.shape)
+        c = consts(self.system)
+        check_horizon(flat, [fastest(c)])
+        out = free_x(c, flat, x, v).reshape(arr.shape)
         return _finish(out, scalar)
 
     def expr(self) -> Any:

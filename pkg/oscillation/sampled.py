@@ -1,6 +1,7 @@
 """Exact responses to piecewise-linear forces: :class:`~oscillation.Sampled`, sums of steps.
 
-numpy only; :func:`oscillation.response.response` calls it. A piecewise-linear force
+numpy only; :func:`oscillation.response.response` calls :func:`piecewise` and
+:func:`sampled_pieces`. A piecewise-linear force
 is given by knots ``T_0 < T_1 < ... < T_{n-1}`` and, on each piece
 ``[T_j, T_{j+1})``, ``f(T_j + tau) = f_j + s_j tau`` (the last piece lasts for ever:
 ``f = s = 0`` after a sampled force, the total height after a sum of steps). From rest
@@ -10,16 +11,9 @@ at ``T_0``, the state ``(X_j, V_j)`` at each knot is carried to the next exactly
     V_{j+1} = X_j phi0'(h) + V_j phi1'(h) + (f_j phi1(h) + s_j Psi(h)) / m
 
 with ``h = T_{j+1} - T_j``, and between knots the same formulas with ``tau`` for ``h``
-give ``x(t)``, ``x'(t)`` from the piece's start state. ``phi0``, ``phi1`` and ``Psi``
-(the step response times ``m``) are :mod:`oscillation.response`'s stable basis
-functions; ``Psi2``, the integral of ``Psi`` (the ramp response times ``m``), is here:
-
-- for ``tau max(|s2|, a + w0) < 1`` its Taylor series (from the recursion of the
-  impulse response's coefficients), with full relative accuracy for narrow pieces;
-- far overdamped (``g > a/2``): ``(G(s1) - G(s2)) / (s1 - s2)`` with
-  ``G(s) = (expm1(s tau) - s tau) / s^2``, no stiff cancellation;
-- otherwise ``(tau - phi1 - 2 a Psi) / w0^2`` (integrate the equation of ``Psi`` once),
-  which cancels at most a few digits there.
+give ``x(t)``, ``x'(t)`` from the piece's start state. ``phi0``, ``phi1``, ``Psi``
+(the step response times ``m``) and ``Psi2`` (its integral, the ramp response times
+``m``) are the stable basis functions of :mod:`oscillation._kernel`.
 
 No difference of two large responses is ever formed: a force that returns to zero
 leaves free motion from the state it left, as a :class:`~oscillation.Pulse` does, so
@@ -32,62 +26,16 @@ evaluation on the output times is vectorized: 1e5 samples take tens of milliseco
 from __future__ import annotations
 
 import math
-from functools import lru_cache
 
 import numpy as np
 
-from .response import _Consts, _free_v, _free_x, _horner, _phi1, _psi
+from ._kernel import Consts, free_v, free_x, phi1, psi, psi2
 
 __all__: list[str] = []
 
-_TERMS = 24
 
-
-@lru_cache(maxsize=64)
-def _psi2_series(c: _Consts) -> tuple[float, ...]:
-    """Coefficients ``b_j`` of ``Psi2(tau) = tau^3 sum_j b_j tau^j``.
-
-    ``phi1 = sum_n c_n tau^n`` with ``c_0 = 0``, ``c_1 = 1`` and
-    ``c_{n+2} = -(2 a (n+1) c_{n+1} + w0^2 c_n) / ((n+1)(n+2))``; ``Psi2`` integrates it twice.
-    """
-    coef = [0.0, 1.0]
-    for n in range(_TERMS):
-        coef.append(-(2.0 * c.a * (n + 1) * coef[n + 1] + c.w0sq * coef[n]) / ((n + 1) * (n + 2)))
-    return tuple(coef[j + 1] / ((j + 2) * (j + 3)) for j in range(_TERMS))
-
-
-_G_SERIES = tuple(1.0 / math.factorial(n + 2) for n in range(20))
-
-
-def _g(s: float, tau: np.ndarray) -> np.ndarray:
-    """``G(s, tau) = (expm1(s tau) - s tau) / s^2``, with its series for ``|s| tau < 1``."""
-    out = np.empty_like(tau)
-    small = tau * abs(s) < 1.0
-    ts = tau[small]
-    out[small] = ts * ts * _horner(_G_SERIES, s * ts)
-    tl = tau[~small]
-    out[~small] = (np.expm1(s * tl) - s * tl) / (s * s)
-    return out
-
-
-def _psi2(c: _Consts, tau: np.ndarray) -> np.ndarray:
-    """``Psi2(tau) = integral_0^tau Psi``: the displacement under the force ``m tau`` from rest."""
-    out = np.empty_like(tau)
-    rate = max(-c.s2, c.a + math.sqrt(c.w0sq))
-    small = tau * rate < 1.0
-    ts = tau[small]
-    out[small] = ts**3 * _horner(_psi2_series(c), ts)
-    tl = tau[~small]
-    if tl.size:
-        if c.case == "over" and c.g > 0.5 * c.a:
-            out[~small] = (_g(c.s1, tl) - _g(c.s2, tl)) / (2.0 * c.g)
-        else:
-            out[~small] = (tl - _phi1(c, tl) - 2.0 * c.a * _psi(c, tl)) / c.w0sq
-    return out
-
-
-def _states(
-    c: _Consts, knots: np.ndarray, level: np.ndarray, slope: np.ndarray
+def states(
+    c: Consts, knots: np.ndarray, level: np.ndarray, slope: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """``(X_j, V_j)`` at every knot, from rest at the first (forces in N, slopes in N/s)."""
     n = knots.size
@@ -101,12 +49,12 @@ def _states(
     lengths, which = np.unique(h, return_inverse=True)
     if lengths.size > h.size // 4:
         lengths, which = h, slice(None)
-    psi, psi2, phi1 = (fn(c, lengths)[which] for fn in (_psi, _psi2, _phi1))
+    p1, p2, q1 = (fn(c, lengths)[which] for fn in (psi, psi2, phi1))
     f, sl = level[:-1], slope[:-1]
-    ux = (f * psi + sl * psi2) / c.m
-    uv = (f * phi1 + sl * psi) / c.m
-    a, b = _free_x(c, lengths, 1.0, 0.0)[which], _free_x(c, lengths, 0.0, 1.0)[which]
-    cc, d = _free_v(c, lengths, 1.0, 0.0)[which], _free_v(c, lengths, 0.0, 1.0)[which]
+    ux = (f * p1 + sl * p2) / c.m
+    uv = (f * q1 + sl * p1) / c.m
+    a, b = free_x(c, lengths, 1.0, 0.0)[which], free_x(c, lengths, 0.0, 1.0)[which]
+    cc, d = free_v(c, lengths, 1.0, 0.0)[which], free_v(c, lengths, 0.0, 1.0)[which]
     xs[1:], vs[1:] = _affine_scan(a, b, cc, d, ux, uv)
     return xs, vs
 
@@ -164,8 +112,8 @@ def _affine_scan(
     return ys_x, ys_v
 
 
-def _piecewise(
-    c: _Consts,
+def piecewise(
+    c: Consts,
     knots: np.ndarray,
     level: np.ndarray,
     slope: np.ndarray,
@@ -176,7 +124,7 @@ def _piecewise(
 
     ``t`` is a flat float array; before the first knot the response is 0.
     """
-    xs, vs = _states(c, knots, level, slope)
+    xs, vs = states(c, knots, level, slope)
     out = np.zeros_like(t)
     j = np.searchsorted(knots, t, side="right") - 1
     inside = j >= 0
@@ -193,7 +141,7 @@ def _piecewise(
 
 
 def _inside(
-    c: _Consts,
+    c: Consts,
     xs: np.ndarray,
     vs: np.ndarray,
     level: np.ndarray,
@@ -205,24 +153,24 @@ def _inside(
     """The response at ``tau > 0`` into piece ``j``, from the piece's start state."""
     f, sl = level[j], slope[j]
     ramps = bool(np.any(sl))
-    free = _free_x if want == "x" else _free_v
+    free = free_x if want == "x" else free_v
     if (j == j[0]).all():  # one piece (a single step, say): one free motion, or none from rest
         x, v = float(xs[j[0]]), float(vs[j[0]])
         part = free(c, tau, x, v) if x or v else 0.0
     else:
         part = xs[j] * free(c, tau, 1.0, 0.0) + vs[j] * free(c, tau, 0.0, 1.0)
     if want == "x":
-        forced = f * _psi(c, tau)
+        forced = f * psi(c, tau)
         if ramps:
-            forced += sl * _psi2(c, tau)
+            forced += sl * psi2(c, tau)
     else:
-        forced = f * _phi1(c, tau)
+        forced = f * phi1(c, tau)
         if ramps:
-            forced += sl * _psi(c, tau)
+            forced += sl * psi(c, tau)
     return part + forced / c.m
 
 
-def _sampled_pieces(times: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def sampled_pieces(times: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``(level, slope)`` per knot of a sampled force: linear pieces, then 0 after the last."""
     level = values.copy()
     level[-1] = 0.0
