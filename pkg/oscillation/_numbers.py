@@ -21,6 +21,7 @@ __all__ = [
     "exact",
     "exact_float",
     "exact_sqrt",
+    "fmt",
     "is_exact",
     "is_sympy",
     "sign",
@@ -401,3 +402,36 @@ def as_typed(value: Fraction | Any, inputs: tuple[Number, ...]) -> Number:
     if whole and all(isinstance(v, int) for v in inputs):
         return int(value)
     return value
+
+
+def fmt(value: Any) -> str:
+    """A number as a reader writes it: ``1/5``, ``0.25``, ``3``, multiples of pi as ``π``.
+
+    Parameters
+    ----------
+    value : int, float, Fraction or sympy number
+        The number.
+
+    Returns
+    -------
+    str
+        Fractions as ``p/q``, sympy numbers with ``pi`` written ``π``, floats that are
+        integer multiples of pi as ``π`` or ``nπ``, other numbers in ``%g`` form.
+
+    Examples
+    --------
+    >>> import math
+    >>> fmt(Fraction(1, 5)), fmt(0.25), fmt(3.0)
+    ('1/5', '0.25', '3')
+    >>> fmt(math.pi), fmt(2 * math.pi), fmt(1.41), fmt(Fraction(-1, 2))
+    ('π', '2π', '1.41', '-1/2')
+    """
+    if isinstance(value, Fraction):
+        return str(value)
+    if type(value).__module__.startswith("sympy"):
+        return str(value).replace("pi", "π")
+    v = float(value)
+    if v != 0 and math.isclose(v / math.pi, round(v / math.pi), abs_tol=1e-12):
+        n = round(v / math.pi)
+        return "π" if n == 1 else f"{n}π"
+    return f"{v:g}"

@@ -24,7 +24,7 @@ import sys
 from dataclasses import KW_ONLY, dataclass
 from typing import TYPE_CHECKING, Any
 
-from ._numbers import Number, as_array, check_number, is_sympy
+from ._numbers import Number, as_array, check_number, fmt, is_sympy
 
 if TYPE_CHECKING:
     import numpy as np
@@ -36,17 +36,24 @@ __all__ = [
     "Harmonic",
     "Impulse",
     "Pulse",
+    "Ramp",
     "Sampled",
     "Step",
 ]
 
 
+def _is_number(value: object) -> bool:
+    """Whether ``value`` is a real number (not a bool): written by ``fmt`` in texts."""
+    if isinstance(value, bool):
+        return False
+    return isinstance(value, numbers.Real) or (
+        is_sympy(value) and bool(getattr(value, "is_number", False))
+    )
+
+
 def _check_factor(factor: object) -> Number:
     """``factor`` if it is a real number (not a bool, a string, a force or an array)."""
-    if isinstance(factor, bool) or not (
-        isinstance(factor, numbers.Real)
-        or (is_sympy(factor) and getattr(factor, "is_number", False))
-    ):
+    if not _is_number(factor):
         raise TypeError(
             f"a force can only be multiplied by a real number, got the factor {factor!r} "
             f"({type(factor).__name__})"
@@ -154,6 +161,35 @@ class Force:
     def _values(self, t: np.ndarray) -> np.ndarray:  # pragma: no cover - overridden
         raise NotImplementedError
 
+    def __str__(self) -> str:
+        """The force as a reader writes it; for a class of its own, its name and fields.
+
+        Each force class of this module writes its formula (``5 δ(t − π)``); any other
+        subclass is written from its dataclass fields, numbers by
+        :func:`~oscillation._numbers.fmt`.
+
+        Examples
+        --------
+        >>> from dataclasses import dataclass
+        >>> @dataclass(frozen=True)
+        ... class Wind(Force):
+        ...     speed: float = 3.0
+        >>> str(Wind())
+        'Wind(speed=3)'
+        >>> str(Step(2) + Wind(0.5))
+        '2 u(t − 0) + Wind(speed=0.5)'
+        """
+        name = type(self).__name__
+        if not dataclasses.is_dataclass(self):
+            return f"{name}()"
+        shown = []
+        for field in dataclasses.fields(self):
+            if field.repr:
+                value = getattr(self, field.name)
+                text = fmt(value) if _is_number(value) else repr(value)
+                shown.append(f"{field.name}={text}")
+        return f"{name}({', '.join(shown)})"
+
 
 @dataclass(frozen=True)
 class Impulse(Force):
@@ -171,6 +207,8 @@ class Impulse(Force):
     >>> import math
     >>> Impulse(5, at=math.pi)
     Impulse(strength=5, at=3.141592653589793)
+    >>> print(Impulse(5, at=math.pi))
+    5 δ(t − π)
     """
 
     strength: Number = 1
@@ -180,6 +218,9 @@ class Impulse(Force):
     def __post_init__(self) -> None:
         check_number("strength", self.strength)
         check_number("at", self.at, nonnegative=True)
+
+    def __str__(self) -> str:
+        return f"{fmt(self.strength)} δ(t − {fmt(self.at)})"
 
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
@@ -207,6 +248,8 @@ class Pulse(Force):
     --------
     >>> Pulse(2, width=0.5, at=3).height
     4.0
+    >>> print(Pulse(2, width=0.5, at=3))
+    2 δ_ε(t − 3), ε = 0.5
     >>> Pulse(width=-1, at=3)
     Traceback (most recent call last):
     ...
@@ -233,6 +276,9 @@ class Pulse(Force):
         12.0
         """
         return float(self.strength) / float(self.width)
+
+    def __str__(self) -> str:
+        return f"{fmt(self.strength)} δ_ε(t − {fmt(self.at)}), ε = {fmt(self.width)}"
 
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
@@ -262,6 +308,8 @@ class Step(Force):
     array([0., 3.])
     >>> (Step(2) - Step(2, at=1))([0.5, 1.5])
     array([2., 0.])
+    >>> print(Step(2) - Step(2, at=1))
+    2 u(t − 0) − 2 u(t − 1)
     """
 
     amplitude: Number = 1
@@ -272,10 +320,61 @@ class Step(Force):
         check_number("amplitude", self.amplitude)
         check_number("at", self.at, nonnegative=True)
 
+    def __str__(self) -> str:
+        return f"{fmt(self.amplitude)} u(t − {fmt(self.at)})"
+
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
 
         return np.where(t >= float(self.at), float(self.amplitude), 0.0)
+
+
+@dataclass(frozen=True)
+class Ramp(Force):
+    """A force growing linearly from ``at``: ``slope * (t - at) * u(t - at)``.
+
+    Parameters
+    ----------
+    slope : number
+        Its rate of growth (N/s).
+    at : number, keyword-only
+        When it starts, ``at >= 0``.
+
+    A difference of ramps, ``Ramp(1) - Ramp(1, at=2)``, is a force that rises and then
+    stays constant; as for steps, the numeric layer carries the state from knot to knot
+    and never subtracts two growing ramp responses.
+
+    Examples
+    --------
+    >>> Ramp(2, at=1)([0.0, 1.0, 2.5])
+    array([0., 0., 3.])
+    >>> (Ramp(1) - Ramp(1, at=2))([1.0, 3.0, 10.0])
+    array([1., 2., 2.])
+    >>> print(Ramp(2, at=1))
+    2 (t − 1) u(t − 1)
+    >>> Ramp(at=-1)
+    Traceback (most recent call last):
+    ...
+    ValueError: at must be non-negative, got -1
+    """
+
+    slope: Number = 1
+    _: KW_ONLY
+    at: Number = 0
+
+    def __post_init__(self) -> None:
+        check_number("slope", self.slope)
+        check_number("at", self.at, nonnegative=True)
+
+    def __str__(self) -> str:
+        at = fmt(self.at)
+        return f"{fmt(self.slope)} (t − {at}) u(t − {at})"
+
+    def _values(self, t: np.ndarray) -> np.ndarray:
+        import numpy as np
+
+        at = float(self.at)
+        return np.where(t >= at, float(self.slope) * (t - at), 0.0)
 
 
 @dataclass(frozen=True)
@@ -301,6 +400,10 @@ class Harmonic(Force):
     >>> import math
     >>> Harmonic(2, 1, phase=math.pi / 3)(0.0).round(12)  # 2 cos(pi/3)
     np.float64(1.0)
+    >>> print(Harmonic(2, 2, kind="sin"))
+    2 sin(2t)
+    >>> print(Harmonic(1, 3, phase=-math.pi / 2))
+    1 cos(3t − 1.5708)
     >>> Harmonic(2, 2, kind="tan")
     Traceback (most recent call last):
     ...
@@ -319,6 +422,13 @@ class Harmonic(Force):
         if self.kind not in ("cos", "sin"):
             raise ValueError(f"kind must be 'cos' or 'sin', got {self.kind!r}")
         check_number("phase", self.phase)
+
+    def __str__(self) -> str:
+        shift = ""
+        if self.phase != 0:
+            phase = fmt(self.phase)
+            shift = f" − {phase[1:]}" if phase.startswith("-") else f" + {phase}"
+        return f"{fmt(self.amplitude)} {self.kind}({fmt(self.omega)}t{shift})"
 
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
@@ -340,6 +450,9 @@ class ForceSum(Force):
     --------
     >>> (Step() + Impulse(at=2)).terms
     (Step(amplitude=1, at=0), Impulse(strength=1, at=2))
+    >>> import sympy
+    >>> print(Harmonic(2, 2, phase=sympy.pi / 3) - Harmonic(1, 3) + Impulse(at=2))
+    2 cos(2t + π/3) − 1 cos(3t) + 1 δ(t − 2)
     """
 
     parts: tuple[Force, ...]
@@ -363,6 +476,13 @@ class ForceSum(Force):
 
     def _scaled(self, factor: Number) -> ForceSum:
         return ForceSum(tuple(term._scaled(factor) for term in self.parts))
+
+    def __str__(self) -> str:
+        texts = [str(term) for term in self.parts]
+        text = texts[0]
+        for part in texts[1:]:  # a negative term is subtracted: "u(t − 0) − 1 u(t − 2)"
+            text += f" − {part[1:]}" if part.startswith("-") else f" + {part}"
+        return text
 
 
 def _samples(name: str, value: Any) -> np.ndarray:
@@ -409,6 +529,8 @@ class Sampled(Force):
     array([1., 2., 2., 0.])
     >>> 2 * f == Sampled([0, 1, 2], [0.0, 4.0, 4.0])
     True
+    >>> print(Sampled([0, 0.5, 2], [1, 2, 0]))
+    sampled force (3 samples on [0, 2])
     >>> Sampled([0, 1, 1], [1, 2, 3])
     Traceback (most recent call last):
     ...
@@ -457,6 +579,10 @@ class Sampled(Force):
         t0, t1 = float(self.times[0]), float(self.times[-1])
         return f"Sampled(<{self.times.size} samples on [{t0!r}, {t1!r}]>)"
 
+    def __str__(self) -> str:
+        t0, t1 = fmt(self.times[0]), fmt(self.times[-1])
+        return f"sampled force ({self.times.size} samples on [{t0}, {t1}])"
+
     def _scaled(self, factor: Number) -> Sampled:
         return Sampled(self.times, float(factor) * self.values)
 
@@ -467,13 +593,14 @@ class Sampled(Force):
         return np.where(inside, np.interp(t, self.times, self.values), 0.0)
 
 
-ELEMENTARY: tuple[type[Force], ...] = (Impulse, Pulse, Step, Harmonic, Sampled)
+ELEMENTARY: tuple[type[Force], ...] = (Impulse, Pulse, Step, Ramp, Harmonic, Sampled)
 """The force classes with closed-form responses; every term of a force must be one."""
 
 _SIZE: dict[type[Force], str] = {
     Impulse: "strength",
     Pulse: "strength",
     Step: "amplitude",
+    Ramp: "slope",
     Harmonic: "amplitude",
 }
 """The field that scaling multiplies, for each class that scales by ``replace``."""
@@ -485,8 +612,8 @@ def unknown_term(term: object) -> TypeError:
     Examples
     --------
     >>> print(unknown_term("wind"))
-    force must be a known force class (Impulse, Pulse, Step, Harmonic, Sampled) or a sum
-    of them, got the term 'wind' (str)
+    force must be a known force class (Impulse, Pulse, Step, Ramp, Harmonic, Sampled) or a
+    sum of them, got the term 'wind' (str)
     """
     names = ", ".join(cls.__name__ for cls in ELEMENTARY)
     return TypeError(
@@ -530,8 +657,8 @@ def check_force(
     >>> check_force("Step()")
     Traceback (most recent call last):
     ...
-    TypeError: force must be a Force (Impulse, Pulse, Step, Harmonic, Sampled or a sum of
-    them), got the string 'Step()' (strings are never parsed)
+    TypeError: force must be a Force (Impulse, Pulse, Step, Ramp, Harmonic, Sampled or a
+    sum of them), got the string 'Step()' (strings are never parsed)
     """
     if force is None:
         return None
@@ -548,7 +675,7 @@ def check_force(
         or (isinstance(force, numbers.Number) and not isinstance(force, bool))
     ):
         return force
-    what = "a Force (Impulse, Pulse, Step, Harmonic, Sampled or a sum of them)"
+    what = f"a Force ({', '.join(cls.__name__ for cls in ELEMENTARY)} or a sum of them)"
     if allow_callable:
         what += " or a Python callable f(t)"
     if allow_expression:
