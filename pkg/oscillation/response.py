@@ -31,18 +31,20 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import Any
 
 import numpy as np
 
-from ._kernel import Consts, check_horizon, consts, fastest, free_v, free_x, phi1, psi
+from ._kernel import Consts, check_horizon, consts, fastest, free_v, free_x, phi1, psi, psi2
 from ._numbers import Number, as_array, check_number, exact
 from .forcing import (
     Force,
     Harmonic,
     Impulse,
     Pulse,
+    Ramp,
     Sampled,
     Step,
     check_force,
@@ -131,80 +133,182 @@ def _harmonic(
 
 
 # -- assembling the response -------------------------------------------------------
+_PulseParts = tuple[float, float, float, tuple[float, float]]
+
+
+@dataclass
+class _Parts:
+    """A force's terms sorted by how they act, before anything is evaluated.
+
+    ``kicks``: the free motion that starts at each time (the initial state at 0, the
+    velocity jump ``strength/m`` of each impulse); ``jumps`` and ``bends``: at each knot
+    of the one piecewise-linear force, the jump of its level (the steps) and of its
+    slope (the ramps); ``pulses``: ``(at, width, height/m, state at the pulse's end)``;
+    the harmonic and sampled terms as they are.
+    """
+
+    kicks: dict[float, list[float]]
+    jumps: dict[float, float] = field(default_factory=dict)
+    bends: dict[float, float] = field(default_factory=dict)
+    pulses: list[_PulseParts] = field(default_factory=list)
+    harmonics: list[Harmonic] = field(default_factory=list)
+    sampled: list[Sampled] = field(default_factory=list)
+
+
+def _add_impulse(parts: _Parts, c: Consts, term: Impulse) -> None:
+    parts.kicks.setdefault(float(term.at), [0.0, 0.0])[1] += float(term.strength) / c.m
+
+
+def _add_step(parts: _Parts, c: Consts, term: Step) -> None:
+    at = float(term.at)
+    parts.jumps[at] = parts.jumps.get(at, 0.0) + float(term.amplitude)
+
+
+def _add_ramp(parts: _Parts, c: Consts, term: Ramp) -> None:
+    at = float(term.at)
+    parts.bends[at] = parts.bends.get(at, 0.0) + float(term.slope)
+
+
+def _add_pulse(parts: _Parts, c: Consts, term: Pulse) -> None:
+    at, width = float(term.at), float(term.width)
+    h = float(term.strength) / width / c.m
+    edge = np.array([width])
+    after = (h * float(psi(c, edge)[0]), h * float(phi1(c, edge)[0]))
+    parts.pulses.append((at, width, h, after))
+
+
+def _add_harmonic(parts: _Parts, c: Consts, term: Harmonic) -> None:
+    parts.harmonics.append(term)
+
+
+def _add_sampled(parts: _Parts, c: Consts, term: Sampled) -> None:
+    parts.sampled.append(term)
+
+
+_CONTRIBUTIONS: dict[type[Force], Callable[[_Parts, Consts, Any], None]] = {
+    Impulse: _add_impulse,
+    Pulse: _add_pulse,
+    Step: _add_step,
+    Ramp: _add_ramp,
+    Harmonic: _add_harmonic,
+    Sampled: _add_sampled,
+}
+"""How each force class enters a response: the numeric layer's one dispatch over them."""
+
+
+def _collect(c: Consts, x0: float, v0: float, force: Force | None) -> _Parts:
+    """The :class:`_Parts` of the initial state and the force; unknown terms raise."""
+    parts = _Parts({0.0: [x0, v0]})
+    for term in force.terms if force is not None else ():
+        add = next((fn for cls, fn in _CONTRIBUTIONS.items() if isinstance(term, cls)), None)
+        if add is None:
+            raise unknown_term(term)
+        add(parts, c, term)
+    return parts
+
+
+def _add_at(
+    out: np.ndarray | None, t: np.ndarray, at: float, fn: Callable[[np.ndarray], np.ndarray]
+) -> np.ndarray:
+    """``out + fn(t - at)`` where ``t >= at`` (``out`` is None before the first term)."""
+    if at == 0.0:
+        return fn(t) if out is None else out + fn(t)
+    if out is None:
+        out = np.zeros_like(t)
+    idx = t >= at
+    if idx.any():
+        out[idx] += fn(t[idx] - at)
+    return out
+
+
+def _from_rest(c: Consts, tau: np.ndarray, size: float, slope: float, want: str) -> np.ndarray:
+    """The response to ``size + slope tau`` switched on at ``tau = 0``, from rest."""
+    level_fn, slope_fn = (psi, psi2) if want == "x" else (phi1, psi)
+    if not slope:
+        return (size / c.m) * level_fn(c, tau)
+    ramp = (slope / c.m) * slope_fn(c, tau)
+    return ramp if not size else (size / c.m) * level_fn(c, tau) + ramp
+
+
+def _levels(
+    knots: list[float], jumps: dict[float, float], bends: dict[float, float]
+) -> tuple[np.ndarray, np.ndarray]:
+    """The level and the slope of the piecewise-linear force at each knot.
+
+    Summed in rational arithmetic on the floats, then rounded once: the level at
+    ``T_j`` is the sum of the jumps up to ``T_j`` plus each earlier bend times the time
+    since it, so that ``Ramp(1) - Ramp(1, at=2)`` is exactly 2 (slope 0) after ``t = 2``.
+    """
+    level, slope = [], []
+    jump = bend = moment = Fraction(0)  # moment: the sum of bend_i T_i
+    for at in knots:
+        tj = Fraction(at)
+        jump += Fraction(jumps.get(at, 0.0))
+        db = Fraction(bends.get(at, 0.0))
+        bend += db
+        moment += db * tj
+        level.append(float(jump + bend * tj - moment))
+        slope.append(float(bend))
+    return np.array(level), np.array(slope)
+
+
+def _linear(
+    c: Consts, parts: _Parts, t: np.ndarray, want: str, out: np.ndarray | None
+) -> np.ndarray | None:
+    """``out`` plus the response to the steps and ramps, one piecewise-linear force.
+
+    Carried from knot to knot (:func:`oscillation.sampled.piecewise`): a step or a ramp
+    that cancels another leaves free motion, not a difference of two responses.
+    """
+    knots = sorted(parts.jumps.keys() | parts.bends.keys())
+    if len(knots) == 1:  # one knot: its response directly, with no pieces to look up
+        (at,) = knots
+        size, slope = parts.jumps.get(at, 0.0), parts.bends.get(at, 0.0)
+        if size != 0.0 or slope != 0.0:
+            out = _add_at(out, t, at, lambda tau: _from_rest(c, tau, size, slope, want))
+    elif knots:
+        level, slope = _levels(knots, parts.jumps, parts.bends)
+        if out is None:
+            out = np.zeros_like(t)
+        out += piecewise(c, np.array(knots), level, slope, t, want)
+    return out
+
+
+def _pulse(c: Consts, pulse: _PulseParts, t: np.ndarray, want: str, out: np.ndarray) -> None:
+    """Add a pulse's response to ``out``: ``height Psi`` while it lasts, then free motion."""
+    at, width, height, (xw, vw) = pulse
+    if height == 0.0:
+        return
+    tau = t - at  # the time since the pulse began, exact near the pulse; its end at width
+    during = (tau >= 0.0) & (tau < width)
+    if during.any():
+        out[during] += height * (psi if want == "x" else phi1)(c, tau[during])
+    later = tau >= width
+    if later.any():
+        out[later] += (free_x if want == "x" else free_v)(c, tau[later] - width, xw, vw)
+
+
 def _closed_form(
     system: Oscillator, t: np.ndarray, x0: float, v0: float, force: Force | None, want: str
 ) -> np.ndarray:
+    """The exact response on ``t``: the free motions, the piecewise-linear force, the rest."""
     c = consts(system)
-    m = c.m
-    free: dict[float, list[float]] = {0.0: [x0, v0]}
-    steps: dict[float, float] = {}
-    pulses: list[tuple[float, float, float, tuple[float, float]]] = []
-    harmonics: list[Harmonic] = []
-    sampled: list[Sampled] = []
-    for term in force.terms if force is not None else ():
-        match term:
-            case Impulse():
-                free.setdefault(float(term.at), [0.0, 0.0])[1] += float(term.strength) / m
-            case Step():
-                at = float(term.at)
-                steps[at] = steps.get(at, 0.0) + float(term.amplitude)
-            case Pulse():
-                at, width = float(term.at), float(term.width)
-                h = float(term.strength) / width / m
-                edge = np.array([width])
-                after = (h * float(psi(c, edge)[0]), h * float(phi1(c, edge)[0]))
-                pulses.append((at, width, h, after))
-            case Harmonic():
-                harmonics.append(term)
-            case Sampled():
-                sampled.append(term)
-            case _:
-                raise unknown_term(term)
-
+    parts = _collect(c, x0, v0, force)
     flat = t.reshape(-1)
-    check_horizon(flat, [fastest(c)] + [float(h.omega) for h in harmonics])
+    check_horizon(flat, [fastest(c)] + [float(h.omega) for h in parts.harmonics])
+    free = free_x if want == "x" else free_v
     out: np.ndarray | None = None
-    basis = free_x if want == "x" else free_v
-
-    def add(at: float, fn: Callable[[np.ndarray], np.ndarray]) -> None:
-        nonlocal out
-        if at == 0.0:
-            out = fn(flat) if out is None else out + fn(flat)
-            return
-        if out is None:
-            out = np.zeros_like(flat)
-        idx = flat >= at
-        if idx.any():
-            out[idx] += fn(flat[idx] - at)
-
-    for at, (x, v) in free.items():
+    for at, (x, v) in parts.kicks.items():
         if x != 0.0 or v != 0.0:
-            add(at, lambda tau, x=x, v=v: basis(c, tau, x, v))
+            out = _add_at(out, flat, at, lambda tau, x=x, v=v: free(c, tau, x, v))
+    out = _linear(c, parts, flat, want, out)
     if out is None:
         out = np.zeros_like(flat)
-    if len(steps) == 1:  # one step: its response directly, with no pieces to look up
-        ((at, amplitude),) = steps.items()
-        if amplitude != 0.0:
-            forced = psi if want == "x" else phi1
-            add(at, lambda tau: (amplitude / m) * forced(c, tau))
-    elif steps:  # one piecewise-constant force: a step that cancels leaves free motion
-        knots = np.array(sorted(steps))
-        level = np.cumsum([steps[at] for at in knots])
-        out += piecewise(c, knots, level, np.zeros_like(level), flat, want)
-    for term in sampled:
+    for term in parts.sampled:
         out += piecewise(c, term.times, *sampled_pieces(term.times, term.values), flat, want)
-    for at, width, height, (xw, vw) in pulses:
-        if height == 0.0:
-            continue
-        # the time since the pulse began, exact near the pulse; its end at tau = width
-        tau = flat - at
-        during = (tau >= 0.0) & (tau < width)
-        if during.any():
-            out[during] += height * (psi if want == "x" else phi1)(c, tau[during])
-        later = tau >= width
-        if later.any():
-            out[later] += basis(c, tau[later] - width, xw, vw)
-    for term in harmonics:
+    for pulse in parts.pulses:
+        _pulse(c, pulse, flat, want, out)
+    for term in parts.harmonics:
         if float(term.amplitude) != 0.0:
             out += _harmonic(system, c, term, flat, want)
     return out.reshape(t.shape)
