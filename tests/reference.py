@@ -10,6 +10,8 @@ Nothing here is shared with ``oscillation.response``: the state ``(x, v)`` of
   derivative: ``expm([[A, b F], [0, 0]] tau) (0, 0, 1)``;
 - a pulse of width ``W`` leaves the state ``y(T + W)`` computed that way, then moves
   freely: ``expm(A (t - T - W)) y(T + W)``;
+- a ramp ``S (t - T) u(t - T)`` is two more states ``(f, f')`` with ``f' = S``
+  constant: ``expm([[A, (b, 0)], [0, [[0, 1], [0, 0]]]] tau) (0, 0, 0, S)``;
 - ``F0 cos(w t)`` / ``F0 sin(w t)`` come from two driving states ``(c, s)`` with
   ``c' = -w s``, ``s' = w c``, ``c(0) = 1``, ``s(0) = 0``: a 4x4 matrix exponential.
 
@@ -111,6 +113,16 @@ def _terms(params, t: float, x0: float, v0: float, force: Iterable[tuple]) -> li
             elif t >= end:
                 y_end = _constant_force(a, m, height, end - at)
                 terms.append(_apply(a, t - end, y_end))
+        elif kind == "ramp":
+            at, slope = arb(term[1]), arb(term[2])
+            if t >= at:
+                big = [
+                    [arb(0), arb(1), arb(0), arb(0)],
+                    [-k / m, -r / m, 1 / m, arb(0)],
+                    [arb(0), arb(0), arb(0), arb(1)],
+                    [arb(0), arb(0), arb(0), arb(0)],
+                ]
+                terms.append(_apply(big, t - at, [arb(0), arb(0), arb(0), slope])[:2])
         elif kind == "harmonic":
             amp, w, wave = arb(term[1]), arb(term[2]), term[3]
             drive = [amp / m, arb(0)] if wave == "cos" else [arb(0), amp / m]
@@ -165,7 +177,8 @@ def state(
 
     ``force`` is a sequence of plain tuples (so that nothing of the package is used):
     ``("impulse", at, strength)``, ``("step", at, amplitude)``,
-    ``("pulse", at, width, strength)``, ``("harmonic", amplitude, omega, kind)``.
+    ``("pulse", at, width, strength)``, ``("ramp", at, slope)``,
+    ``("harmonic", amplitude, omega, kind)``.
     """
     x, v = _state_balls(params, t, x0, v0, tuple(force))
     with mp.workdps(DPS):

@@ -20,6 +20,7 @@ import reference as ref
 
 import oscillation as osc
 from oscillation import Harmonic, Impulse, Oscillator, Pulse, Step
+from oscillation.forcing import Ramp
 
 # systems next to critical damping are built on purpose: their NearCriticalWarning is known
 pytestmark = pytest.mark.filterwarnings("ignore::oscillation.model.NearCriticalWarning")
@@ -146,10 +147,54 @@ def _forces(params):
     total = Impulse(1.0, at=at) + Step(-1.0, at=0.5 * at) + Harmonic(1.0, 1.1 * w0)
     desc = [("impulse", at, 1.0), ("step", 0.5 * at, -1.0), ("harmonic", 1.0, 1.1 * w0, "cos")]
     yield "sum", total, desc, 1.1 * w0, (at, 0.5 * at)
+    yield "ramp", Ramp(1.5, at=at), [("ramp", at, 1.5)], 0.0, (at,)
+    yield "ramp-0", Ramp(-2.0), [("ramp", 0.0, -2.0)], 0.0, ()
+    # a ramp that stops rising: a constant force after t = 2, no two growing responses
+    yield (
+        "ramp-stop",
+        Ramp(1) - Ramp(1, at=2),
+        [("ramp", 0.0, 1.0), ("ramp", 2.0, -1.0)],
+        0.0,
+        (2.0,),
+    )
+    yield (
+        "ramp-stop-1e-6",
+        Ramp(1e6, at=at) - Ramp(1e6, at=at + 1e-6),
+        [("ramp", at, 1e6), ("ramp", at + 1e-6, -1e6)],
+        0.0,
+        (at, at + 1e-6),
+    )
+    mixed = (
+        Ramp(0.5, at=0.5 * at) + Step(-1.0, at=at) + Impulse(2.0, at=at) + Step(2.0, at=0.5 * at)
+    )
+    desc = [
+        ("ramp", 0.5 * at, 0.5),
+        ("step", at, -1.0),
+        ("impulse", at, 2.0),
+        ("step", 0.5 * at, 2.0),
+    ]
+    yield "ramp-step-impulse", mixed, desc, 0.0, (0.5 * at, at)
 
 
+# Known limitation: 1000 periods of a slow ramp leave the fast undamped system at its
+# quasi-static state, so that after t = 2 the free motion from that state and the
+# response to the constant force (amplitudes w X ~ 0.6) cancel to x' ~ 2e-4: x' loses
+# about three digits more than the bound allows (1e-7 relative at t = 100, 1e-4 at 1e5).
+QUASI_STATIC = {("undamped-fast", "ramp-stop")}
+_LIMITATION = pytest.mark.xfail(
+    strict=True, reason="quasi-static cancellation in x' of the piecewise-linear machinery"
+)
 CASES = [
-    pytest.param(params, fid, force, desc, wf, events, id=f"{sid}-{fid}")
+    pytest.param(
+        params,
+        fid,
+        force,
+        desc,
+        wf,
+        events,
+        id=f"{sid}-{fid}",
+        marks=[_LIMITATION] if (sid, fid) in QUASI_STATIC else [],
+    )
     for sid, params in SYSTEMS
     for fid, force, desc, wf, events in _forces(params)
 ]
@@ -186,6 +231,33 @@ def test_matches_the_reference(params, fid, force, desc, wf, events):
     least_v = sum(ref.steady_amplitude(params, h[1], h[2]) * h[2] for h in harmonic)
     _assert_close(system.response(t, x0, v0, force), xr, t, w, "x", least_x)
     _assert_close(system.velocity(t, x0, v0, force), vr, t, w, "v", least_v)
+
+
+RAMP_CASES = [case for case in CASES if case.values[1].startswith("ramp")]
+
+
+@pytest.mark.parametrize(("params", "fid", "force", "desc", "wf", "events"), RAMP_CASES)
+def test_ramps_match_the_reference_at_every_time(params, fid, force, desc, wf, events):
+    """Ramps at rtol 1e-12 of the largest |x| (|x'|) so far: also where x is still tiny.
+
+    From rest ``x ~ S tau^3 / (6 m)`` just after a ramp starts: the times 1e-7 slow
+    time scales after each event check that those first digits are right too.
+    """
+    system = Oscillator(*params)
+    times = sorted(set(_times(params, events)) | {e + 1e-3 for e in events})
+    t = np.array(times)
+    for ours, theirs in zip(
+        (system.response(t, force=force), system.velocity(t, force=force)),
+        ref.states(params, times, force=desc),
+        strict=True,
+    ):
+        theirs = np.array(theirs)
+        scale = np.maximum.accumulate(np.abs(theirs))
+        err = np.abs(ours - theirs)
+        w = math.sqrt(params[2] / params[0])
+        bound = (1e-12 + 1e-15 * w * t) * scale
+        worst = int(np.argmax(err / np.where(bound > 0, bound, 1.0)))
+        assert np.all(err <= bound), (fid, times[worst], err[worst], theirs[worst])
 
 
 @pytest.mark.parametrize(
@@ -527,3 +599,44 @@ def test_two_subtracted_steps_would_fail_the_bound():
     bound = (1e-12 + 1e-15 * 2.0 * np.array(times)) * amp
     assert np.all(np.abs(ours - xr) <= bound)
     assert np.any(np.abs(naive - xr) > 10 * bound)
+
+
+def test_ramps_agree_with_solve_ivp():
+    """A second, independent check: DOP853 at rtol 1e-12 on the ramp, step and impulse."""
+    from scipy.integrate import solve_ivp
+
+    params = (1.0, 0.5, 4.0)
+    m, r, k = params
+    force = Ramp(2, at=1) - Ramp(2, at=3) + Step(-1, at=2)
+    times = np.linspace(0.0, 12.0, 61)
+
+    def rhs(s, y):
+        f = 2 * max(s - 1, 0) - 2 * max(s - 3, 0) - (1.0 if s >= 2 else 0.0)
+        return [y[1], (f - r * y[1] - k * y[0]) / m]
+
+    states, state, done = [], [0.0, 0.0], 0.0
+    for lo, hi in ((0.0, 1.0), (1.0, 2.0), (2.0, 3.0), (3.0, 12.0)):
+        keep = times[(times > lo) & (times <= hi)] if lo else times[times <= hi]
+        sol = solve_ivp(rhs, (lo, hi), state, "DOP853", t_eval=keep, rtol=1e-12, atol=1e-14)
+        states.append(sol.y)
+        state, done = sol.y[:, -1], hi
+    assert done == 12.0
+    x, v = np.concatenate(states, axis=1)
+    system = Oscillator(*params)
+    np.testing.assert_allclose(system.response(times, force=force), x, rtol=0, atol=1e-11)
+    np.testing.assert_allclose(system.velocity(times, force=force), v, rtol=0, atol=1e-11)
+
+
+def test_ramp_energy_work_is_the_integral_of_f_v():
+    """energy() takes a ramp: its work is the trapezoid of f v, here against scipy's quad."""
+    from scipy.integrate import quad
+
+    system = Oscillator(1, 0.5, 4)
+    coarse = system.energy(np.linspace(0, 5, 11), force=Ramp(2))
+    assert np.all(np.isfinite(coarse.work))
+    assert coarse.work[0] == 0.0
+    t = np.linspace(0, 5, 20001)
+    fine = system.energy(t, force=Ramp(2))
+    work, _ = quad(lambda s: 2 * s * float(system.velocity(s, force=Ramp(2))), 0, 5, epsabs=1e-13)
+    assert fine.work[-1] == pytest.approx(work, rel=1e-7)
+    assert np.abs(fine.balance).max() < 1e-6

@@ -200,9 +200,21 @@ def sinc_defect(y: np.ndarray) -> np.ndarray:
 
 
 def psi(c: Consts, tau: np.ndarray) -> np.ndarray:
-    """``Psi(tau) = integral_0^tau phi1``: the displacement under a unit force divided by m."""
+    """``Psi(tau) = integral_0^tau phi1``: the displacement under a unit force, times m.
+
+    Far overdamped, for ``|s2| tau < 1`` the two ``expm1(s tau)/s = tau + s G(s)`` would
+    cancel their ``tau``: there ``(s1 G(s1) - s2 G(s2)) / (s1 - s2)``, which loses at
+    most a bit (``|s1| + |s2| = 2 a < 4 g``), so that ``Psi ~ tau^2/2`` keeps its digits.
+    """
     if c.case == "over" and c.g > 0.5 * c.a:
-        return (np.expm1(c.s1 * tau) / c.s1 - np.expm1(c.s2 * tau) / c.s2) / (2.0 * c.g)
+        out = np.empty_like(tau)
+        small = tau * -c.s2 < 1.0
+        ts, tl = tau[small], tau[~small]
+        if ts.size:
+            early = c.s1 * exp_remainder(c.s1, ts) - c.s2 * exp_remainder(c.s2, ts)
+            out[small] = early / (2.0 * c.g)
+        out[~small] = (np.expm1(c.s1 * tl) / c.s1 - np.expm1(c.s2 * tl) / c.s2) / (2.0 * c.g)
+        return out
     x = c.a * tau
     total = one_minus_exp_poly(x)
     if c.case in ("ap", "under"):
