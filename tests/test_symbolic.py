@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import re
 from fractions import Fraction
 
 import mpmath
@@ -36,6 +37,7 @@ from sympy import (
 import oscillation as osc
 from oscillation import Damping, Force, Harmonic, Impulse, Oscillator, Pulse, Step, frequency
 from oscillation import symbolic as sym
+from oscillation.forcing import ELEMENTARY, Ramp
 from oscillation.model import NearCriticalWarning
 from oscillation.symbolic import k, m, r, s, t, v_0, x, x_0
 
@@ -58,6 +60,11 @@ FORCES = {
     "cos": Harmonic(2, 2),
     "sin": Harmonic(3, Rational(1, 2), kind="sin"),
     "sum": Impulse(at=1) + Harmonic(1, 3) + Step(-1, at=2),
+    "ramp-0": Ramp(2),
+    "ramp-1": Ramp(Rational(3, 2), at=1),
+    "ramp-fraction": Ramp(Fraction(1, 3), at=Fraction(1, 2)),
+    "ramp-stop": Ramp(1) - Ramp(1, at=2),
+    "ramp-sum": Ramp(1, at=1) + Step(2, at=Rational(1, 2)) + Impulse(at=2),
 }
 
 
@@ -65,7 +72,7 @@ FORCES = {
 def _breaks(force) -> list:
     times = set()
     for term in () if force is None else force.terms:
-        if isinstance(term, (Impulse, Step)):
+        if isinstance(term, (Impulse, Step, Ramp)):
             times.add(sympy.sympify(term.at))
         elif isinstance(term, Pulse):
             times |= {sympy.sympify(term.at), sympy.sympify(term.at) + term.width}
@@ -274,6 +281,9 @@ def test_symbolic_parameters_stay_exact():
 
 
 # -- bad input ----------------------------------------------------------------------------------
+KNOWN = ", ".join(cls.__name__ for cls in ELEMENTARY)
+
+
 class Unknown(Force):
     pass
 
@@ -284,7 +294,7 @@ class Unknown(Force):
         ("sin(t)", TypeError, "string 'sin\\(t\\)'"),
         (object(), TypeError, "object"),
         (lambda u: u, TypeError, "function"),
-        (Unknown(), TypeError, "known force class \\(Impulse, Pulse, Step, Harmonic, Sampled\\)"),
+        (Unknown(), TypeError, re.escape(f"known force class ({KNOWN})")),
         (Impulse(at=1) + Unknown(), TypeError, "got the term <test_symbolic.Unknown"),
         (Eq(t, 1), TypeError, "Equality"),
         (sin(sympy.Symbol("w") * t), ValueError, "also in w"),
@@ -859,3 +869,26 @@ def test_star_import_binds_no_symbols():
     assert osc.t is t
     assert osc.s is s
     assert osc.omega is sym.omega
+
+
+@pytest.mark.parametrize("params", [(1, 0, 4), (1, 0.5, 4), (1, 4, 4), (1, 5, 1)])
+def test_ramp_solution_is_the_numeric_response(params):
+    """The exact ramp solution, lambdified, against the numeric layer (floats in)."""
+    system = Oscillator(*params)
+    force = Ramp(2, at=1) - Ramp(2, at=3)
+    times = np.array([0.5, 1.0, 1.7, 3.0, 4.2, 9.0])
+    exact = sym.solve(Oscillator(*(sympy.nsimplify(p) for p in params)), force=force).rhs
+    values = [float(sympy.N(exact.subs(t, sympy.nsimplify(v)), 30)) for v in times]
+    np.testing.assert_allclose(system.response(times, force=force), values, rtol=1e-12, atol=1e-15)
+
+
+def test_ramp_expression_and_transform():
+    assert sym.force_expression(Ramp(3, at=2)) == 3 * (t - 2) * Heaviside(t - 2)
+    assert sym.force_transform(Ramp(Fraction(1, 2), at=1)) == exp(-s) / (2 * s**2)
+    assert (
+        sympy.simplify(
+            sympy.laplace_transform((t - 2) * Heaviside(t - 2), t, s, noconds=True)
+            - sym.force_transform(Ramp(1, at=2))
+        )
+        == 0
+    )

@@ -20,6 +20,7 @@ from ..forcing import (
     Harmonic,
     Impulse,
     Pulse,
+    Ramp,
     Sampled,
     Step,
     check_force,
@@ -108,6 +109,16 @@ def _pulse_transform(at: Any, width: Any, strength: Any) -> Any:
     return strength * exp(-at * s) * (1 - exp(-width * s)) / (width * s)
 
 
+def _ramp_response(plant: _Plant, tau: Any, slope: Any) -> Any:
+    """The response from rest to ``slope * tau``: quasi-static part plus free motion.
+
+    ``slope (tau - r/k) / k`` solves the equation; the free motion from
+    ``(slope r / k^2, -slope / k)`` brings it to rest at ``tau = 0``.
+    """
+    c = slope / plant.k
+    return c * (tau - plant.r / plant.k) + plant.free(c * plant.r / plant.k, -c, tau)
+
+
 # -- the one dispatch over the force classes -------------------------------------------
 @dataclass(frozen=True)
 class _Term:
@@ -147,6 +158,13 @@ def _term(term: Force) -> _Term:
                 lambda num: num(size) * Heaviside(t - num(at)),
                 lambda: ex(size) * exp(-ex(at) * s) / s,
                 lambda plant: _shifted(plant.step(TAU, ex(size)), TAU, ex(at)),
+            )
+        case Ramp(at=at, slope=size):
+            return _Term(
+                (at, size),
+                lambda num: num(size) * (t - num(at)) * Heaviside(t - num(at)),
+                lambda: ex(size) * exp(-ex(at) * s) / s**2,
+                lambda plant: _shifted(_ramp_response(plant, TAU, ex(size)), TAU, ex(at)),
             )
         case Harmonic(amplitude=size, omega=w, kind=kind, phase=phi):
             return _harmonic_term(size, w, kind, phi)
@@ -196,11 +214,14 @@ def force_expression(force: Any, *, exact: bool = False) -> Any:
     2*sin(2*t) + DiracDelta(t - 1)
     >>> force_expression(Harmonic(2, 2, phase=sympy.pi / 3))
     2*cos(2*t + pi/3)
+    >>> from oscillation.forcing import Ramp
+    >>> force_expression(Ramp(2, at=1))
+    (2*t - 2)*Heaviside(t - 1)
     >>> force_expression("sin(t)")
     Traceback (most recent call last):
     ...
-    TypeError: force must be a Force (Impulse, Pulse, Step, Harmonic, Sampled or a sum of
-    them) or a sympy expression of t, got the string 'sin(t)' (strings are never parsed)
+    TypeError: force must be a Force (Impulse, Pulse, Step, Ramp, Harmonic, Sampled or a sum
+    of them) or a sympy expression of t, got the string 'sin(t)' (strings are never parsed)
     """
     force = _check_force(force)
     num = to_exact_sympy if exact else to_sympy_as_typed
@@ -242,6 +263,9 @@ def force_transform(force: Any) -> Any:
     2*s/(s**2 + 4)
     >>> force_transform(Harmonic(2, 2, phase=sympy.pi / 2))  # -2 sin(2t)
     -4/(s**2 + 4)
+    >>> from oscillation.forcing import Ramp
+    >>> force_transform(Ramp(2, at=1))
+    2*exp(-s)/s**2
     >>> force_transform(t * sympy.exp(-t))
     (s + 1)**(-2)
     """

@@ -244,7 +244,8 @@ def solve(system: Oscillator, x0: Any = 0, v0: Any = 0, force: Any = None) -> An
     system : Oscillator
     x0, v0 : number
         ``x(0)`` and ``x'(0)`` (just before any impulse at ``t = 0``).
-    force : Impulse, Pulse, Step, Harmonic, their sum, a sympy expression of t, or None
+    force : Force (any class of ``oscillation.forcing.ELEMENTARY`` but Sampled), a sympy
+        expression of t, or None
 
     Returns
     -------
