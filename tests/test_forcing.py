@@ -224,3 +224,63 @@ def test_describe_force_phase_and_differences():
     assert describe_force(Harmonic(2, 2, kind="sin", phase=-0.5)) == "2 sin(2t − 0.5)"
     assert describe_force(Harmonic(2, 2)) == "2 cos(2t)"
     assert describe_force(3 * Step() - Step(at=2)) == "3 u(t − 0) − 1 u(t − 2)"
+
+
+# -- Ramp and forces as text --------------------------------------------------------------
+def test_ramp_fields_scaling_and_values():
+    from fractions import Fraction
+
+    from oscillation.forcing import Ramp
+
+    assert 3 * Ramp(Fraction(1, 3), at=2) == Ramp(1, at=2)
+    assert (-Ramp(2)).slope == -2
+    np.testing.assert_array_equal(Ramp(2, at=1)([0.0, 1.0, 3.0]), [0.0, 0.0, 4.0])
+    with pytest.raises(ValueError, match="at must be non-negative, got -1"):
+        Ramp(at=-1)
+    with pytest.raises(TypeError, match="slope"):
+        Ramp("1")
+
+
+def test_the_numeric_dispatch_covers_every_class():
+    from oscillation.forcing import ELEMENTARY
+    from oscillation.response import _CONTRIBUTIONS
+
+    assert set(_CONTRIBUTIONS) == set(ELEMENTARY)
+
+
+@pytest.mark.parametrize(
+    ("force", "text"),
+    [
+        (Impulse(5, at=math.pi), "5 δ(t − π)"),
+        (Pulse(2, width=0.5, at=1), "2 δ_ε(t − 1), ε = 0.5"),
+        (Step(3, at=1), "3 u(t − 1)"),
+        (Harmonic(2, 2, kind="sin"), "2 sin(2t)"),
+        (Harmonic(1, 3, phase=-math.pi / 2), "1 cos(3t − 1.5708)"),
+        (Harmonic(2, 2, phase=math.pi), "2 cos(2t + π)"),
+        (Step() - Step(at=2), "1 u(t − 0) − 1 u(t − 2)"),
+        (Step() + Impulse(at=2), "1 u(t − 0) + 1 δ(t − 2)"),
+        (Wind(), "Wind()"),
+    ],
+)
+def test_forces_as_text(force, text):
+    assert str(force) == text
+
+
+def test_ramp_and_sampled_as_text_and_unknown_fields():
+    from dataclasses import dataclass
+    from fractions import Fraction
+
+    from oscillation.forcing import Ramp, Sampled
+
+    assert str(Ramp(2, at=1)) == "2 (t − 1) u(t − 1)"
+    assert str(Ramp(1) - Ramp(1, at=2)) == "1 (t − 0) u(t − 0) − 1 (t − 2) u(t − 2)"
+    assert str(Sampled([0, 0.5, 2], [1, 2, 0])) == "sampled force (3 samples on [0, 2])"
+
+    @dataclass(frozen=True)
+    class Gust(Force):
+        speed: float
+        gain: Fraction
+        label: str = "north"
+
+    assert str(Gust(3.0, Fraction(1, 5))) == "Gust(speed=3, gain=1/5, label='north')"
+    assert repr(Step(2, at=1)) == "Step(amplitude=2, at=1)"  # the dataclass repr stays

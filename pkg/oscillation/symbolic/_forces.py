@@ -170,8 +170,8 @@ def _term(term: Force) -> _Term:
             return _harmonic_term(size, w, kind, phi)
         case Sampled():
             raise TypeError(
-                f"force {term!r} is a Sampled force, which has no symbolic form here: use "
-                "response() or velocity() (exact for its piecewise-linear interpolant)"
+                f"force {term!r} is a {type(term).__name__} force, which has no symbolic form "
+                "here: use response() or velocity() (exact for its piecewise-linear interpolant)"
             )
         case _:
             raise unknown_term(term)
