@@ -12,8 +12,9 @@ exact), a sum is scaled term by term, ``-f`` is ``(-1) * f`` and ``f - g`` is
 ``f + (-1) * g``.
 
 Every layer checks a force with :func:`check_force` and then handles each term
-in one ``match`` statement over the classes of :data:`ELEMENTARY`, whose default
-case raises :func:`unknown_term`; a new force class is a new case in each layer.
+in one dispatch over the classes of :data:`ELEMENTARY` (a ``match`` statement or a
+dict from class to function), whose default raises :func:`unknown_term`; a new force
+class is a new case in each layer. As text (``str``), each force is its formula.
 """
 
 from __future__ import annotations
