@@ -19,23 +19,13 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-from .forcing import Force, ForceSum, Harmonic, Impulse, Pulse, Sampled, Step
+from . import forcing as _forcing
+from .forcing import *  # noqa: F403  (the force classes: forcing.__all__)
 from .model import Damping, NearCriticalWarning, Oscillator
 
 __version__ = "0.2.0"
 
-__all__ = [
-    "Damping",
-    "Force",
-    "ForceSum",
-    "Harmonic",
-    "Impulse",
-    "NearCriticalWarning",
-    "Oscillator",
-    "Pulse",
-    "Sampled",
-    "Step",
-]
+__all__ = ["Damping", "NearCriticalWarning", "Oscillator", *_forcing.__all__]
 # t, s and omega (the sympy symbols) are attributes, not in __all__: ``from oscillation
 # import *`` must not replace a student's own ``t`` (a time array, say)
 

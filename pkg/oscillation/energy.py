@@ -20,7 +20,6 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ._numbers import check_number
-from .forcing import Impulse
 from .model import check_system
 
 if TYPE_CHECKING:
@@ -54,8 +53,8 @@ def _blows(
     system: Oscillator, x0: Any, v0: Any, force: Force | None
 ) -> list[tuple[float, float, float]]:
     """Each impulse of ``force`` as (time, strength, velocity just after it), in time order."""
-    terms = force.terms if force is not None else ()
-    blows = sorted((float(f.at), float(f.strength)) for f in terms if isinstance(f, Impulse))
+    impulses = force.impulses if force is not None else ()
+    blows = sorted((float(f.at), float(f.strength)) for f in impulses)
     if not blows:
         return []
     after = system.velocity([at for at, _ in blows], x0=x0, v0=v0, force=force)

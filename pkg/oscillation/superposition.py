@@ -23,31 +23,13 @@ from typing import Any
 import numpy as np
 
 from ._numbers import as_array, check_count, check_number
-from .forcing import Force, ForceSum, Harmonic, Impulse, Pulse, Sampled, check_harmonic
+from .forcing import Force, ForceSum, Harmonic, Impulse, check_harmonic
 from .model import Oscillator, check_system
 
 __all__ = ["as_blows", "beat_envelope"]
 
 
 # -- a force as a sum of blows -------------------------------------------------------------
-def _support(force: Force) -> tuple[float, float]:
-    """The interval outside which ``force`` vanishes, or a ValueError naming ``span``."""
-    lo, hi = math.inf, -math.inf
-    for term in force.terms:
-        if isinstance(term, Sampled):
-            a, b = float(term.times[0]), float(term.times[-1])
-        elif isinstance(term, Pulse):
-            a, b = float(term.at), float(term.at) + float(term.width)
-        elif isinstance(term, Impulse):
-            a = b = float(term.at)
-        else:
-            raise ValueError(
-                f"span must be given for a force that lasts for ever, got span=None for {term!r}"
-            )
-        lo, hi = min(lo, a), max(hi, b)
-    return lo, hi
-
-
 def _check_span(span: Any) -> tuple[float, float]:
     try:
         a, b = (float(check_number("span", v, nonnegative=True)) for v in span)
@@ -99,12 +81,16 @@ Step(amplitude=1, at=0)
     if not isinstance(force, Force):
         raise TypeError(f"force must be a Force, got {force!r} ({type(force).__name__})")
     count = check_count("count", count)
-    a, b = _support(force) if span is None else _check_span(span)
+    if span is None and force.support is None:
+        raise ValueError(
+            f"span must be given for a force that lasts for ever, got span=None for {force!r}"
+        )
+    a, b = force.support if span is None else _check_span(span)
     edges = np.linspace(a, b, count + 1)
     taus = 0.5 * (edges[:-1] + edges[1:])
     strengths = force(taus) * np.diff(edges)
     train = [Impulse(float(s), at=float(tau)) for s, tau in zip(strengths, taus, strict=True)]
-    train += [term for term in force.terms if isinstance(term, Impulse)]
+    train += force.impulses
     return ForceSum(tuple(train))
 
 
