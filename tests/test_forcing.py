@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from oscillation import Force, ForceSum, Harmonic, Impulse, Oscillator, Pulse, Step
-from oscillation.forcing import check_force
+from oscillation._force_check import check_force
 from oscillation.plots._format import describe_force
 
 

@@ -34,6 +34,7 @@ if TYPE_CHECKING:
     from typing import TypeAlias
 
     import numpy
+    import numpy as np
     import sympy
 
     #: What the API takes as a number: for type checkers, the real union.
@@ -435,3 +436,54 @@ def fmt(value: Any) -> str:
         n = round(v / math.pi)
         return "π" if n == 1 else f"{n}π"
     return f"{v:g}"
+
+
+def is_real_number(value: object) -> bool:
+    """Whether ``value`` is a real number (not a bool): an int, float, Fraction or sympy number.
+
+    Examples
+    --------
+    >>> is_real_number(Fraction(1, 5)), is_real_number(True), is_real_number("3")
+    (True, False, False)
+    """
+    if isinstance(value, bool):
+        return False
+    return isinstance(value, numbers.Real) or (
+        is_sympy(value) and bool(getattr(value, "is_number", False))
+    )
+
+
+def check_samples(name: str, value: Any) -> np.ndarray:
+    """``value`` as a read-only 1-d float64 copy with finite entries, or a clear error.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the messages.
+    value : array_like
+        What the user gave.
+
+    Examples
+    --------
+    >>> check_samples("times", [0, 1, 2])
+    array([0., 1., 2.])
+    >>> check_samples("values", [1.0, float("nan")])
+    Traceback (most recent call last):
+    ...
+    ValueError: values must be finite, got values[1] = nan
+    """
+    import numpy as np
+
+    if isinstance(value, (str, bytes)) or value is None or is_sympy(value):
+        raise TypeError(f"{name} must be a 1-d array of real numbers, got {value!r}")
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "iuf" or arr.ndim != 1:
+        what = f"dtype {arr.dtype}" if arr.ndim == 1 else f"shape {arr.shape}"
+        raise TypeError(f"{name} must be a 1-d array of real numbers, got an array of {what}")
+    arr = np.array(arr, dtype=np.float64)  # a copy: the caller's array may change later
+    bad = np.flatnonzero(~np.isfinite(arr))
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError(f"{name} must be finite, got {name}[{i}] = {float(arr[i])!r}")
+    arr.flags.writeable = False
+    return arr

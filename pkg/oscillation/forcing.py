@@ -11,21 +11,19 @@ class with its size (``strength``, ``amplitude`` or ``values``) multiplied by ``
 exact), a sum is scaled term by term, ``-f`` is ``(-1) * f`` and ``f - g`` is
 ``f + (-1) * g``.
 
-Every layer checks a force with :func:`check_force` and then handles each term
-in one dispatch over the classes of :data:`ELEMENTARY` (a ``match`` statement or a
-dict from class to function), whose default raises :func:`unknown_term`; a new force
-class is a new case in each layer. As text (``str``), each force is its formula.
+Every layer checks a force with ``_force_check.check_force`` and then handles each
+term in one dispatch over the classes of :data:`ELEMENTARY` (a ``match`` statement or a
+dict from class to function), whose default raises ``_force_check.unknown_term``; a new
+force class is a new case in each layer. As text (``str``), each force is its formula.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import numbers
-import sys
 from dataclasses import KW_ONLY, dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, ClassVar
 
-from ._numbers import Number, as_array, check_number, fmt, is_sympy
+from ._numbers import Number, as_array, check_number, check_samples, fmt, is_real_number
 
 if TYPE_CHECKING:
     import numpy as np
@@ -42,18 +40,9 @@ __all__ = [
 ]
 
 
-def _is_number(value: object) -> bool:
-    """Whether ``value`` is a real number (not a bool): written by ``fmt`` in texts."""
-    if isinstance(value, bool):
-        return False
-    return isinstance(value, numbers.Real) or (
-        is_sympy(value) and bool(getattr(value, "is_number", False))
-    )
-
-
 def _check_factor(factor: object) -> Number:
     """``factor`` if it is a real number (not a bool, a string, a force or an array)."""
-    if not _is_number(factor):
+    if not is_real_number(factor):
         raise TypeError(
             f"a force can only be multiplied by a real number, got the factor {factor!r} "
             f"({type(factor).__name__})"
@@ -86,6 +75,10 @@ class Force:
     """
 
     __array_ufunc__ = None  # numpy defers to __rmul__: an array factor is refused there
+
+    #: The field that ``c * force`` multiplies (a class that scales otherwise overrides
+    #: ``_scaled``); ``None``: the force cannot be scaled.
+    _size: ClassVar[str | None] = None
 
     @property
     def terms(self) -> tuple[Force, ...]:
@@ -154,7 +147,7 @@ class Force:
 
     def _scaled(self, factor: Number) -> Force:
         """The force times a checked real number (a new instance: the size multiplied)."""
-        field = _SIZE.get(type(self))
+        field = self._size
         if field is None:
             raise TypeError(f"cannot scale the force {self!r} ({type(self).__name__})")
         return dataclasses.replace(self, **{field: factor * getattr(self, field)})
@@ -217,7 +210,7 @@ class Force:
         for field in dataclasses.fields(self):
             if field.repr:
                 value = getattr(self, field.name)
-                text = fmt(value) if _is_number(value) else repr(value)
+                text = fmt(value) if is_real_number(value) else repr(value)
                 shown.append(f"{field.name}={text}")
         return f"{name}({', '.join(shown)})"
 
@@ -242,6 +235,7 @@ class Impulse(Force):
     5 δ(t − π)
     """
 
+    _size: ClassVar[str] = "strength"
     strength: Number = 1
     _: KW_ONLY
     at: Number = 0
@@ -290,6 +284,7 @@ class Pulse(Force):
     ValueError: width must be positive, got -1
     """
 
+    _size: ClassVar[str] = "strength"
     strength: Number = 1
     _: KW_ONLY
     width: Number
@@ -349,6 +344,7 @@ class Step(Force):
     2 u(t − 0) − 2 u(t − 1)
     """
 
+    _size: ClassVar[str] = "amplitude"
     amplitude: Number = 1
     _: KW_ONLY
     at: Number = 0
@@ -395,6 +391,7 @@ class Ramp(Force):
     ValueError: at must be non-negative, got -1
     """
 
+    _size: ClassVar[str] = "slope"
     slope: Number = 1
     _: KW_ONLY
     at: Number = 0
@@ -447,6 +444,7 @@ class Harmonic(Force):
     ValueError: kind must be 'cos' or 'sin', got 'tan'
     """
 
+    _size: ClassVar[str] = "amplitude"
     amplitude: Number
     omega: Number
     _: KW_ONLY
@@ -522,25 +520,6 @@ class ForceSum(Force):
         return text
 
 
-def _samples(name: str, value: Any) -> np.ndarray:
-    """``value`` as a read-only 1-d float64 copy with finite entries, or a clear error."""
-    import numpy as np
-
-    if isinstance(value, (str, bytes, Force)) or value is None or is_sympy(value):
-        raise TypeError(f"{name} must be a 1-d array of real numbers, got {value!r}")
-    arr = np.asarray(value)
-    if arr.dtype.kind not in "iuf" or arr.ndim != 1:
-        what = f"dtype {arr.dtype}" if arr.ndim == 1 else f"shape {arr.shape}"
-        raise TypeError(f"{name} must be a 1-d array of real numbers, got an array of {what}")
-    arr = np.array(arr, dtype=np.float64)  # a copy: the caller's array may change later
-    bad = np.flatnonzero(~np.isfinite(arr))
-    if bad.size:
-        i = int(bad[0])
-        raise ValueError(f"{name} must be finite, got {name}[{i}] = {float(arr[i])!r}")
-    arr.flags.writeable = False
-    return arr
-
-
 @dataclass(frozen=True, eq=False)
 class Sampled(Force):
     """A force given by samples: piecewise linear between them, **zero outside**.
@@ -580,8 +559,8 @@ class Sampled(Force):
     def __post_init__(self) -> None:
         import numpy as np
 
-        times = _samples("times", self.times)
-        values = _samples("values", self.values)
+        times = check_samples("times", self.times)
+        values = check_samples("values", self.values)
         if times.size < 2:
             raise ValueError(f"times must hold at least 2 samples, got {times.size}")
         if values.size != times.size:
@@ -635,111 +614,3 @@ class Sampled(Force):
 
 ELEMENTARY: tuple[type[Force], ...] = (Impulse, Pulse, Step, Ramp, Harmonic, Sampled)
 """The force classes with closed-form responses; every term of a force must be one."""
-
-_SIZE: dict[type[Force], str] = {
-    Impulse: "strength",
-    Pulse: "strength",
-    Step: "amplitude",
-    Ramp: "slope",
-    Harmonic: "amplitude",
-}
-"""The field that scaling multiplies, for each class that scales by ``replace``."""
-
-
-def unknown_term(term: object) -> TypeError:
-    """The error for a force term of no class in :data:`ELEMENTARY` (every dispatch's default).
-
-    Examples
-    --------
-    >>> print(unknown_term("wind"))
-    force must be a known force class (Impulse, Pulse, Step, Ramp, Harmonic, Sampled) or a
-    sum of them, got the term 'wind' (str)
-    """
-    names = ", ".join(cls.__name__ for cls in ELEMENTARY)
-    return TypeError(
-        f"force must be a known force class ({names}) or a sum of them, "
-        f"got the term {term!r} ({type(term).__name__})"
-    )
-
-
-def check_force(
-    force: Any, *, allow_callable: bool = False, allow_expression: bool = False
-) -> Any:
-    """``force`` itself if every layer can take it, else a TypeError naming ``force``.
-
-    The one check of forces shared by the numeric and the symbolic layer.
-
-    Parameters
-    ----------
-    force : object
-        What the user gave.
-    allow_callable : bool
-        Also accept a Python callable ``f(t)`` (the numeric layer integrates it).
-    allow_expression : bool
-        Also accept a sympy expression or a real number (the symbolic layer checks
-        what the expression contains).
-
-    Returns
-    -------
-    Force, callable, sympy expression, number or None
-        ``force`` unchanged: ``None`` (no force), a :class:`Force` whose every term is
-        of a class in :data:`ELEMENTARY`, or (when allowed) a callable or an expression.
-
-    Raises
-    ------
-    TypeError
-        For a term of an unknown class (:func:`unknown_term`) or anything else.
-
-    Examples
-    --------
-    >>> check_force(Step() + Impulse(at=1)) == Step() + Impulse(at=1)
-    True
-    >>> check_force("Step()")
-    Traceback (most recent call last):
-    ...
-    TypeError: force must be a Force (Impulse, Pulse, Step, Ramp, Harmonic, Sampled or a
-    sum of them), got the string 'Step()' (strings are never parsed)
-    """
-    if force is None:
-        return None
-    if isinstance(force, Force):
-        for term in force.terms:
-            if not isinstance(term, ELEMENTARY):
-                raise unknown_term(term)
-        return force
-    sympy_value = is_sympy(force)
-    if allow_callable and callable(force) and not sympy_value and not isinstance(force, type):
-        return force
-    if allow_expression and (
-        (sympy_value and isinstance(force, sys.modules["sympy"].Expr))
-        or (isinstance(force, numbers.Number) and not isinstance(force, bool))
-    ):
-        return force
-    what = f"a Force ({', '.join(cls.__name__ for cls in ELEMENTARY)} or a sum of them)"
-    if allow_callable:
-        what += " or a Python callable f(t)"
-    if allow_expression:
-        what += " or a sympy expression of t"
-    if isinstance(force, str):
-        raise TypeError(
-            f"force must be {what}, got the string {force!r} (strings are never parsed)"
-        )
-    note = ""
-    if sympy_value and not allow_expression:
-        note = " (a sympy expression is accepted by solve() only)"
-    raise TypeError(f"force must be {what}, got {force!r} ({type(force).__name__}){note}")
-
-
-def check_harmonic(force: object) -> Harmonic:
-    """``force`` if it is a :class:`Harmonic` (the one force with a steady state), else raise.
-
-    Examples
-    --------
-    >>> check_harmonic(Step())
-    Traceback (most recent call last):
-    ...
-    TypeError: force must be a Harmonic, got Step(amplitude=1, at=0) (Step)
-    """
-    if not isinstance(force, Harmonic):
-        raise TypeError(f"force must be a Harmonic, got {force!r} ({type(force).__name__})")
-    return force

@@ -28,7 +28,6 @@ An impulse acts at its instant: ``x'`` at ``t = at`` already includes the jump
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -37,20 +36,11 @@ from typing import Any
 
 import numpy as np
 
+from ._force_check import check_force, check_harmonic, unknown_term
+from ._integrate import check_breakpoints, integrate
 from ._kernel import Consts, check_horizon, consts, fastest, free_v, free_x, phi1, psi, psi2
 from ._numbers import Number, as_array, check_number, exact
-from .forcing import (
-    Force,
-    Harmonic,
-    Impulse,
-    Pulse,
-    Ramp,
-    Sampled,
-    Step,
-    check_force,
-    check_harmonic,
-    unknown_term,
-)
+from .forcing import Force, Harmonic, Impulse, Pulse, Ramp, Sampled, Step
 from .model import Oscillator, check_system
 from .sampled import piecewise, sampled_pieces
 
@@ -314,81 +304,6 @@ def _closed_form(
     return out.reshape(t.shape)
 
 
-def _force_value(force: Callable, s: float) -> float:
-    """``force(s)`` as a float: a number, a numpy scalar or a 0-d array (``np.where``)."""
-    value = force(s)
-    if (
-        isinstance(value, (np.ndarray, np.generic))
-        and value.ndim == 0
-        and value.dtype.kind in "iuf"
-    ):
-        value = value.item()
-    return float(check_number("force(0)" if s == 0 else f"force({s!r})", value))
-
-
-def _check_breakpoints(breakpoints: Any) -> list[float]:
-    if breakpoints is None:
-        return []
-    arr, _ = as_array("breakpoints", breakpoints)
-    return sorted(set(arr.reshape(-1).tolist()))
-
-
-def _integrate(
-    system: Oscillator,
-    t: np.ndarray,
-    x0: float,
-    v0: float,
-    force: Callable,
-    want: str,
-    options: dict[str, Any],
-) -> np.ndarray:
-    """The one numerical path: ``solve_ivp`` (DOP853, rtol 1e-10) for a callable force.
-
-    Integrated piece by piece between the sorted breakpoints, the state carried over,
-    so that no step straddles a breakpoint.
-    """
-    from scipy.integrate import solve_ivp
-
-    m, r, k = system.floats
-    _force_value(force, 0.0)
-    flat = t.reshape(-1)
-    if flat.size == 0:
-        return np.zeros_like(t)
-    grid, where = np.unique(flat, return_inverse=True)
-    end = float(grid[-1])
-    edges = [0.0] + [b for b in options["breakpoints"] if 0.0 < b < end] + [end]
-    if end == 0.0:
-        edges = []
-    values = np.empty((2, grid.size))
-    values[:, grid == 0.0] = np.array([[x0], [v0]])
-    state = np.array([x0, v0])
-    scale = max(1.0, abs(x0), abs(v0))
-    extra = {} if options["max_step"] is None else {"max_step": options["max_step"]}
-
-    def rhs(s: float, y: np.ndarray) -> list[float]:
-        return [y[1], (_force_value(force, s) - r * y[1] - k * y[0]) / m]
-
-    for lo, hi in itertools.pairwise(edges):
-        inside = (grid > lo) & (grid <= hi)
-        pts = grid[inside] if inside.any() else np.array([hi])
-        sol = solve_ivp(
-            rhs,
-            (lo, hi),
-            state,
-            method="DOP853",
-            t_eval=pts if pts[-1] == hi else np.append(pts, hi),
-            rtol=1e-10,
-            atol=1e-12 * scale,
-            **extra,
-        )
-        if not sol.success:
-            raise RuntimeError(f"solve_ivp failed for the callable force: {sol.message}")
-        values[:, inside] = sol.y[:, : int(inside.sum())]
-        state = sol.y[:, -1]
-    row = values[0 if want == "x" else 1]
-    return row[where].reshape(t.shape)
-
-
 def _evaluate(
     system: Any, t: Any, x0: Any, v0: Any, force: Any, want: str, max_step: Any, breakpoints: Any
 ) -> np.ndarray:
@@ -399,10 +314,10 @@ def _evaluate(
     force = check_force(force, allow_callable=True)
     if max_step is not None:
         max_step = float(check_number("max_step", max_step, positive=True))
-    points = _check_breakpoints(breakpoints)
+    points = check_breakpoints(breakpoints)
     if force is not None and not isinstance(force, Force):
         options = {"max_step": max_step, "breakpoints": points}
-        out = _integrate(system, arr, x0f, v0f, force, want, options)
+        out = integrate(system, arr, x0f, v0f, force, want, options)
     else:
         if max_step is not None or breakpoints is not None:
             raise TypeError(

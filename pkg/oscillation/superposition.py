@@ -22,8 +22,9 @@ from typing import Any
 
 import numpy as np
 
+from ._force_check import check_harmonic
 from ._numbers import as_array, check_count, check_number
-from .forcing import Force, ForceSum, Harmonic, Impulse, check_harmonic
+from .forcing import Force, ForceSum, Harmonic, Impulse
 from .model import Oscillator, check_system
 
 __all__ = ["as_blows", "beat_envelope"]

@@ -24,9 +24,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._force_check import check_harmonic
 from .._numbers import check_count, check_number
 from .._optional import require
-from ..forcing import Force, ForceSum, Harmonic, check_harmonic
+from ..forcing import Force, ForceSum, Harmonic
 from ..model import Oscillator, check_system
 from ..superposition import as_blows, beat_envelope
 from ._style import PALETTE, axes_or_new, text_size

@@ -14,18 +14,9 @@ from typing import Any
 import sympy
 from sympy import Add, DiracDelta, Float, Heaviside, I, Integer, cos, exp, sin
 
+from .._force_check import check_force, unknown_term
 from .._numbers import check_number, is_exact, to_exact_sympy, to_sympy_as_typed
-from ..forcing import (
-    Force,
-    Harmonic,
-    Impulse,
-    Pulse,
-    Ramp,
-    Sampled,
-    Step,
-    check_force,
-    unknown_term,
-)
+from ..forcing import Force, Harmonic, Impulse, Pulse, Ramp, Sampled, Step
 from ..model import Oscillator
 from ._plant import TAU, _has_float, _Plant, _pulse_response, _shifted
 from ._symbols import s, t

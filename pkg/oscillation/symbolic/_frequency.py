@@ -11,8 +11,9 @@ from typing import Any
 import sympy
 from sympy import Eq, Integer, atan2, cos, sin, sqrt
 
+from .._force_check import check_harmonic
 from .._numbers import check_number, is_exact, to_exact_sympy, to_sympy_as_typed
-from ..forcing import Harmonic, check_harmonic
+from ..forcing import Harmonic
 from ..model import Oscillator, check_system
 from ._forces import _all_exact
 from ._plant import _parameters, _result
