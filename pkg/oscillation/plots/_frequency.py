@@ -110,15 +110,9 @@ def bode_range(systems: Oscillator | Sequence[Oscillator]) -> tuple[float, float
     >>> bode_range(osc.Oscillator(1, 101, 100))  # poles at -1 and -100
     (0.1, 1000.0)
     """
-    corners = []
-    for s in as_systems(systems):
-        m, r, k = s.floats
-        disc = r * r - 4 * m * k
-        if disc > 0:  # two real poles; the slow one without cancellation
-            root = math.sqrt(disc)
-            corners += [2 * k / (r + root), (r + root) / (2 * m)]
-        else:
-            corners.append(math.sqrt(k / m))
+    # |s| of each pole: sqrt(k/m) for both unless overdamped (Oscillator.poles: the slow
+    # root without cancellation, an exact double pole at critical damping).
+    corners = [abs(p) for s in as_systems(systems) for p in s.poles]
     lo = math.floor(math.log10(min(corners)) + 1e-9) - 1
     hi = math.ceil(math.log10(max(corners)) - 1e-9) + 1
     return 10.0**lo, 10.0**hi
