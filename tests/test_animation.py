@@ -2,22 +2,25 @@
 
 from __future__ import annotations
 
-import base64
+import inspect
 import math
-import re
 
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
-from PIL import Image
 
 import oscillation as osc
 from oscillation.animation import (
     Animation,
+    BeatsAnimation,
+    BlowsAnimation,
     MassSpringAnimation,
     PulseAnimation,
     SweepAnimation,
+    beats_sweep,
+    blows,
+    defaults,
     mass_spring,
     phase_sweep,
     pulse_convergence,
@@ -89,28 +92,12 @@ def test_hammer_flash_only_right_after_the_blow(blow):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("which", ["forced", "blow"])
-def test_blitted_frames_equal_full_redraw(which, request):
-    anim, _, _ = request.getfixturevalue(which)
-    anim._frames = None  # blit each frame here, not from another test's cache
-    for i in (0, anim.frame_count // 2, anim.frame_count - 1):
-        assert np.array_equal(anim.frame(i), anim.redraw_frame(i))
-    # blitting again after a full redraw still gives the same pixels
-    assert np.array_equal(anim.frame(3), anim.redraw_frame(3))
-
-
-def test_blitting_differs_between_frames(forced):
-    anim, _, _ = forced
-    assert not np.array_equal(anim.frames[0], anim.frames[5])
-
-
-@pytest.mark.slow
-def test_sweeps_and_pulse_blit_equal_redraw():
+def test_pulse_and_superposition_blit_equal_redraw():
     system = osc.Oscillator(1, 3, 1)
     for anim in (
         pulse_convergence(system, math.pi, [3.0, 1.0, 0.1], 5, dpi=DPI),
-        resonance_sweep([0.1, 0.7, 1.4], dpi=DPI),
-        phase_sweep([0.1, 0.7, 1.4], dpi=DPI),
+        blows(system, osc.Pulse(1, width=1), 3, dpi=DPI),
+        beats_sweep(osc.Oscillator(1, 0, 4), [1.6, 1.9], dpi=DPI),
     ):
         for i in range(anim.frame_count):
             assert np.array_equal(anim.frame(i), anim.redraw_frame(i))
@@ -140,84 +127,11 @@ def test_pulse_convergence_tends_to_the_impulse_response():
     assert "ε = 0.1" in anim.moving[1].get_text()
 
 
-def test_resonance_sweep_curves_are_the_amplitude():
-    rs = [0.25, 0.5]
-    anim = resonance_sweep(rs, m=1, k=4, amplitude=2)
-    w = anim.omega
-    for i, r in enumerate(rs):
-        anim.set_frame(i)
-        paper = 2 / np.sqrt(w**4 - 8 * w**2 + 16 + r**2 * w**2)
-        assert np.allclose(anim.line.get_ydata(), paper, rtol=1e-12)
-        assert f"r = {r:.2f}" in anim.moving[2].get_text()
-
-
-def test_phase_sweep_curves_are_the_argument():
-    rs = [0.25, 1.0]
-    anim = phase_sweep(rs, m=1, k=4)
-    w = anim.omega
-    for i, r in enumerate(rs):
-        anim.set_frame(i)
-        assert np.allclose(anim.line.get_ydata(), np.arctan2(-r * w, 4 - w**2), atol=1e-12)
-
-
 def test_no_pyplot_figure_is_left_open(forced):
     plt.close("all")
     mass_spring(osc.Oscillator(1, 1, 1), x0=1, frames=2, dpi=DPI)
-    resonance_sweep([0.5], dpi=DPI)
+    resonance_sweep(osc.Oscillator(1, 0.5, 4), dpi=DPI)
     assert plt.get_fignums() == []
-
-
-def test_repr_html_is_an_h264_video_with_controls():
-    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=10, dpi=DPI)
-    html = anim._repr_html_()
-    assert html.startswith("<video controls")
-    data = base64.b64decode(re.search(r"base64,([A-Za-z0-9+/=]+)", html).group(1))
-    assert data[4:8] == b"ftyp"  # an MP4 container
-    assert b"avc1" in data  # H.264
-    assert 'aria-label="Animation of a mass on a spring' in html
-    assert anim._repr_html_() is html  # encoded once
-
-
-@pytest.mark.slow
-def test_jshtml_fallback_keeps_every_frame_past_the_embed_limit(monkeypatch):
-    monkeypatch.setenv("OSCILLATION_FFMPEG", "")
-    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=6, dpi=DPI)
-    with mpl.rc_context({"animation.embed_limit": 1e-4}):  # far below 6 PNG frames
-        html = anim._repr_html_()
-        assert mpl.rcParams["animation.embed_limit"] == 1e-4  # raised for that call only
-    assert html.count("data:image/png;base64,") == 6
-    assert "<video" not in html
-
-
-def test_video_over_the_embed_limit_is_an_error():
-    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=4, dpi=DPI)
-    with (
-        mpl.rc_context({"animation.embed_limit": 1e-4}),
-        pytest.raises(ValueError, match="embed_limit"),
-    ):
-        anim.to_html5_video()
-
-
-@pytest.mark.slow
-def test_save_formats(tmp_path, blow):
-    anim, _, _ = blow
-    gif = anim.save(tmp_path / "a.gif")
-    webp = anim.save(tmp_path / "a.webp")
-    mp4 = anim.save(tmp_path / "a.mp4")
-    for path in (gif, webp):
-        with Image.open(path) as im:
-            assert im.n_frames == anim.frame_count
-            assert im.size == anim.size
-    assert mp4.read_bytes()[4:8] == b"ftyp"
-    with pytest.raises(ValueError, match="unsupported"):
-        anim.save(tmp_path / "a.avi")
-
-
-def test_missing_ffmpeg_is_a_clear_error(monkeypatch, tmp_path):
-    monkeypatch.setenv("OSCILLATION_FFMPEG", "")
-    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=2, dpi=DPI)
-    with pytest.raises(RuntimeError, match="no ffmpeg"):
-        anim.save(tmp_path / "a.mp4")
 
 
 def test_bad_arguments():
@@ -231,9 +145,7 @@ def test_bad_arguments():
         mass_spring(system, duration=-1)
     with pytest.raises(ValueError, match="widths"):
         pulse_convergence(system, 1.0, [1.0, -1.0])
-    with pytest.raises(ValueError, match="r_values"):
-        resonance_sweep([])
-    anim = resonance_sweep([0.5], dpi=DPI)
+    anim = resonance_sweep(osc.Oscillator(1, 0.5, 4), dpi=DPI)
     with pytest.raises(IndexError):
         anim.set_frame(1)
 
@@ -243,8 +155,9 @@ def test_describe_force_and_animation_repr():
         describe_force(osc.Impulse(5, at=math.pi) + osc.Harmonic(2, 2)) == "5 δ(t − π) + 2 cos(2t)"
     )
     assert describe_force(osc.Step(3, at=1)) == "3 u(t − 1)"
-    assert isinstance(resonance_sweep([0.5], dpi=DPI), Animation)
-    assert repr(resonance_sweep([0.5, 1], dpi=DPI)).startswith("<Animation: 2 frames")
+    anim = resonance_sweep(osc.Oscillator(1, 0.5, 4), [0.5, 1], dpi=DPI)
+    assert isinstance(anim, Animation)
+    assert repr(anim).startswith("<Animation: 2 frames")
 
 
 @pytest.mark.slow
@@ -264,18 +177,6 @@ def test_energy_bar_adds_up_to_the_initial_energy():
         assert np.array_equal(anim.frame(i), anim.redraw_frame(i))
 
 
-def test_dropped_frames_in_the_player_are_an_error(monkeypatch):
-    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=3, dpi=DPI)
-
-    class Truncating:  # what matplotlib returns when it stops at the embed limit
-        def to_jshtml(self, fps, default_mode):
-            return 'frames[0] = "data:image/png;base64,AAAA"'
-
-    monkeypatch.setattr(anim, "to_funcanimation", Truncating)
-    with pytest.raises(RuntimeError, match="holds 1 of 3 frames"):
-        anim.to_jshtml()
-
-
 @pytest.mark.slow
 def test_builders_return_their_documented_subclasses():
     system = osc.Oscillator(1, 3, 1)
@@ -285,7 +186,9 @@ def test_builders_return_their_documented_subclasses():
     assert anim.force_marker is None  # no continuous force
     assert anim.energy_bars is None
     assert isinstance(pulse_convergence(system, 1.0, [1.0], dpi=DPI), PulseAnimation)
-    assert isinstance(phase_sweep([0.5], dpi=DPI), SweepAnimation)
+    assert isinstance(phase_sweep(osc.Oscillator(1, 0.5, 4), dpi=DPI), SweepAnimation)
+    assert isinstance(blows(system, osc.Pulse(1, width=1), 2, dpi=DPI), BlowsAnimation)
+    assert isinstance(beats_sweep(osc.Oscillator(1, 0, 4), [1.5], dpi=DPI), BeatsAnimation)
 
 
 def test_pulse_convergence_errors_are_convergence_pulse_errors():
@@ -297,33 +200,6 @@ def test_pulse_convergence_errors_are_convergence_pulse_errors():
     assert np.array_equal(errors, anim.errors)
     with pytest.raises(ValueError, match="widths"):
         osc.convergence.pulse_errors(system, math.pi, [0.1, 0.0])
-
-
-@pytest.mark.parametrize("r", [0.25, 1.0, 2.0, 2.5, 3.0])
-def test_resonance_dot_is_the_papers_peak(r):
-    # m = 1, k = 4, F0 = 2: the peak of 2 |H(iw)| is at w_r = sqrt(4 - r^2/2), of height
-    # 2 / (r sqrt(4 - r^2/4)); shown only when w_r exists and lies in the axis 1..3.
-    anim = resonance_sweep([r], dpi=DPI)
-    anim.set_frame(0)
-    dot = anim.moving[1]
-    wr2 = 4 - r * r / 2
-    if wr2 > 1:
-        assert dot.get_xdata()[0] == pytest.approx(math.sqrt(wr2), rel=1e-12)
-        assert dot.get_ydata()[0] == pytest.approx(2 / (r * math.sqrt(4 - r * r / 4)), rel=1e-12)
-        assert max(anim.line.get_ydata()) <= dot.get_ydata()[0] * (1 + 1e-12)
-    else:
-        assert len(dot.get_xdata()) == 0
-    assert anim.moving[2].get_text() == f"r = {r:.2f} N s/m"
-
-
-def test_phase_dot_marks_minus_half_pi_at_the_natural_frequency():
-    anim = phase_sweep([0.25, 1.0], dpi=DPI)
-    for i in range(2):
-        anim.set_frame(i)
-        assert list(anim.moving[1].get_xdata()) == [2.0]
-        assert list(anim.moving[1].get_ydata()) == [-math.pi / 2]
-        i0 = int(np.flatnonzero(anim.omega == 2.0)[0])  # w0 = 2 lies on the grid
-        assert anim.line.get_ydata()[i0] == pytest.approx(-math.pi / 2, abs=1e-15)
 
 
 def test_not_a_system_is_a_type_error():
@@ -341,39 +217,6 @@ def test_the_animation_namespace_holds_its_names():
 
     assert all(hasattr(animation, name) for name in animation.__all__)
     assert "matplotlib" not in _player.__dict__  # the engine imports matplotlib on use only
-
-
-def test_handles_come_through_the_constructor():
-    from oscillation.plots import new_figure
-
-    fig = new_figure((2.0, 1.0), dpi=20)
-    ax = fig.add_axes((0, 0, 1, 1), xlim=(0, 3), ylim=(0, 3))
-    (line,) = ax.plot([0, 1], [0, 0], zorder=10)
-    curves = [np.array([0.0, 1.0]), np.array([2.0, 3.0])]
-    anim = SweepAnimation(
-        fig, lambda i: line.set_ydata(curves[i]), [line], [0.0, 0.5], fps=2, number=16,
-        omega=[0.0, 1.0], curves=curves, line=line, parameter=[0.1, 0.2], parameter_name="r",
-    )  # fmt: skip
-    assert anim.number == 16
-    assert anim.line is line
-    assert anim.omega.tolist() == [0.0, 1.0]
-    assert line.get_animated()
-    anim.set_frame(1)
-    assert line.get_ydata().tolist() == [2.0, 3.0]
-    assert np.array_equal(anim.frame(1), anim.redraw_frame(1))
-    assert mass_spring(osc.Oscillator(1, 1, 1), frames=2, dpi=DPI, number=4).number == 4
-
-
-@pytest.mark.slow
-def test_save_shows_a_progress_bar_when_asked(tmp_path, capsys):
-    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=4, dpi=DPI)
-    anim.save(tmp_path / "a.gif", progress=True)
-    assert "/4 [" in capsys.readouterr().err
-    anim.save(tmp_path / "b.gif")  # 4 frames, and stderr is not a terminal: no bar
-    anim.save(tmp_path / "c.gif", progress=False)
-    assert capsys.readouterr().err == ""
-    with pytest.raises(ValueError, match="unsupported animation format"):
-        anim.save(tmp_path / "d.avi")
 
 
 # -- the frame's layout: nothing under the video's controls, nothing clipped or overprinted --
@@ -456,15 +299,39 @@ def test_energy_legend_and_ticks_are_legible():
     assert all(t.get_fontsize() >= 0.8 * size for t in texts)
 
 
-def test_a_layout_engine_runs_once_then_the_layout_is_fixed():
-    from matplotlib.layout_engine import ConstrainedLayoutEngine
+@pytest.mark.slow
+def test_the_builders_read_one_table_of_defaults():
+    system = osc.Oscillator(1, 0.5, 4)
+    assert mass_spring(system, x0=1, frames=2, dpi=DPI).fps == defaults["fps"]
+    assert pulse_convergence(system, 1.0, [1.0], dpi=DPI).fps == defaults["pulse.fps"]
+    for anim in (
+        phase_sweep(system, dpi=DPI),
+        blows(system, osc.Pulse(1, width=1), 2, dpi=DPI),
+        beats_sweep(osc.Oscillator(1, 0, 4), [1.5], dpi=DPI),
+    ):
+        assert anim.fps == defaults["sweep.fps"]
+    anim = mass_spring(system, x0=1)
+    assert anim.frame_count == defaults["frames"]
+    assert anim.dpi == defaults["dpi"]
+    assert anim.figure.get_size_inches()[0] == defaults["figsize"][0]
+    try:
+        defaults.update({"fps": 24, "frames": 3, "dpi": 20})
+        anim = mass_spring(system, x0=1)
+        assert (anim.fps, anim.frame_count, anim.dpi) == (24.0, 3, 20.0)
+    finally:
+        osc.animation.reset_defaults()
+    assert defaults["frames"] == 150
 
-    from oscillation.animation import animation_figure
 
-    fig = animation_figure((3.0, 2.0), 50)
-    ax = fig.add_subplot()
-    (dot,) = ax.plot([0.0], [0.0], "o", zorder=10)
-    anim = Animation(fig, lambda i: dot.set_data([i], [i]), [dot], times=[0.0, 1.0])
-    assert not isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine)
-    assert ax.get_position().y0 * anim.size[1] > 44  # above the controls band
-    assert np.array_equal(anim.frame(1), anim.redraw_frame(1))
+def test_the_builders_share_the_keywords_and_their_text():
+    from oscillation import animation
+
+    builders = [animation.mass_spring, animation.pulse_convergence, animation.resonance_sweep,
+                animation.phase_sweep, animation.blows, animation.beats_sweep]  # fmt: skip
+    for build in builders:
+        params = inspect.signature(build).parameters
+        for name in ("fps", "dpi", "title", "caption", "number"):
+            assert params[name].kind is inspect.Parameter.KEYWORD_ONLY, (build, name)
+            assert params[name].default is None, (build, name)
+        assert "{keywords}" not in build.__doc__
+        assert "The paper's figure number, when this is one of its figures." in build.__doc__

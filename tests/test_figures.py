@@ -274,17 +274,19 @@ def test_bad_figure_numbers():
 @pytest.mark.slow
 def test_sweep_damping_constants_are_the_papers_rounded_values():
     # r = 0.05 i, i = 1..28, as decimals (0.15, not 0.15000000000000002)
-    from oscillation.animation import SWEEP_R, phase_sweep, resonance_sweep
-    from oscillation.figures import PAPER_R
+    from oscillation.figures import PAPER_R, SWEEP_R
 
     # float(Fraction(i, 20)) is the double nearest to i/20, the value the decimal names
     assert tuple(float(Fraction(i, 20)) for i in range(1, 29)) == SWEEP_R
     assert [repr(r) for r in SWEEP_R[:4]] == ["0.05", "0.1", "0.15", "0.2"]
     assert SWEEP_R[-1] == 1.4
     assert PAPER_R == (0.1, 0.25, 0.5, 0.75, 1.0, 1.41)
-    for sweep in (resonance_sweep, phase_sweep):
-        assert tuple(sweep(dpi=20).parameter) == SWEEP_R
-    assert tuple(figure(16, dpi=20).parameter) == SWEEP_R
+    for n in (16, 18):
+        anim = figure(n, dpi=20)
+        assert tuple(anim.parameter) == SWEEP_R
+        grey = [line for line in anim.figure.axes[0].get_lines() if line.get_color() == "#c8c8c8"]
+        assert len(grey) == len(PAPER_R)  # the paper's six curves behind the sweep
+        assert (anim.omega[0], anim.omega[-1]) == (1.0, 3.0)
 
 
 @pytest.mark.slow

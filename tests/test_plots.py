@@ -168,7 +168,7 @@ def test_phase_axis_is_shared_by_plot_and_sweep():
     from oscillation.animation import phase_sweep
 
     ax = plots.plot_phase([0.5])
-    sweep_ax = phase_sweep([0.5], dpi=30).figure.axes[0]
+    sweep_ax = phase_sweep(osc.Oscillator(1, 0.5, 4), dpi=30).figure.axes[0]
     for a in (ax, sweep_ax):
         assert a.get_ylim() == pytest.approx((-1.02 * math.pi, 0.05))
         assert [t.get_text() for t in a.get_yticklabels()] == ["−π", "−3π/4", "−π/2", "−π/4", "0"]
@@ -359,8 +359,7 @@ def test_plotting_options_are_keyword_only_with_the_same_names():
             # a required force (the forced response, the steady state) may come second
             assert kind is inspect.Parameter.KEYWORD_ONLY or required, (func.__name__, name)
         assert not {"x_0", "v_0", "f", "times", "axes"} & set(params), func.__name__
-        if "omega_range" in params:  # the sweeps' old name, kept beside omega
-            assert params["omega"].kind is inspect.Parameter.KEYWORD_ONLY
+        assert "omega_range" not in params, func.__name__  # the sweeps' old name: omega only
     assert seen == shared
 
 

@@ -56,7 +56,7 @@ def test_plot_blows_draws_the_sum_and_the_exact_response():
 
 @pytest.fixture(scope="module")
 def sweep():
-    return beats_sweep([1.6, 1.8, 1.95, 2.0], t_max=40, dpi=30)
+    return beats_sweep(UNDAMPED, [1.6, 1.8, 1.95, 2.0], amplitude=2, t_max=40, dpi=30)
 
 
 def test_beats_sweep_curves_are_the_textbook_ones(sweep):
@@ -80,7 +80,7 @@ def test_beats_sweep_curves_are_the_textbook_ones(sweep):
 def test_beats_sweep_label_and_default_time_axis(sweep):
     sweep.set_frame(1)
     assert sweep.moving[3].get_text() == "ω = 1.800 rad/s, beat period 31.4 s"
-    assert beats_sweep([1.5, 1.9], dpi=20).t[-1] == pytest.approx(4 * math.pi / 0.5)
+    assert beats_sweep(UNDAMPED, [1.5, 1.9], dpi=20).t[-1] == pytest.approx(4 * math.pi / 0.5)
     assert np.array_equal(sweep.frame(2), sweep.redraw_frame(2))
 
 
@@ -99,11 +99,16 @@ def test_plot_beats_draws_x_inside_the_envelope():
     [
         (lambda: blows((1, 0.4, 4), HALF_SINE), TypeError, "system must be an Oscillator"),
         (lambda: blows(SYSTEM, HALF_SINE, 3, t_max=-1), ValueError, "t_max must be positive"),
-        (lambda: beats_sweep([]), TypeError, "omegas must be a non-empty sequence"),
-        (lambda: beats_sweep("fast"), TypeError, "omegas must be a non-empty sequence"),
-        (lambda: beats_sweep([1.0, -2.0]), ValueError, "omegas must be a non-empty sequence"),
-        (lambda: beats_sweep([1.0], r=5), ValueError, "r must give an underdamped system"),
-        (lambda: beats_sweep([1.0], t_max=0), ValueError, "t_max must be positive"),
+        (lambda: beats_sweep((1, 0, 4), [1.0]), TypeError, "system must be an Oscillator"),
+        (lambda: beats_sweep(UNDAMPED, []), TypeError, "omegas must be a non-empty sequence"),
+        (lambda: beats_sweep(UNDAMPED, "fast"), TypeError, "omegas must be a non-empty"),
+        (lambda: beats_sweep(UNDAMPED, [1.0, -2.0]), ValueError, "omegas must be a non-empty"),
+        (
+            lambda: beats_sweep(osc.Oscillator(1, 5, 4), [1.0]),
+            ValueError,
+            r"system must be underdamped \(r\*\*2 < 4 m k\), got m = 1",
+        ),
+        (lambda: beats_sweep(UNDAMPED, [1.0], t_max=0), ValueError, "t_max must be positive"),
     ],
 )
 def test_bad_input(call, error, message):

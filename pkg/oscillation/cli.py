@@ -220,6 +220,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Figures and animations of free and forced harmonic oscillations.",
     )
     from . import __version__
+    from .animation import defaults
 
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -232,17 +233,32 @@ def build_parser() -> argparse.ArgumentParser:
         "sheet of four frames); default mp4",
     )  # fmt: skip
     fig.add_argument("--only", type=parse_figure_list, help="figure numbers, e.g. 3,11 or 1-5")
-    fig.add_argument("--frames", type=_frames, help="frames per animation")
-    fig.add_argument("--dpi", type=_dpi, default=100, help="resolution (default 100)")
+    fig.add_argument(
+        "--frames", type=_frames,
+        help=f"frames per animation (default {defaults['frames']} for the mass-spring "
+        "ones, the paper's count for the others)",
+    )  # fmt: skip
+    fig.add_argument(
+        "--dpi", type=_dpi, default=defaults["dpi"],
+        help=f"resolution (default {defaults['dpi']})",
+    )  # fmt: skip
     fig.add_argument("--quiet", action="store_true", help="no progress bar")
     fig.set_defaults(subparser=fig)
 
     ani = sub.add_parser("animate", help="animate one mass-spring system")
     _system_arguments(ani)
     ani.add_argument("--duration", type=_positive, default=14, help="seconds simulated")
-    ani.add_argument("--frames", type=_frames, default=150, help="number of frames")
-    ani.add_argument("--fps", type=_positive, default=15, help="frames per second")
-    ani.add_argument("--dpi", type=_dpi, default=100, help="resolution")
+    ani.add_argument(
+        "--frames", type=_frames, default=defaults["frames"],
+        help=f"number of frames (default {defaults['frames']})",
+    )  # fmt: skip
+    ani.add_argument(
+        "--fps", type=_positive, default=defaults["fps"],
+        help=f"frames per second (default {defaults['fps']:g})",
+    )  # fmt: skip
+    ani.add_argument(
+        "--dpi", type=_dpi, default=defaults["dpi"], help=f"resolution (default {defaults['dpi']})"
+    )
     ani.add_argument("--energy", action="store_true", help="add the energy bar")
     ani.add_argument("--quiet", action="store_true", help="no progress bar")
     ani.add_argument("--out", type=Path, required=True, help="output file: .mp4, .gif or .webp")

@@ -35,8 +35,7 @@ from matplotlib.figure import Figure
 
 from . import animation, plots
 from ._numbers import check_count
-from .animation import Animation
-from .animation._sweeps import PAPER_R, SWEEP_R
+from .animation import Animation, defaults
 from .forcing import Harmonic, Impulse, Pulse
 from .model import Oscillator
 from .plots import new_figure, text_size
@@ -44,13 +43,23 @@ from .plots import new_figure, text_size
 __all__ = [
     "ANIMATED",
     "FIGURES",
+    "PAPER_R",
     "STATIC",
+    "SWEEP_R",
     "FigureInfo",
     "PaperFigure",
     "caption",
     "figure",
     "figure_info",
 ]
+
+
+#: The paper's damping constants in Figs. 15 and 17 (N s/m), with m = 1, k = 4; the grey
+#: curves behind the sweeps of Figs. 16 and 18.
+PAPER_R = (0.1, 0.25, 0.5, 0.75, 1.0, 1.41)
+
+#: The damping constants of the sweeps in Figs. 16 and 18: r = 0.05 i, i = 1..28 (N s/m).
+SWEEP_R = tuple(round(0.05 * i, 2) for i in range(1, 29))
 
 
 @dataclass(frozen=True)
@@ -332,11 +341,11 @@ def _static(n: int, dpi: float) -> PaperFigure:
     return fig
 
 
-def _animated(n: int, frames: int | None, dpi: float) -> Animation:
+def _animated(n: int, frames: int | None, dpi: float | None) -> Animation:
     info = FIGURES[n]
     title = f"Fig. {n}. {info.title}"
     common = {"dpi": dpi, "caption": info.caption, "number": n}
-    nf = 150 if frames is None else frames
+    nf = defaults["frames"] if frames is None else frames
     if n in (2, 4, 6, 8):
         r = {2: 0, 4: 4, 6: 2, 8: Fraction(1, 5)}[n]
         duration = 20.0 if n == 8 else 14.0
@@ -356,8 +365,12 @@ def _animated(n: int, frames: int | None, dpi: float) -> Animation:
         )  # fmt: skip
     elif n in (16, 18):
         rs = SWEEP_R if frames is None else np.linspace(0.05, 1.4, frames)
-        sweep = animation.resonance_sweep if n == 16 else animation.phase_sweep
-        anim = sweep(rs, title=title, **common)
+        paper = {"omega": (1.0, 3.0), "background": PAPER_R, "title": title, **common}
+        system = Oscillator(1, float(rs[0]), 4)
+        if n == 16:
+            anim = animation.resonance_sweep(system, rs, amplitude=2, **paper)
+        else:
+            anim = animation.phase_sweep(system, rs, **paper)
     else:  # 19, 20
         r, duration = (0.25, 20.0) if n == 19 else (0.01, 11.5)
         anim = animation.mass_spring(
@@ -367,7 +380,7 @@ def _animated(n: int, frames: int | None, dpi: float) -> Animation:
     return anim
 
 
-def figure(n: int, *, frames: int | None = None, dpi: float = 100) -> Any:
+def figure(n: int, *, frames: int | None = None, dpi: float | None = None) -> Any:
     """The paper's figure ``n`` (1 to 20), built with the paper's parameters.
 
     Parameters
@@ -375,11 +388,12 @@ def figure(n: int, *, frames: int | None = None, dpi: float = 100) -> Any:
     n : int
         The figure number.
     frames : int, optional
-        Number of frames of an animated figure (default: 150 for the mass-spring
-        animations, 100 for Fig. 11, the paper's 28 damping constants for Figs. 16
-        and 18, else that many evenly spaced ones). Ignored for static figures.
-    dpi : float
-        Resolution (figures are 6.4 inches wide).
+        Number of frames of an animated figure (default: ``defaults["frames"]`` of
+        :data:`oscillation.animation.defaults` for the mass-spring animations, 100 for
+        Fig. 11, the paper's 28 damping constants :data:`SWEEP_R` for Figs. 16 and 18,
+        else that many evenly spaced ones). Ignored for static figures.
+    dpi : float, optional
+        Resolution (default ``defaults["dpi"]``; figures are 6.4 inches wide).
 
     Returns
     -------
@@ -406,4 +420,4 @@ def figure(n: int, *, frames: int | None = None, dpi: float = 100) -> Any:
         frames = check_count("frames", frames)
     if info.animated:
         return _animated(info.number, frames, dpi)
-    return _static(info.number, dpi)
+    return _static(info.number, defaults["dpi"] if dpi is None else dpi)

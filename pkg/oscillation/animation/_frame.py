@@ -12,6 +12,7 @@ import math
 from typing import TYPE_CHECKING
 
 from ..plots._style import new_figure
+from ._defaults import defaults
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -54,7 +55,9 @@ def controls_band(dpi: float) -> float:
 
 
 def animation_figure(
-    figsize: tuple[float, float], dpi: float, figure_class: type[Figure] | None = None
+    figsize: tuple[float, float] | None = None,
+    dpi: float | None = None,
+    figure_class: type[Figure] | None = None,
 ) -> Figure:
     """A figure for an animation: ``figsize`` above a blank band for the video's controls.
 
@@ -65,23 +68,25 @@ def animation_figure(
 
     Parameters
     ----------
-    figsize : (float, float)
-        Width and height (inches) of the picture above the band.
-    dpi : float
-        Dots per inch.
+    figsize : (float, float), optional
+        Width and height (inches) of the picture above the band (default
+        ``defaults["figsize"]``).
+    dpi : float, optional
+        Dots per inch (default ``defaults["dpi"]``).
     figure_class : type, optional
         A subclass of ``matplotlib.figure.Figure``.
 
     Examples
     --------
-    >>> fig = animation_figure((6.4, 4.0), 100)
+    >>> fig = animation_figure()  # defaults["figsize"], defaults["dpi"]
     >>> fig.canvas.get_width_height()
     (640, 444)
     >>> [round(v, 3) for v in fig.get_layout_engine().get()["rect"]]
     [0.0, 0.099, 1.0, 0.901]
     """
+    dpi = defaults["dpi"] if dpi is None else dpi
     band = controls_band(dpi)
-    width, height = float(figsize[0]), float(figsize[1])
+    width, height = (float(v) for v in (defaults["figsize"] if figsize is None else figsize))
     fig = new_figure((width, height + band), dpi, figure_class)
     low = band / (height + band)
     fig.set_layout_engine("constrained", rect=(0.0, low, 1.0, 1.0 - low))

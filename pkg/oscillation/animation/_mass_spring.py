@@ -17,7 +17,7 @@ Examples
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -28,6 +28,7 @@ from ..forcing import Force, Impulse
 from ..model import check_system
 from ..plots._format import describe_force, fmt, system_text
 from ..plots._style import PALETTE, text_size
+from ._defaults import defaults, shares_keywords
 from ._frame import animation_figure
 from ._player import Animation, Panel, compose
 
@@ -50,51 +51,31 @@ __all__ = [
 class MassSpringAnimation(Animation):
     """What :func:`mass_spring` returns: an :class:`Animation` with handles on its parts.
 
-    Parameters
+    Its constructor is :class:`Animation`'s, the handles below given by keyword.
+
+    Attributes
     ----------
-    figure, update, moving, times
-        As for :class:`Animation`.
     system : Oscillator
         The oscillator animated.
-    x : array_like
+    x : ndarray
         The displacement at each frame time.
     marker : matplotlib.lines.Line2D
         The square on the ``x(t)`` curve that moves with the mass.
     drawing : MassSpringDrawing
         The mechanism.
-    force_marker : matplotlib.lines.Line2D, optional
+    force_marker : matplotlib.lines.Line2D or None
         The dot on the ``f(t)`` curve (``None`` without a continuous force).
-    energy_bars : list of matplotlib.patches.Rectangle, optional
+    energy_bars : list of matplotlib.patches.Rectangle or None
         The kinetic, potential and dissipated parts of the energy bar (``None``
         without ``energy=True``).
-    **options
-        The keywords of :class:`Animation` (``fps``, ``caption``, ``number``, ...).
-
-    Each keyword parameter is kept as the attribute of the same name.
     """
 
-    def __init__(
-        self,
-        figure: Figure,
-        update: Callable[[int], None],
-        moving: Sequence[Any],
-        times: np.typing.ArrayLike,
-        *,
-        system: Oscillator,
-        x: np.typing.ArrayLike,
-        marker: Line2D,
-        drawing: MassSpringDrawing,
-        force_marker: Line2D | None = None,
-        energy_bars: list[Rectangle] | None = None,
-        **options: Any,
-    ) -> None:
-        super().__init__(figure, update, moving, times, **options)
-        self.system = system
-        self.x = np.asarray(x, dtype=float)
-        self.marker = marker
-        self.drawing = drawing
-        self.force_marker = force_marker
-        self.energy_bars = energy_bars
+    system: Oscillator
+    x: np.ndarray
+    marker: Line2D
+    drawing: MassSpringDrawing
+    force_marker: Line2D | None
+    energy_bars: list[Rectangle] | None
 
 
 # -- the mass-spring animation ---------------------------------------------------------------
@@ -124,7 +105,7 @@ class _Motion:
 def _motion(
     system: Oscillator, x0: Any, v0: Any, force: Force | None, duration: Any, frames: Any
 ) -> _Motion:
-    frames = check_count("frames", frames)
+    frames = check_count("frames", defaults["frames"] if frames is None else frames)
     duration = float(duration)
     if not (math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be positive, got {duration!r}")
@@ -144,12 +125,13 @@ def _motion(
 
 
 def _mass_spring_axes(
-    dpi: float, energy: bool, forced: bool
+    dpi: float | None, energy: bool, forced: bool
 ) -> tuple[Figure, GridSpec, Axes, Axes | None, Axes]:
     """The figure and its panels: mechanism, [energy bar], x(t) (and the grid for f(t))."""
     ratios = [1.25] + ([0.35] if energy else []) + [2.0] + ([1.2] if forced else [])
-    height = (5.0 if forced else 4.0) + (0.8 if energy else 0.0)
-    fig = animation_figure((6.4, height), dpi)
+    width, height = defaults["figsize"]
+    height += (1.0 if forced else 0.0) + (0.8 if energy else 0.0)
+    fig = animation_figure((width, height), dpi)
     grid = fig.add_gridspec(len(ratios), 1, height_ratios=ratios)
     ax_m = fig.add_subplot(grid[0])
     # Axes are drawn in the order they are added; each moving artist must lie above
@@ -312,6 +294,7 @@ def _mass_spring_caption(
     )
 
 
+@shares_keywords("fps")
 def mass_spring(
     system: Oscillator,
     *,
@@ -319,10 +302,10 @@ def mass_spring(
     v0: Any = 0,
     force: Force | None = None,
     duration: float = 14.0,
-    frames: int = 100,
-    fps: float = 15.0,
-    dpi: float = 100,
+    frames: int | None = None,
     energy: bool = False,
+    fps: float | None = None,
+    dpi: float | None = None,
     title: str | None = None,
     caption: str | None = None,
     number: int | None = None,
@@ -344,21 +327,14 @@ def mass_spring(
         The driving force (any of the force classes or their sum).
     duration : float
         Simulated time span ``[0, duration]`` (s).
-    frames : int
-        Number of frames, at the times ``linspace(0, duration, frames)``.
-    fps : float
-        Playback rate.
-    dpi : float
-        Resolution; the picture is ``6.4 x 4.0`` inches (``6.4 x 5.0`` with a force panel,
-        0.8 inch more with the energy bar), above a blank band for the video's controls
-        (``controls_band`` of the animation frame).
+    frames : int, optional
+        Number of frames, at the times ``linspace(0, duration, frames)`` (default
+        ``defaults["frames"]``).
     energy : bool
         Add a bar under the mechanism splitting the energy into kinetic, potential and
-        dissipated parts (see :func:`oscillation.energy.energies`).
-    title, caption : str, optional
-        Figure title and alternative text (defaults describe the system).
-    number : int, optional
-        The paper's figure number, when this is one of its figures.
+        dissipated parts (see :func:`oscillation.energy.energies`). The picture is 1 inch
+        taller with a force panel, 0.8 inch with the energy bar.
+    {keywords}
 
     Returns
     -------
@@ -380,19 +356,19 @@ def mass_spring(
     fig, grid, ax_m, ax_e, ax_x = _mass_spring_axes(dpi, energy, forced)
     drawing, mechanism = _mechanism_panel(ax_m, motion, damped=float(system.r) > 0)
     under = f" under f(t) = {describe_force(force)}" if force is not None else ""
-    fig.suptitle(title or f"{system_text(system)}{under}", fontsize=text_size(1))
+    title = title or f"{system_text(system)}{under}"
+    fig.suptitle(title, fontsize=text_size(1))
     curve = _curve_panel(ax_x, motion, xlabel=not forced)
     f_panel = _force_panel(fig.add_subplot(grid[-1], sharex=ax_x), motion) if forced else None
     e_panel = None
     if ax_e is not None:
         e_panel = _energy_panel(ax_e, _energy_parts(system, motion, x0, v0, force))
     whole = compose([p for p in (mechanism, curve, f_panel, e_panel) if p is not None])
-    whole.update(0)
     if caption is None:
         caption = _mass_spring_caption(system, x0, v0, force, motion.duration, drawing.damped)
     return MassSpringAnimation(
-        fig, whole.update, whole.moving, motion.times, fps=fps, parameter_name="t",
-        caption=caption, number=number, system=system, x=motion.x, marker=curve.moving[0],
-        drawing=drawing, force_marker=f_panel.moving[0] if f_panel is not None else None,
+        fig, whole.update, whole.moving, motion.times, fps=fps, title=title, caption=caption,
+        number=number, system=system, x=motion.x, marker=curve.moving[0], drawing=drawing,
+        force_marker=f_panel.moving[0] if f_panel is not None else None,
         energy_bars=e_panel.moving if e_panel is not None else None,
     )  # fmt: skip

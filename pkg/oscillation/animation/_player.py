@@ -41,6 +41,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 
 from .._optional import require
+from ._defaults import frame_rate
 
 if TYPE_CHECKING:
     from matplotlib.animation import FuncAnimation
@@ -91,10 +92,12 @@ class Animation:
     """A figure, its moving artists and a frame function: renders, embeds and saves.
 
     Everything it needs comes through the constructor. The builders of
-    :mod:`oscillation.animation` return subclasses that take, in the same way, handles
-    on what they draw: :class:`~oscillation.animation.MassSpringAnimation`,
-    :class:`~oscillation.animation.PulseAnimation` and
-    :class:`~oscillation.animation.SweepAnimation`.
+    :mod:`oscillation.animation` return subclasses
+    (:class:`~oscillation.animation.MassSpringAnimation`,
+    :class:`~oscillation.animation.PulseAnimation`,
+    :class:`~oscillation.animation.SweepAnimation`, ...) that declare their handles on
+    what they draw as class annotations; the constructor keeps each handle given by
+    keyword as the attribute of that name.
 
     Parameters
     ----------
@@ -104,31 +107,38 @@ class Animation:
         engine, if it has one, is run once here, in the state of frame 0, and then
         removed, so that every frame has the same layout.
     update : callable
-        ``update(i)`` puts the moving artists in the state of frame ``i``.
+        ``update(i)`` puts the moving artists in the state of frame ``i``; it is called
+        here with ``i = 0``.
     moving : sequence of Artist
         The artists ``update`` changes, in drawing order (increasing z-order, each
         above every static artist of its Axes); they are marked animated here.
-    times : array_like
+    times : array_like, optional
         The time of each frame: simulated time for a mass-spring animation, play time
-        otherwise. Its length is the number of frames.
-    fps : float
-        Frames per second when played.
+        otherwise; its length is the number of frames. Default: the play time
+        ``arange(len(parameter)) / fps``.
+    fps : float, optional
+        Frames per second when played (default ``defaults["fps"]``).
     parameter : array_like, optional
-        What changes from frame to frame (time, pulse width, damping constant).
+        What changes from frame to frame (time, pulse width, damping constant); default
+        ``times``.
     parameter_name : str
         Its name (``"t"``, ``"eps"``, ``"r"``).
+    title : str, optional
+        The title drawn (kept, not drawn here).
     caption : str
         Alternative text: what the animation shows.
     number : int, optional
         The paper's figure number, when the animation is one of the paper's figures
         (:func:`oscillation.figures.figure` passes it).
+    **handles
+        A subclass's handles, each declared as a class annotation of the subclass.
 
     Examples
     --------
-    >>> from oscillation.animation import resonance_sweep
-    >>> anim = resonance_sweep([0.25, 0.5, 1.0], dpi=30)
-    >>> anim.parameter_name, anim.parameter.tolist()
-    ('r', [0.25, 0.5, 1.0])
+    >>> from oscillation import Oscillator, animation
+    >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.25, 0.5, 1.0], dpi=30)
+    >>> anim.parameter_name, anim.parameter.tolist(), anim.dpi
+    ('r', [0.25, 0.5, 1.0], 30.0)
     >>> bool(np.array_equal(anim.frame(1), anim.redraw_frame(1)))
     True
     """
@@ -138,30 +148,60 @@ class Animation:
         figure: Figure,
         update: Callable[[int], None],
         moving: Sequence[Any],
-        times: np.typing.ArrayLike,
+        times: np.typing.ArrayLike | None = None,
         *,
-        fps: float = 15.0,
+        fps: float | None = None,
         parameter: np.typing.ArrayLike | None = None,
         parameter_name: str = "t",
+        title: str | None = None,
         caption: str = "",
         number: int | None = None,
+        **handles: Any,
     ) -> None:
         self.figure = figure
         self._update = update
         self.moving = list(moving)
+        self.fps = frame_rate(fps)
+        if times is None:
+            times = np.arange(len(np.asarray(parameter))) / self.fps
         self.times = np.asarray(times, dtype=float)
         self.parameter = self.times if parameter is None else np.asarray(parameter, dtype=float)
         self.parameter_name = parameter_name
-        self.fps = float(fps)
+        self.title = title
         self.caption = caption
         self.number = number
+        self._set_handles(handles)
         self._background: Any = None
         self._frames: list[np.ndarray] | None = None
         self._html: str | None = None
+        update(0)
         _fix_layout(figure, self.moving)
         for artist in self.moving:
             artist.set_animated(True)
             artist.set_in_layout(False)
+
+    def _set_handles(self, handles: dict[str, Any]) -> None:
+        """Keep each handle as its attribute; a name the class does not declare is an error."""
+        declared = {
+            name for cls in type(self).__mro__ if cls is not Animation
+            for name in vars(cls).get("__annotations__", {})
+        }  # fmt: skip
+        for name, value in handles.items():
+            if name not in declared:
+                raise TypeError(f"{type(self).__name__} has no handle {name!r}")
+            setattr(self, name, value)
+
+    @property
+    def dpi(self) -> float:
+        """The resolution of the frames (dots per inch), the figure's.
+
+        Examples
+        --------
+        >>> from oscillation import Oscillator, animation
+        >>> animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5], dpi=20).dpi
+        20.0
+        """
+        return float(self.figure.dpi)
 
     # -- basic facts ------------------------------------------------------------------
     @property
@@ -170,8 +210,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> anim.frame_count
         2
         """
@@ -186,8 +226,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> anim.size  # 6.4 x 4 inches at 20 dpi, and the band for the video's controls
         (128, 124)
         """
@@ -209,8 +249,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> anim.set_frame(1)
         >>> anim.moving[2].get_text()
         'r = 1.00 N s/m'
@@ -245,8 +285,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> anim.frame(-1).shape, anim.frame(0).dtype  # 80 px and the 44 px controls band
         ((124, 128, 3), dtype('uint8'))
         """
@@ -259,8 +299,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> sum(1 for _ in anim.iter_frames())
         2
         """
@@ -273,8 +313,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> len(anim.frames), anim.frames[0] is anim.frame(0)
         (2, True)
         """
@@ -288,8 +328,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> with anim.full_redraw():
         ...     anim.moving[0].get_animated()
         False
@@ -314,8 +354,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> bool(np.array_equal(anim.redraw_frame(0), anim.frame(0)))
         True
         """
@@ -334,8 +374,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> with anim.full_redraw():
         ...     html = anim.to_funcanimation().to_jshtml()
         >>> html.count("data:image/png;base64,")
@@ -415,8 +455,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> find_ffmpeg() is None or anim.to_mp4()[4:8] == b"ftyp"
         True
         """
@@ -432,8 +472,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> find_ffmpeg() is None or anim.to_html5_video().startswith("<video controls")
         True
         """
@@ -465,8 +505,8 @@ class Animation:
 
         Examples
         --------
-        >>> from oscillation.animation import resonance_sweep
-        >>> anim = resonance_sweep([0.5, 1.0], dpi=20)
+        >>> from oscillation import Oscillator, animation
+        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
         >>> anim.to_jshtml().count("data:image/png;base64,")
         2
         """

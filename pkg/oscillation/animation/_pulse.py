@@ -10,8 +10,8 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, Any
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -19,12 +19,12 @@ from ..convergence import PulseResponses, pulse_responses
 from ..model import check_system
 from ..plots._format import fmt, system_text
 from ..plots._style import PALETTE, text_size
+from ._defaults import frame_rate, shares_keywords
 from ._frame import animation_figure
 from ._player import Animation, Panel, compose
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
-    from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
 
     from ..model import Oscillator
@@ -38,41 +38,25 @@ __all__ = [
 class PulseAnimation(Animation):
     """What :func:`pulse_convergence` returns: an :class:`Animation` with its curves.
 
-    Parameters
+    Its constructor is :class:`Animation`'s, the handles below given by keyword.
+
+    Attributes
     ----------
-    figure, update, moving, times
-        As for :class:`Animation`.
-    t : array_like
+    t : ndarray
         The time grid of the curves.
     pulse_line : matplotlib.lines.Line2D
         The response to the pulse of the current width (the moving curve).
-    errors : array_like
+    errors : ndarray
         The largest difference from the impulse response, one per frame.
-    **options
-        The keywords of :class:`Animation` (``fps``, ``caption``, ``number``, ...).
-
-    Each keyword parameter is kept as the attribute of the same name.
     """
 
-    def __init__(
-        self,
-        figure: Figure,
-        update: Callable[[int], None],
-        moving: Sequence[Any],
-        times: np.typing.ArrayLike,
-        *,
-        t: np.typing.ArrayLike,
-        pulse_line: Line2D,
-        errors: np.typing.ArrayLike,
-        **options: Any,
-    ) -> None:
-        super().__init__(figure, update, moving, times, **options)
-        self.t = np.asarray(t, dtype=float)
-        self.pulse_line = pulse_line
-        self.errors = np.asarray(errors, dtype=float)
+    t: np.ndarray
+    pulse_line: Line2D
+    errors: np.ndarray
 
 
 # -- the pulse converging to an impulse (paper Fig. 11) ---------------------------------------
+@shares_keywords("pulse.fps")
 def pulse_convergence(
     system: Oscillator,
     at: float,
@@ -80,8 +64,8 @@ def pulse_convergence(
     strength: float = 1.0,
     *,
     t_max: float | None = None,
-    fps: float = 10.0,
-    dpi: float = 100,
+    fps: float | None = None,
+    dpi: float | None = None,
     title: str | None = None,
     caption: str | None = None,
     number: int | None = None,
@@ -105,15 +89,7 @@ def pulse_convergence(
         Area of the pulse, strength of the impulse.
     t_max : float, optional
         End of the time axis (default ``5 * at``, or 15 when ``at == 0``).
-    fps, dpi : float
-        Playback rate and resolution (a ``6.4 x 4.0``-inch picture above the band
-        for the video's controls, ``controls_band`` of the animation frame).
-    title : str, optional
-        Figure title (default: the force and the system).
-    caption : str, optional
-        Alternative text.
-    number : int, optional
-        The paper's figure number, when this is one of its figures.
+    {keywords}
 
     Returns
     -------
@@ -132,24 +108,21 @@ def pulse_convergence(
     widths = np.asarray(widths, dtype=float)
     at = float(at)
     data = pulse_responses(system, at, widths, strength, t_max, 1201)
-    fig = animation_figure((6.4, 4.0), dpi)
+    fig = animation_figure(dpi=dpi)
     grid = fig.add_gridspec(2, 1, height_ratios=[2.2, 1.0])
     ax = fig.add_subplot(grid[0])
     ax_p = fig.add_subplot(grid[1], sharex=ax)
-    fig.suptitle(
-        title
-        or f"Response to {fmt(strength)} δ_ε(t − {fmt(at)}) as ε → 0 ({system_text(system)})",
-        fontsize=text_size(1),
-    )
+    default = f"Response to {fmt(strength)} δ_ε(t − {fmt(at)}) as ε → 0 ({system_text(system)})"
+    title = title or default
+    fig.suptitle(title, fontsize=text_size(1))
     curves = _pulse_curves_panel(ax, data, widths, at, strength)
     whole = compose([curves, _pulse_shape_panel(ax_p, widths, at, strength)])
-    whole.update(0)
     if caption is None:
         caption = _pulse_caption(system, at, widths, strength)
     return PulseAnimation(
-        fig, whole.update, whole.moving, np.arange(len(widths)) / fps, fps=fps,
-        parameter=widths, parameter_name="eps", caption=caption, number=number,
-        t=data.t, pulse_line=curves.moving[0], errors=data.errors,
+        fig, whole.update, whole.moving, fps=frame_rate(fps, "pulse.fps"), parameter=widths,
+        parameter_name="eps", title=title, caption=caption, number=number, t=data.t,
+        pulse_line=curves.moving[0], errors=np.asarray(data.errors, dtype=float),
     )  # fmt: skip
 
 

@@ -6,7 +6,8 @@ frequency approaches ``ω0``.
 
 Examples
 --------
->>> anim = beats_sweep([1.5, 1.8], dpi=20)
+>>> import oscillation as osc
+>>> anim = beats_sweep(osc.Oscillator(1, 0, 4), [1.5, 1.8], dpi=20)
 >>> anim.frame_count
 2
 """
@@ -14,7 +15,7 @@ Examples
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -33,12 +34,12 @@ from ..plots._superposition import (
     time_axis,
 )
 from ..superposition import as_blows, beat_envelope
+from ._defaults import defaults, frame_rate, shares_keywords
 from ._frame import animation_figure
 from ._player import Animation, Panel, compose
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
-    from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
 
 __all__ = ["BeatsAnimation", "BlowsAnimation", "beats_sweep", "blows"]
@@ -47,11 +48,11 @@ __all__ = ["BeatsAnimation", "BlowsAnimation", "beats_sweep", "blows"]
 class BlowsAnimation(Animation):
     """What :func:`blows` returns: an :class:`Animation` with the blows and their sums.
 
-    Parameters
+    Its constructor is :class:`Animation`'s, the handles below given by keyword.
+
+    Attributes
     ----------
-    figure, update, moving, times
-        As for :class:`Animation`.
-    t : array_like
+    t : ndarray
         The time grid of the curves.
     train : ForceSum
         The blows (:func:`~oscillation.superposition.as_blows`).
@@ -61,32 +62,13 @@ class BlowsAnimation(Animation):
         The exact response to the force on ``t``.
     sum_line : matplotlib.lines.Line2D
         The running sum (the moving curve).
-    **options
-        The keywords of :class:`Animation` (``fps``, ``caption``, ...).
-
-    Each keyword parameter is kept as the attribute of the same name.
     """
 
-    def __init__(
-        self,
-        figure: Figure,
-        update: Callable[[int], None],
-        moving: Sequence[Any],
-        times: np.typing.ArrayLike,
-        *,
-        t: np.typing.ArrayLike,
-        train: ForceSum,
-        sums: np.ndarray,
-        exact: np.ndarray,
-        sum_line: Line2D,
-        **options: Any,
-    ) -> None:
-        super().__init__(figure, update, moving, times, **options)
-        self.t = np.asarray(t, dtype=float)
-        self.train = train
-        self.sums = sums
-        self.exact = exact
-        self.sum_line = sum_line
+    t: np.ndarray
+    train: ForceSum
+    sums: np.ndarray
+    exact: np.ndarray
+    sum_line: Line2D
 
 
 def _blows_force_panel(ax: Axes, force: Force, train: ForceSum, t: np.ndarray) -> Panel:
@@ -129,6 +111,7 @@ def _blows_response_panel(
     return Panel([newest, total, label], update)
 
 
+@shares_keywords("sweep.fps")
 def blows(
     system: Oscillator,
     force: Force,
@@ -136,10 +119,11 @@ def blows(
     *,
     span: tuple[float, float] | None = None,
     t_max: float | None = None,
-    fps: float = 8.0,
-    dpi: float = 100,
+    fps: float | None = None,
+    dpi: float | None = None,
     title: str | None = None,
     caption: str | None = None,
+    number: int | None = None,
 ) -> BlowsAnimation:
     """The blows accumulating into the response: the convolution integral, animated.
 
@@ -159,12 +143,7 @@ def blows(
         The number of blows, one per frame.
     span, t_max
         As for :func:`plot_blows`.
-    fps, dpi : float
-        Playback rate and resolution.
-    title : str, optional
-        Figure title (default: the system and the force).
-    caption : str, optional
-        Alternative text.
+    {keywords}
 
     Returns
     -------
@@ -183,19 +162,18 @@ def blows(
     t = time_axis(system, train, t_max)
     sums = blow_curves(system, train, t)
     exact = system.response(t, force=force)
-    fig = animation_figure((6.4, 4.0), dpi)
+    fig = animation_figure(dpi=dpi)
     grid = fig.add_gridspec(2, 1, height_ratios=[1.0, 1.6])
     ax_f = fig.add_subplot(grid[0])
     ax_x = fig.add_subplot(grid[1], sharex=ax_f)
-    default = f"The response as a sum of blows: {system_text(system)}"
-    fig.suptitle(title or default, fontsize=text_size(1))
+    title = title or f"The response as a sum of blows: {system_text(system)}"
+    fig.suptitle(title, fontsize=text_size(1))
     whole = compose(
         [
             _blows_force_panel(ax_f, force, train, t),
             _blows_response_panel(ax_x, t, sums, exact, train),
         ]
     )
-    whole.update(0)
     n = len(train.terms)
     if caption is None:
         caption = (
@@ -205,20 +183,20 @@ def blows(
             "which approaches the exact response (dashed)."
         )
     return BlowsAnimation(
-        fig, whole.update, whole.moving, np.arange(n) / fps, fps=fps,
-        parameter=np.arange(1, n + 1), parameter_name="blows", caption=caption,
-        t=t, train=train, sums=sums, exact=exact, sum_line=whole.moving[3],
+        fig, whole.update, whole.moving, fps=frame_rate(fps, "sweep.fps"),
+        parameter=np.arange(1, n + 1), parameter_name="blows", title=title, caption=caption,
+        number=number, t=t, train=train, sums=sums, exact=exact, sum_line=whole.moving[3],
     )  # fmt: skip
 
 
 class BeatsAnimation(Animation):
     """What :func:`beats_sweep` returns: an :class:`Animation` with its curves.
 
-    Parameters
+    Its constructor is :class:`Animation`'s, the handles below given by keyword.
+
+    Attributes
     ----------
-    figure, update, moving, times
-        As for :class:`Animation`.
-    t : array_like
+    t : ndarray
         The time grid of the curves.
     responses, envelopes : ndarray
         Row ``i``: ``x(t)`` and ``|Z(t)|`` at the ``i``-th driving frequency.
@@ -226,32 +204,13 @@ class BeatsAnimation(Animation):
         ``F0 t/(2 m ω0)`` on ``t``.
     line : matplotlib.lines.Line2D
         The moving ``x(t)``.
-    **options
-        The keywords of :class:`Animation` (``fps``, ``caption``, ...).
-
-    Each keyword parameter is kept as the attribute of the same name.
     """
 
-    def __init__(
-        self,
-        figure: Figure,
-        update: Callable[[int], None],
-        moving: Sequence[Any],
-        times: np.typing.ArrayLike,
-        *,
-        t: np.typing.ArrayLike,
-        responses: np.ndarray,
-        envelopes: np.ndarray,
-        secular: np.ndarray,
-        line: Line2D,
-        **options: Any,
-    ) -> None:
-        super().__init__(figure, update, moving, times, **options)
-        self.t = np.asarray(t, dtype=float)
-        self.responses = responses
-        self.envelopes = envelopes
-        self.secular = secular
-        self.line = line
+    t: np.ndarray
+    responses: np.ndarray
+    envelopes: np.ndarray
+    secular: np.ndarray
+    line: Line2D
 
 
 def _check_omegas(omegas: Any) -> np.ndarray:
@@ -290,18 +249,18 @@ def _beats_panel(
     return Panel([line, upper, lower, label], update)
 
 
+@shares_keywords("sweep.fps")
 def beats_sweep(
+    system: Oscillator,
     omegas: Sequence[float],
-    m: float = 1,
-    k: float = 4,
-    amplitude: float = 2,
-    r: float = 0,
     *,
+    amplitude: float = 1,
     t_max: float | None = None,
-    fps: float = 8.0,
-    dpi: float = 100,
+    fps: float | None = None,
+    dpi: float | None = None,
     title: str | None = None,
     caption: str | None = None,
+    number: int | None = None,
 ) -> BeatsAnimation:
     """Beats from rest as the driving frequency runs through ``omegas`` towards ``ω0``.
 
@@ -314,22 +273,16 @@ def beats_sweep(
 
     Parameters
     ----------
+    system : Oscillator
+        The oscillator, undamped or underdamped (``r**2 < 4 m k``).
     omegas : sequence of float
         The driving frequencies (rad/s), one per frame.
-    m, k, r : float
-        Mass, spring constant and a damping constant small enough for an
-        underdamped system (default 0, undamped).
     amplitude : float
         ``F0``, the amplitude of the force (N).
     t_max : float, optional
         End of the time axis (default two beat periods of the first ω, ``4π/|ω0 − ω|``,
         a whole period of the slow factor ``sin((ω0 − ω)t/2)``).
-    fps, dpi : float
-        Playback rate and resolution.
-    title : str, optional
-        Axes title (default: the equation).
-    caption : str, optional
-        Alternative text.
+    {keywords}
 
     Returns
     -------
@@ -338,16 +291,16 @@ def beats_sweep(
 
     Examples
     --------
-    >>> anim = beats_sweep([1.6, 1.9, 2.0], dpi=30)
+    >>> anim = beats_sweep(Oscillator(1, 0, 4), [1.6, 1.9, 2.0], amplitude=2, dpi=30)
     >>> anim.frame_count, round(float(anim.t[-1]), 4)  # 4π/(2 − 1.6)
     (3, 31.4159)
     >>> bool(np.allclose(anim.envelopes[-1], anim.secular))  # at ω = ω0
     True
     """
+    system = check_system(system)
     omegas = _check_omegas(omegas)
-    system = Oscillator(m, r, k)
     if system.damping not in (system.damping.UNDAMPED, system.damping.UNDERDAMPED):
-        raise ValueError(f"r must give an underdamped system (r**2 < 4 m k), got r = {r!r}")
+        raise ValueError(f"system must be underdamped (r**2 < 4 m k), got {system_text(system)}")
     w0 = system.natural_frequency
     if t_max is None:
         gap = abs(w0 - omegas[0])
@@ -357,7 +310,8 @@ def beats_sweep(
     responses = np.array([system.response(t, force=f) for f in forces])
     envelopes = np.array([beat_envelope(system, f, t) for f in forces])
     secular = secular_growth(system, amplitude, t)
-    fig = animation_figure((6.4, 3.6), dpi)
+    width, height = defaults["figsize"]
+    fig = animation_figure((width, 0.9 * height), dpi)
     ax = fig.add_subplot()
     ax.plot(t, secular, color="black", linestyle=":", linewidth=1.4, label="±F0 t/(2mω0)")
     ax.plot(t, -secular, color="black", linestyle=":", linewidth=1.4)
@@ -365,9 +319,9 @@ def beats_sweep(
     ax.set(xlim=(0.0, t[-1]), ylim=(-top, top), xlabel="t (s)", ylabel="x(t) (m)")
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     default = f"Beats as ω → ω0 = {w0:.3g} rad/s ({system_text(system)}, F0 = {fmt(amplitude)})"
-    ax.set_title(title or default, fontsize=text_size(1))
+    title = title or default
+    ax.set_title(title, fontsize=text_size(1))
     panel = _beats_panel(ax, t, (responses, envelopes), omegas, w0)
-    panel.update(0)
     if caption is None:
         caption = (
             f"Animation: the response from rest of {system_text(system)} to "
@@ -376,7 +330,7 @@ def beats_sweep(
             "towards the dotted secular growth F0 t/(2 m ω0)."
         )
     return BeatsAnimation(
-        fig, panel.update, panel.moving, np.arange(len(omegas)) / fps, fps=fps,
-        parameter=omegas, parameter_name="omega", caption=caption, t=t,
+        fig, panel.update, panel.moving, fps=frame_rate(fps, "sweep.fps"), parameter=omegas,
+        parameter_name="omega", title=title, caption=caption, number=number, t=t,
         responses=responses, envelopes=envelopes, secular=secular, line=panel.moving[0],
     )  # fmt: skip
