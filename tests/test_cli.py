@@ -227,3 +227,24 @@ def test_animate_progress_bar_on_a_terminal_only(tmp_path, capsys, monkeypatch):
     assert "/25 [" in capsys.readouterr().err  # tqdm's bar, erased when done
     assert main([*argv, "--quiet"]) == 0
     assert capsys.readouterr().err == ""
+
+
+def test_the_defaults_and_their_help_come_from_the_animations_table(monkeypatch):
+    from oscillation.animation import defaults
+    from oscillation.cli import build_parser
+
+    args = build_parser().parse_args(["animate", "--m", "1", "--k", "1", "--out", "a.gif"])
+    assert (args.frames, args.fps, args.dpi) == (
+        defaults["frames"],
+        defaults["fps"],
+        defaults["dpi"],
+    )
+    monkeypatch.setitem(defaults, "frames", 40)
+    monkeypatch.setitem(defaults, "fps", 12.0)
+    parser = build_parser()
+    args = parser.parse_args(["animate", "--m", "1", "--k", "1", "--out", "a.gif"])
+    assert (args.frames, args.fps) == (40, 12.0)
+    ani = parser.parse_args(["animate", "--m", "1", "--k", "1", "--out", "a.gif"]).subparser
+    text = ani.format_help()
+    assert "(default 40)" in text
+    assert "(default 12)" in text

@@ -199,6 +199,12 @@ def _system_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--sin", action="store_true", help="use sine for --harmonic")
 
 
+def _dpi_option(parser: argparse.ArgumentParser, default: float) -> None:
+    """``--dpi`` of an animating subcommand, with the animations' default resolution."""
+    parser.add_argument("--dpi", type=_dpi, default=default,
+                        help=f"resolution (default {default})")  # fmt: skip
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``python -m oscillation``.
 
@@ -238,10 +244,7 @@ def build_parser() -> argparse.ArgumentParser:
         help=f"frames per animation (default {defaults['frames']} for the mass-spring "
         "ones, the paper's count for the others)",
     )  # fmt: skip
-    fig.add_argument(
-        "--dpi", type=_dpi, default=defaults["dpi"],
-        help=f"resolution (default {defaults['dpi']})",
-    )  # fmt: skip
+    _dpi_option(fig, defaults["dpi"])
     fig.add_argument("--quiet", action="store_true", help="no progress bar")
     fig.set_defaults(subparser=fig)
 
@@ -256,9 +259,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--fps", type=_positive, default=defaults["fps"],
         help=f"frames per second (default {defaults['fps']:g})",
     )  # fmt: skip
-    ani.add_argument(
-        "--dpi", type=_dpi, default=defaults["dpi"], help=f"resolution (default {defaults['dpi']})"
-    )
+    _dpi_option(ani, defaults["dpi"])
     ani.add_argument("--energy", action="store_true", help="add the energy bar")
     ani.add_argument("--quiet", action="store_true", help="no progress bar")
     ani.add_argument("--out", type=Path, required=True, help="output file: .mp4, .gif or .webp")
