@@ -311,8 +311,8 @@ SLIDE_PLOTS = {
         osc.Oscillator(1, 0.25, 4), osc.Harmonic(2, 2), steady=True
     ),
     "steady": lambda: plots.plot_steady_state(osc.Oscillator(1, 0.25, 4), osc.Harmonic(2, 2)),
-    "amplitude": lambda: plots.plot_amplitude(),
-    "phase": lambda: plots.plot_phase(),
+    "amplitude": lambda: plots.plot_amplitude(PAPER_R),
+    "phase": lambda: plots.plot_phase(PAPER_R),
     "energy": lambda: plots.plot_energy(osc.Oscillator(1, 0.2, 1), x0=2),
     "portrait": lambda: plots.plot_phase_portrait(osc.Oscillator(1, 0.2, 1), x0=2),
     "pulse_error": lambda: plots.plot_pulse_error(osc.Oscillator(1, 3, 1), 1.0, [0.1, 1.0]),

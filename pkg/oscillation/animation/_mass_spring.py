@@ -113,9 +113,8 @@ def _motion(
     # The curve's grid holds every frame time: one evaluation, indexed at the frames.
     t = np.union1d(np.linspace(0.0, duration, 801), times)
     x_curve = np.asarray(system.response(t, x0=x0, v0=v0, force=force), dtype=float)
-    terms = force.terms if force is not None else ()
-    impulses = [f for f in terms if isinstance(f, Impulse)]
-    f_curve = force(t) if any(not isinstance(f, Impulse) for f in terms) else None
+    impulses = list(force.impulses) if force is not None else []
+    f_curve = force(t) if force is not None and len(impulses) < len(force.terms) else None
     return _Motion(
         duration=duration, times=times, t=t, at_frames=np.searchsorted(t, times),
         x_curve=x_curve, amax=float(np.max(np.abs(x_curve))) if x_curve.size else 0.0,
