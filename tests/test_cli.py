@@ -248,3 +248,28 @@ def test_the_defaults_and_their_help_come_from_the_animations_table(monkeypatch)
     text = ani.format_help()
     assert "(default 40)" in text
     assert "(default 12)" in text
+
+
+def test_pulse_height_and_ramp_options_build_those_forces(monkeypatch, tmp_path):
+    """``--pulse-height AT WIDTH HEIGHT`` is the pulse of area HEIGHT*WIDTH, ``--ramp AT SLOPE``
+    the force SLOPE*(t - AT): the drawn x(t) equals solve_ivp of the same force by hand."""
+    import matplotlib.figure
+    from scipy.integrate import solve_ivp
+
+    drawn = []
+    monkeypatch.setattr(
+        matplotlib.figure.Figure, "savefig", lambda fig, *a, **k: drawn.append(fig.axes)
+    )
+    argv = ["plot", "--m", "1", "--r", "1/2", "--k", "4", "--pulse-height", "1", "1/2", "6",
+            "--ramp", "3", "1/4", "--out", str(tmp_path / "x.png")]  # fmt: skip
+    assert main(argv) == 0
+    t, x = drawn[0][0].get_lines()[0].get_data()
+
+    def force(s):
+        return (6.0 if 1 <= s < 1.5 else 0.0) + (0.25 * (s - 3) if s >= 3 else 0.0)
+
+    sol = solve_ivp(lambda s, y: [y[1], force(s) - 0.5 * y[1] - 4 * y[0]], (0, t[-1]), [0, 0],
+                    t_eval=t, rtol=1e-11, atol=1e-13, max_step=0.01)  # fmt: skip
+    assert np.max(np.abs(x - sol.y[0])) < 1e-7
+    bad = ["plot", "--m", "1", "--k", "1", "--pulse-height", "0", "0", "1", "--out", "x.png"]
+    assert main(bad) == 2

@@ -11,7 +11,8 @@ chosen format (``png`` gives a sheet of four frames, as the printed paper shows
 them), with a progress bar. ``animate`` renders one system (with a progress bar on a
 terminal), ``plot`` draws its displacement, Bode plot, amplitude or phase to PNG, SVG
 or PDF (by the suffix of ``--out``). Both take the forces ``--impulse AT STRENGTH``,
-``--step AT AMPLITUDE``, ``--pulse AT WIDTH STRENGTH`` and ``--harmonic F0 OMEGA``
+``--step AT AMPLITUDE``, ``--pulse AT WIDTH STRENGTH`` (or ``--pulse-height AT WIDTH
+HEIGHT``), ``--ramp AT SLOPE`` and ``--harmonic F0 OMEGA``
 (``--sin`` for a sine), added together. Numbers on the command line are read as
 numbers only: integers, decimals or fractions such as ``1/5`` (never evaluated as
 code). Bad input, including impossible physics such as ``--m 0``, an ``--out`` that
@@ -193,6 +194,14 @@ def _system_arguments(parser: argparse.ArgumentParser) -> None:
         help="a rectangular pulse of area STRENGTH from AT to AT+WIDTH",
     )  # fmt: skip
     parser.add_argument(
+        "--pulse-height", type=parse_number, nargs=3, metavar=("AT", "WIDTH", "HEIGHT"),
+        help="a rectangular pulse of force HEIGHT from AT to AT+WIDTH (area HEIGHT*WIDTH)",
+    )  # fmt: skip
+    parser.add_argument(
+        "--ramp", type=parse_number, nargs=2, metavar=("AT", "SLOPE"),
+        help="a force SLOPE*(t-AT) growing from t = AT",
+    )  # fmt: skip
+    parser.add_argument(
         "--harmonic", type=parse_number, nargs=2, metavar=("F0", "OMEGA"),
         help="a driving force F0*cos(OMEGA t) (with --sin: F0*sin(OMEGA t))",
     )  # fmt: skip
@@ -333,7 +342,7 @@ def _system_and_force(
     args: argparse.Namespace, parser: argparse.ArgumentParser
 ) -> tuple[Oscillator, Force | None]:
     """The Oscillator and the sum of the forces given (None for none); a usage error else."""
-    from .forcing import Harmonic, Impulse, Pulse, Step
+    from .forcing import Harmonic, Impulse, Pulse, Ramp, Step
     from .model import Oscillator
 
     if args.sin and args.harmonic is None:
@@ -348,6 +357,11 @@ def _system_and_force(
         if args.pulse is not None:
             at, width, strength = args.pulse
             terms.append(Pulse(strength, width=width, at=at))
+        if args.pulse_height is not None:
+            at, width, height = args.pulse_height
+            terms.append(Pulse(height=height, width=width, at=at))
+        if args.ramp is not None:
+            terms.append(Ramp(args.ramp[1], at=args.ramp[0]))
         if args.harmonic is not None:
             kind = "sin" if args.sin else "cos"
             terms.append(Harmonic(args.harmonic[0], args.harmonic[1], kind=kind))

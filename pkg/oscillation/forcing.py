@@ -23,7 +23,16 @@ import dataclasses
 from dataclasses import KW_ONLY, dataclass
 from typing import TYPE_CHECKING, ClassVar
 
-from ._numbers import Number, as_array, check_number, check_samples, fmt, is_real_number
+from ._numbers import (
+    Number,
+    as_array,
+    as_typed,
+    check_number,
+    check_samples,
+    exact,
+    fmt,
+    is_real_number,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -256,39 +265,71 @@ class Impulse(Force):
         return np.zeros_like(t)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Pulse(Force):
     """A rectangular pulse ``strength * (u(t - at) - u(t - at - width)) / width``.
 
     Its area is ``strength`` whatever the width; as ``width -> 0`` it tends to
-    ``Impulse(strength, at=at)`` (the paper's ``delta_eps``).
+    ``Impulse(strength, at=at)`` (the paper's ``delta_eps``). Give the area or, for "a
+    100 N pulse lasting 0.1 s", the force while it lasts: ``Pulse(height=100, width=0.1)``
+    (its area ``height * width`` is exact for exact numbers and for floats as typed).
 
     Parameters
     ----------
-    strength : number
-        Area of the pulse (N s).
+    strength : number, optional
+        Area of the pulse (N s); 1 when neither it nor ``height`` is given.
     width : number, keyword-only
         Duration ``eps > 0``.
     at : number, keyword-only
         Start of the pulse, ``at >= 0``.
+    height : number, keyword-only, optional
+        The force while the pulse lasts (N), instead of ``strength``.
 
     Examples
     --------
     >>> Pulse(2, width=0.5, at=3).height
     4.0
+    >>> Pulse(height=100, width=0.1)
+    Pulse(strength=10.0, width=0.1, at=0)
     >>> print(Pulse(2, width=0.5, at=3))
     2 δ_ε(t − 3), ε = 0.5
     >>> Pulse(width=-1, at=3)
     Traceback (most recent call last):
     ...
     ValueError: width must be positive, got -1
+    >>> Pulse(5, height=100, width=0.1)
+    Traceback (most recent call last):
+    ...
+    TypeError: give strength (the area) or height (the force), not both: got strength=5, height=100
     """
 
     _size: ClassVar[str] = "strength"
-    strength: Number = 1
+    strength: Number
     _: KW_ONLY
     width: Number
     at: Number = 0
+
+    def __init__(
+        self,
+        strength: Number | None = None,
+        *,
+        width: Number,
+        at: Number = 0,
+        height: Number | None = None,
+    ) -> None:
+        check_number("width", width, positive=True)
+        if height is not None:
+            if strength is not None:
+                raise TypeError(
+                    "give strength (the area) or height (the force), not both: "
+                    f"got strength={strength!r}, height={height!r}"
+                )
+            check_number("height", height)
+            strength = as_typed(exact(height) * exact(width), (height, width))
+        object.__setattr__(self, "strength", 1 if strength is None else strength)
+        object.__setattr__(self, "width", width)
+        object.__setattr__(self, "at", at)
+        self.__post_init__()
 
     def __post_init__(self) -> None:
         check_number("strength", self.strength)
