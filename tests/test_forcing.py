@@ -304,3 +304,21 @@ def test_support_and_impulses_of_each_class_and_of_sums():
     blows = Impulse(1, at=2) + Step() + Impulse(-3, at=1)
     assert blows.impulses == (Impulse(1, at=2), Impulse(-3, at=1))
     assert Step().impulses == ()
+
+
+def test_pulse_by_its_height():
+    """The issue's "100 N pulse lasting 0.1 s": area 10 N s, by hand."""
+    from fractions import Fraction
+
+    pulse = Pulse(height=100, width=0.1)
+    assert pulse.strength == 10
+    assert pulse.height == 100
+    assert Pulse(height=Fraction(1, 3), width=3).strength == 1  # exact: no 0.999...
+    assert Pulse(height=100, width=0.1, at=2) == Pulse(10.0, width=0.1, at=2)
+    assert Pulse(width=2).strength == 1
+    with pytest.raises(TypeError, match=r"not both: got strength=5, height=100"):
+        Pulse(5, height=100, width=0.1)
+    with pytest.raises(TypeError, match="height must be a real number, got 'a'"):
+        Pulse(height="a", width=1)
+    with pytest.raises(ValueError, match="width must be positive, got 0"):
+        Pulse(height=1, width=0)

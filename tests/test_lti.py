@@ -77,3 +77,25 @@ def test_to_control_rejects_non_oscillator():
 
     with pytest.raises(TypeError, match="system must be an Oscillator"):
         to_control((1, 2, 3))
+
+
+@pytest.mark.parametrize("params", PARAMS)
+def test_state_space_has_the_states_x_and_v(params):
+    """to_control("ss") is the (x, v) model by hand; its response is the package's x(t)."""
+    m, r, k = params
+    system = Oscillator(*params)
+    ss = system.to_control("ss")
+    assert isinstance(ss, control.StateSpace)
+    by_hand = _physical_ss(m, r, k)
+    for name in "ABCD":
+        assert np.array_equal(getattr(ss, name), getattr(by_hand, name)), name
+    t = np.linspace(0, 10, 201)
+    initial = control.initial_response(ss, t, X0=[1.5, -0.5])  # python-control's own solver
+    assert np.allclose(initial.outputs, system.response(t, x0=1.5, v0=-0.5), atol=1e-8)
+    den = control.ss2tf(ss).den[0][0]
+    assert np.allclose(den / den[0], [1.0, r / m, k / m])  # the same poles as 1/(m s^2 + r s + k)
+
+
+def test_to_control_refuses_another_form():
+    with pytest.raises(ValueError, match="form must be 'tf' or 'ss', got 'zpk'"):
+        Oscillator(1, 1, 1).to_control("zpk")

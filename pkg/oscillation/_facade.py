@@ -351,15 +351,26 @@ class Methods:
         return transfer_function(self)
 
     # -- python-control (lti.py) --------------------------------------------------------
-    def to_control(self: Oscillator) -> Any:
-        """This system as a ``control.TransferFunction`` from force to displacement.
+    def to_control(self: Oscillator, form: str = "tf") -> Any:
+        """This system in python-control, from force to displacement.
+
+        See :func:`oscillation.lti.to_control`.
+
+        Parameters
+        ----------
+        form : {"tf", "ss"}
+            ``"tf"``: the ``control.TransferFunction`` ``1 / (m s^2 + r s + k)``; ``"ss"``:
+            the ``control.StateSpace`` with the states ``(x, v)``.
 
         Examples
         --------
         >>> from oscillation import Oscillator
         >>> Oscillator(1, 3, 1).to_control().poles().real.round(6)
         array([-2.618034, -0.381966])
+        >>> Oscillator(1, 3, 1).to_control("ss").A
+        array([[ 0.,  1.],
+               [-1., -3.]])
         """
         from .lti import to_control
 
-        return to_control(self)
+        return to_control(self, form)
