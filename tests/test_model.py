@@ -504,3 +504,30 @@ def test_facade_method_has_its_functions_signature(method, module, function):
     assert signature_rows(bound, skip_first=True) == signature_rows(target, skip_first=True), (
         f"{method}{bound} != {module}.{function}{target}"
     )
+
+
+# -- the engineering names: c for r, wn and zeta ------------------------------------------
+def test_c_is_the_engineering_name_of_r():
+    system = Oscillator(m=2, c=16, k=800)
+    assert system == Oscillator(2, 16, 800)
+    assert system.r == system.c == 16
+    # zeta = c / (2 sqrt(m k)) = 16 / (2 * 40) = 0.2 by hand
+    assert system.damping_ratio == 0.2
+    with pytest.raises(TypeError, match=r"give r or c .*not both: got r=16, c=16"):
+        Oscillator(2, 16, 800, c=16)
+    with pytest.raises(TypeError, match=r"r must be a real number, got None \(give r, or .* c\)"):
+        Oscillator(m=2, k=800)
+    with pytest.raises(ValueError, match="r must be non-negative, got -1"):
+        Oscillator(m=2, c=-1, k=800)
+
+
+def test_from_natural_takes_wn_and_zeta():
+    # k = m wn^2 = 2 * 16 = 32 and r = 2 zeta m wn = 2 * 0.2 * 2 * 4 = 3.2, by hand
+    system = Oscillator.from_natural(wn=4, zeta=0.2, m=2)
+    assert (system.m, system.r, system.k) == (2, 3.2, 32)
+    assert system == Oscillator.from_natural(4, 0.2, m=2)
+    assert Oscillator.from_natural(4, zeta=0.2) == Oscillator.from_natural(wn=4, damping_ratio=0.2)
+    with pytest.raises(TypeError, match="give natural_frequency or wn, not both"):
+        Oscillator.from_natural(4, 0.2, wn=4)
+    with pytest.raises(TypeError, match=r"needs damping_ratio \(or zeta\)"):
+        Oscillator.from_natural(wn=4)

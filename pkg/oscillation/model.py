@@ -108,7 +108,7 @@ class ExactValues:
         return sign(self.discriminant)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Oscillator(Methods):
     """A body of mass ``m`` on a spring of constant ``k`` with a dashpot of constant ``r``.
 
@@ -117,9 +117,13 @@ class Oscillator(Methods):
     m : number
         Mass (kg), ``m > 0``.
     r : number
-        Damping constant (N s/m), ``r >= 0``.
+        Damping constant (N s/m), ``r >= 0``: the paper's ``r``, the damping coefficient
+        that most vibrations textbooks write ``c``.
     k : number
         Spring constant (N/m), ``k > 0``.
+    c : number, keyword-only
+        The engineering name of ``r``: ``Oscillator(m=2, c=16, k=800)`` is
+        ``Oscillator(2, 16, 800)``. Give ``r`` or ``c``, not both.
 
     Notes
     -----
@@ -159,6 +163,8 @@ class Oscillator(Methods):
     Fraction(-99, 25)
     >>> Oscillator(m=1, r=4, k=1).damping
     <Damping.OVERDAMPED: 'overdamped'>
+    >>> Oscillator(m=2, c=16, k=800)  # c is r
+    Oscillator(m=2, r=16, k=800)
     >>> Oscillator(1, -1, 1)
     Traceback (most recent call last):
     ...
@@ -169,6 +175,40 @@ class Oscillator(Methods):
     r: Number
     k: Number
 
+    def __init__(
+        self,
+        m: Number,
+        r: Number | None = None,
+        k: Number | None = None,
+        *,
+        c: Number | None = None,
+    ) -> None:
+        if c is not None:
+            if r is not None:
+                raise TypeError(
+                    f"give r or c (the same damping constant), not both: got r={r!r}, c={c!r}"
+                )
+            r = c
+        if r is None:  # neither given: the message says both names
+            raise TypeError(
+                "r must be a real number, got None (give r, or its engineering name c)"
+            )
+        object.__setattr__(self, "m", m)
+        object.__setattr__(self, "r", r)
+        object.__setattr__(self, "k", k)
+        self.__post_init__()
+
+    @property
+    def c(self) -> Number:
+        """The damping constant ``r`` by its engineering name ``c``.
+
+        Examples
+        --------
+        >>> Oscillator(m=2, c=16, k=800).c
+        16
+        """
+        return self.r
+
     def __post_init__(self) -> None:
         check_number("m", self.m, positive=True)
         check_number("r", self.r, nonnegative=True)
@@ -178,7 +218,13 @@ class Oscillator(Methods):
     # -- other ways to give the parameters -------------------------------------------
     @classmethod
     def from_natural(
-        cls, natural_frequency: Number, damping_ratio: Number, m: Number = 1
+        cls,
+        natural_frequency: Number | None = None,
+        damping_ratio: Number | None = None,
+        m: Number = 1,
+        *,
+        wn: Number | None = None,
+        zeta: Number | None = None,
     ) -> Oscillator:
         """The oscillator of natural frequency ``w0`` and damping ratio ``zeta``.
 
@@ -196,6 +242,9 @@ class Oscillator(Methods):
             ``zeta = r / (2 sqrt(m k))``, non-negative.
         m : number
             The mass (kg), positive.
+        wn, zeta : number, keyword-only
+            The short names of ``natural_frequency`` and ``damping_ratio``
+            (``from_natural(wn=4, zeta=0.2)``); give each under one name only.
 
         Returns
         -------
@@ -204,6 +253,8 @@ class Oscillator(Methods):
         Examples
         --------
         >>> from fractions import Fraction
+        >>> Oscillator.from_natural(wn=4, zeta=0.2, m=2)
+        Oscillator(m=2, r=3.2, k=32)
         >>> Oscillator.from_natural(2, Fraction(1, 10))
         Oscillator(m=1, r=Fraction(2, 5), k=4)
         >>> Oscillator.from_natural(0.1, 1.0).damping
@@ -211,6 +262,8 @@ class Oscillator(Methods):
         >>> Oscillator.from_natural(2.0, 0.05, m=2)
         Oscillator(m=2, r=0.4, k=8.0)
         """
+        natural_frequency = _one_of("natural_frequency", natural_frequency, "wn", wn)
+        damping_ratio = _one_of("damping_ratio", damping_ratio, "zeta", zeta)
         w0 = check_number("natural_frequency", natural_frequency, positive=True)
         zeta = check_number("damping_ratio", damping_ratio, nonnegative=True)
         m = check_number("m", m, positive=True)
@@ -476,6 +529,17 @@ class Oscillator(Methods):
         if values.r == 0:
             return math.inf
         return exact_sqrt(values.m * values.k / values.r**2)
+
+
+def _one_of(name: str, value: Any, alias: str, other: Any) -> Any:
+    """The value given under ``name`` or under its short name ``alias``: exactly one of them."""
+    if value is not None and other is not None:
+        raise TypeError(
+            f"give {name} or {alias}, not both: got {name}={value!r}, {alias}={other!r}"
+        )
+    if value is None and other is None:
+        raise TypeError(f"from_natural() needs {name} (or {alias})")
+    return value if other is None else other
 
 
 def check_system(system: Any) -> Oscillator:
