@@ -641,3 +641,14 @@ def test_ramp_energy_work_is_the_integral_of_f_v():
     work, _ = quad(lambda s: 2 * s * float(system.velocity(s, force=Ramp(2))), 0, 5, epsabs=1e-13)
     assert fine.work[-1] == pytest.approx(work, rel=1e-7)
     assert np.abs(fine.balance).max() < 1e-6
+
+
+def test_float32_initial_conditions_are_read_as_typed_like_the_parameters():
+    """``np.float32(0.1)`` as x0 is 0.1, as the same float32 mass or damping is read."""
+    system = Oscillator(np.float32(1), np.float32(0.1), np.float32(4))
+    assert system == Oscillator(np.float32(1), np.float32(0.1), np.float32(4))
+    assert system.floats == (1.0, 0.1, 4.0)
+    t = np.linspace(0, 5, 11)
+    typed = system.response(t, x0=np.float32(0.1), v0=np.float32(0.3))
+    assert np.array_equal(typed, Oscillator(1, 0.1, 4).response(t, x0=0.1, v0=0.3))
+    assert typed[0] == 0.1  # not 0.10000000149011612

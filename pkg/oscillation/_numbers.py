@@ -360,6 +360,30 @@ def exact_float(value: Fraction | Any) -> float:
     return float(sympy.N(value, 30))
 
 
+def check_float(name: str, value: object, **conditions: bool) -> float:
+    """A checked number as a float, read as every parameter is (:func:`exact`): as typed.
+
+    So a numpy ``float32(0.1)`` initial condition is ``0.1``, as the same ``float32`` mass
+    or damping constant is, not its binary value ``0.10000000149...``.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the messages.
+    value : number
+        What the user gave.
+    **conditions : bool
+        As :func:`check_number` (``positive``, ``nonnegative``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> check_float("x0", np.float32(0.1)), float(np.float32(0.1))
+    (0.1, 0.10000000149011612)
+    """
+    return exact_float(exact(check_number(name, value, **conditions)))
+
+
 def exact_sqrt(value: Fraction | Any) -> float:
     """``sqrt(value)`` of an exact value ``>= 0``, correctly rounded for a Fraction.
 

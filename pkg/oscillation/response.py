@@ -39,7 +39,7 @@ import numpy as np
 from ._force_check import check_force, check_harmonic, unknown_term
 from ._integrate import check_breakpoints, integrate
 from ._kernel import Consts, check_horizon, consts, fastest, free_v, free_x, phi1, psi, psi2
-from ._numbers import Number, as_array, check_number, exact
+from ._numbers import Number, as_array, check_float, check_number, exact
 from .forcing import Force, Harmonic, Impulse, Pulse, Ramp, Sampled, Step
 from .model import Oscillator, check_system
 from .sampled import piecewise, sampled_pieces
@@ -309,8 +309,8 @@ def _evaluate(
 ) -> np.ndarray:
     system = check_system(system)
     arr, scalar = as_array("t", t)
-    x0f = float(check_number("x0", x0))
-    v0f = float(check_number("v0", v0))
+    x0f = check_float("x0", x0)
+    v0f = check_float("v0", v0)
     force = check_force(force, allow_callable=True)
     if max_step is not None:
         max_step = float(check_number("max_step", max_step, positive=True))
