@@ -176,14 +176,6 @@ def _forces(params):
     yield "ramp-step-impulse", mixed, desc, 0.0, (0.5 * at, at)
 
 
-# Known limitation: 1000 periods of a slow ramp leave the fast undamped system at its
-# quasi-static state, so that after t = 2 the free motion from that state and the
-# response to the constant force (amplitudes w X ~ 0.6) cancel to x' ~ 2e-4: x' loses
-# about three digits more than the bound allows (1e-7 relative at t = 100, 1e-4 at 1e5).
-QUASI_STATIC = {("undamped-fast", "ramp-stop")}
-_LIMITATION = pytest.mark.xfail(
-    strict=True, reason="quasi-static cancellation in x' of the piecewise-linear machinery"
-)
 CASES = [
     pytest.param(
         params,
@@ -193,7 +185,6 @@ CASES = [
         wf,
         events,
         id=f"{sid}-{fid}",
-        marks=[_LIMITATION] if (sid, fid) in QUASI_STATIC else [],
     )
     for sid, params in SYSTEMS
     for fid, force, desc, wf, events in _forces(params)
