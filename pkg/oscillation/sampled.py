@@ -92,6 +92,7 @@ def states(c: Consts, knots: np.ndarray, level: np.ndarray, slope: np.ndarray) -
     h = np.diff(knots)
     long = np.ones(n, dtype=bool)
     long[:-1] = h * settling_rate(c) > 1.0
+    long[0] = False  # from rest: the Psi form is exact (relative accuracy, no phase)
     qx = np.where(long, (level - slope * (c.r / c.k)) / c.k, 0.0)
     qv = np.where(long, slope / c.k, 0.0)
     zx, zv = -qx, -qv  # from rest at the first knot
@@ -119,10 +120,11 @@ def states(c: Consts, knots: np.ndarray, level: np.ndarray, slope: np.ndarray) -
     wv = (sl - s_next) / c.k
     short = ~lj
     if short.any():
-        lshort = lengths * settling_rate(c) <= 1.0
+        need = np.zeros(lengths.size, dtype=bool)  # the lengths of the short pieces
+        need[which[short] if isinstance(which, np.ndarray) else short] = True
         p1, p2, q1 = (np.zeros_like(lengths) for _ in range(3))
         for arr, fn in ((p1, psi), (p2, psi2), (q1, phi1)):
-            arr[lshort] = fn(c, lengths[lshort])
+            arr[need] = fn(c, lengths[need])
         p1, p2, q1 = (arr[which][short] for arr in (p1, p2, q1))
         fs, ss = f[short], sl[short]
         ex[short] = (fs * p1 + ss * p2) / c.m
@@ -251,12 +253,11 @@ def _inside(
 ) -> np.ndarray:
     """The response at ``tau > 0`` into piece ``j``, from the piece's start state.
 
-    On a long piece where ``tau rate > 1`` (:func:`settling_rate`), and on a settled
-    piece at any ``tau``: the particular solution plus the free motion from the offset,
-    ``x_p(tau) + free(z_j)``; elsewhere the state's free motion plus the response to the
-    piece's force from rest.
+    On a settled piece (:class:`States`): the particular solution plus the free motion
+    from the offset, ``x_p(tau) + free(z_j)``; elsewhere the state's free motion plus the
+    response to the piece's force from rest.
     """
-    late = st.settled[j] | (st.long[j] & (tau * settling_rate(c) > 1.0))
+    late = st.settled[j]
     if late.all():
         return _quasi_static(c, st, slope, j, tau, want)
     if not late.any():
