@@ -183,3 +183,58 @@ def test_large_inputs_are_fast_and_finite():
     x = system.response(out, force=Sampled(t, u))
     assert np.all(np.isfinite(x))
     assert np.allclose(x[::1000], system.response(out[::1000], force=Sampled(t, u)), atol=1e-15)
+
+
+def _assert_close_so_far(ours, theirs, t, w, what):
+    """``|error| <= (1e-12 + 1e-15 w t)`` times the largest ``|reference|`` up to ``t``."""
+    ours, theirs = np.asarray(ours), np.asarray(theirs)
+    scale = np.maximum.accumulate(np.abs(theirs))
+    bound = (1e-12 + 1e-15 * w * t) * scale
+    err = np.abs(ours - theirs)
+    worst = int(np.argmax(err / np.where(bound > 0, bound, 1.0)))
+    assert np.all(err <= bound), f"{what}: error {err[worst]:.3g} at t={t[worst]:.6g}"
+
+
+@pytest.mark.parametrize(
+    "params", [(1e-3, 0.0, 1e4), (1e-3, 0.01, 1e4)], ids=["undamped-fast", "light-fast"]
+)
+def test_slow_force_on_a_fast_system(params):
+    """200 samples of a slow sine over 50 s, w0 = 3162: the system follows its
+    quasi-static state, x' ~ s/k while w0 x ~ f/(m w0) is 2e4 times larger; each piece is
+    790 periods long. x and x' at the bound of the largest value so far, inside pieces
+    (just after knots too), on knots and after the samples up to t = 1e5 (the former
+    form lost 2 to 3 times the bound in x')."""
+    times = np.linspace(0.0, 50.0, 200)
+    values = np.sin(0.1 * times)
+    h = times[1] - times[0]
+    out = np.concatenate(
+        [times[::17], times[3::17] + 1e-7, times[5::17] + 1e-4, times[7::17] + 0.37 * h]
+    )
+    out = np.unique(np.concatenate([out, [50.0 + 1e-7, 50.3, 100.0, 1e3, 1e5]]))
+    xr, vr = ref.sampled_states(params, times, values, out)
+    system = Oscillator(*params)
+    force = Sampled(times, values)
+    w = math.sqrt(params[2] / params[0])
+    _assert_close_so_far(system.response(out, force=force), xr, out, w, "x")
+    _assert_close_so_far(system.velocity(out, force=force), vr, out, w, "v")
+
+
+@pytest.mark.parametrize(
+    "params",
+    [(1e-3, 0.0, 1e4), (1e-3, 0.01, 1e4), (1.0, 0.25, 4.0)],
+    ids=["undamped-fast", "light-fast", "paper-underdamped"],
+)
+def test_narrow_spike_on_a_settled_background(params):
+    """A spike of area 1 and width 2e-9 on a constant force the system has settled to:
+    long pieces (quasi-static form) around two narrow ones (a huge level: the Psi form),
+    at full accuracy on both sides of the spike and inside it."""
+    times = np.array([0.0, 0.5, 20.0, 20.0 + 1e-9, 20.0 + 2e-9, 25.0, 30.0])
+    values = np.array([0.0, 0.5, 0.5, 1e9, 0.5, 0.5, 0.0])
+    out = 20.0 + np.array([-1.0, -1e-7, 0.0, 5e-10, 1e-9, 1.5e-9, 2e-9, 3e-9, 1e-6, 0.3, 4.0])
+    out = np.concatenate([[0.25, 1.0], out, [25.0, 25.0 + 1e-7, 30.0, 31.0, 100.0]])
+    xr, vr = ref.sampled_states(params, times, values, out)
+    system = Oscillator(*params)
+    force = Sampled(times, values)
+    w = math.sqrt(params[2] / params[0])
+    _assert_close_so_far(system.response(out, force=force), xr, out, w, "x")
+    _assert_close_so_far(system.velocity(out, force=force), vr, out, w, "v")

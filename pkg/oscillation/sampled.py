@@ -29,10 +29,13 @@ The offsets are what is carried from knot to knot across long pieces: the increm
 ``x_p(h) - x_p(0)`` of the next piece is formed from the levels' difference first
 (``(f_j - f_{j+1}) + s_j h``, which a continuous force cancels exactly), so that no
 big term is multiplied by a phase. Each state is then ``A z_j`` plus the piece's own
-part, ``x_p(h)`` on a long piece, the ``Psi`` terms on a short one. Inside a piece the
-quasi-static form is used where ``tau rate > 1``, and at every ``tau`` of a piece that
-starts settled (``|z| + |x_p(0)| <= 2 |(X, V)|`` in the norm ``w0 |x| + |v|``: no
-cancellation); elsewhere the ``Psi`` form.
+part, ``x_p(h)`` on a long piece, the ``Psi`` terms on a short one (and on the first,
+which starts from rest). Inside a long piece that starts settled, ``|z| + |x_p(0)| <= 2
+|(X, V)|`` in the norm ``w0 |x| + |v|`` (the quasi-static form cannot cancel there), the
+quasi-static form is used at every ``tau``; elsewhere the ``Psi`` form, whose terms are
+then no larger than the offset's (a step or a ramp that starts from far from its
+quasi-static state: both forms carry the same phase errors, the ``Psi`` form fewer
+roundings).
 
 No difference of two large responses is ever formed: a force that returns to zero
 leaves free motion from the state it left, as a :class:`~oscillation.Pulse` does, so
@@ -79,9 +82,9 @@ class States(NamedTuple):
 def settling_rate(c: Consts) -> float:
     """The slowest rate of the free motion: ``w0``, or ``|s1|`` when overdamped.
 
-    Past ``tau rate > 1`` the free motion from the offset ``(X - x_p(0), V - x_p'(0))``
-    no longer cancels the particular solution (``1 - phi0(tau)`` has its digits), so
-    that the quasi-static form is the accurate one there; before, the ``Psi`` form.
+    A piece with ``h rate > 1`` is long: the state at its end is ``x_p(h)`` plus the
+    free motion from the offset ``(X - x_p(0), V - x_p'(0))``, which no longer cancels
+    (``1 - phi0(h)`` has its digits); a shorter one keeps the ``Psi`` form.
     """
     return -c.s1 if c.case == "over" else math.sqrt(c.w0sq)
 
