@@ -251,6 +251,29 @@ def test_ramps_match_the_reference_at_every_time(params, fid, force, desc, wf, e
         assert np.all(err <= bound), (fid, times[worst], err[worst], theirs[worst])
 
 
+def test_ramp_that_stops_on_a_fast_system_until_1e5():
+    """``Ramp(1) - Ramp(1, at=2)`` on m = 1e-3, k = 1e4 (w0 = 3162, no damping): after
+    1000 periods of the ramp the system sits next to its quasi-static state 2/k, where
+    the free motion from it and the constant force's response (w0 x ~ 0.6) would cancel
+    to x' ~ 2e-4. At 30 times from t = 2 to 1e5: x and x' at the bound of the largest
+    value so far (the former form was 1e-7 off at t = 100, 1e-4 at 1e5)."""
+    params = (1e-3, 0.0, 1e4)
+    t = np.concatenate([[0.5, 1.0, 2.0, 2.0 + 1e-7, 2.0 + 1e-4], np.geomspace(2.01, 1e5, 30)])
+    desc = [("ramp", 0.0, 1.0), ("ramp", 2.0, -1.0)]
+    system = Oscillator(*params)
+    force = Ramp(1) - Ramp(1, at=2)
+    for ours, theirs in zip(
+        (system.response(t, force=force), system.velocity(t, force=force)),
+        ref.states(params, t.tolist(), force=desc),
+        strict=True,
+    ):
+        scale = np.maximum.accumulate(np.abs(theirs))
+        err = np.abs(ours - np.array(theirs))
+        bound = (1e-12 + 1e-15 * math.sqrt(1e7) * t) * scale
+        worst = int(np.argmax(err / bound))
+        assert np.all(err <= bound), (t[worst], err[worst], theirs[worst])
+
+
 @pytest.mark.parametrize(
     ("sid", "params"),
     [(sid, p) for sid, p in SYSTEMS if sid in ("light-fast", "d=+1e-9r2", "zeta-1e4", "zeta-1e8")],
