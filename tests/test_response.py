@@ -176,14 +176,6 @@ def _forces(params):
     yield "ramp-step-impulse", mixed, desc, 0.0, (0.5 * at, at)
 
 
-# Known limitation: 1000 periods of a slow ramp leave the fast undamped system at its
-# quasi-static state, so that after t = 2 the free motion from that state and the
-# response to the constant force (amplitudes w X ~ 0.6) cancel to x' ~ 2e-4: x' loses
-# about three digits more than the bound allows (1e-7 relative at t = 100, 1e-4 at 1e5).
-QUASI_STATIC = {("undamped-fast", "ramp-stop")}
-_LIMITATION = pytest.mark.xfail(
-    strict=True, reason="quasi-static cancellation in x' of the piecewise-linear machinery"
-)
 CASES = [
     pytest.param(
         params,
@@ -193,7 +185,6 @@ CASES = [
         wf,
         events,
         id=f"{sid}-{fid}",
-        marks=[_LIMITATION] if (sid, fid) in QUASI_STATIC else [],
     )
     for sid, params in SYSTEMS
     for fid, force, desc, wf, events in _forces(params)
@@ -258,6 +249,29 @@ def test_ramps_match_the_reference_at_every_time(params, fid, force, desc, wf, e
         bound = (1e-12 + 1e-15 * w * t) * scale
         worst = int(np.argmax(err / np.where(bound > 0, bound, 1.0)))
         assert np.all(err <= bound), (fid, times[worst], err[worst], theirs[worst])
+
+
+def test_ramp_that_stops_on_a_fast_system_until_1e5():
+    """``Ramp(1) - Ramp(1, at=2)`` on m = 1e-3, k = 1e4 (w0 = 3162, no damping): after
+    1000 periods of the ramp the system sits next to its quasi-static state 2/k, where
+    the free motion from it and the constant force's response (w0 x ~ 0.6) would cancel
+    to x' ~ 2e-4. At 30 times from t = 2 to 1e5: x and x' at the bound of the largest
+    value so far (the former form was 1e-7 off at t = 100, 1e-4 at 1e5)."""
+    params = (1e-3, 0.0, 1e4)
+    t = np.concatenate([[0.5, 1.0, 2.0, 2.0 + 1e-7, 2.0 + 1e-4], np.geomspace(2.01, 1e5, 30)])
+    desc = [("ramp", 0.0, 1.0), ("ramp", 2.0, -1.0)]
+    system = Oscillator(*params)
+    force = Ramp(1) - Ramp(1, at=2)
+    for ours, theirs in zip(
+        (system.response(t, force=force), system.velocity(t, force=force)),
+        ref.states(params, t.tolist(), force=desc),
+        strict=True,
+    ):
+        scale = np.maximum.accumulate(np.abs(theirs))
+        err = np.abs(ours - np.array(theirs))
+        bound = (1e-12 + 1e-15 * math.sqrt(1e7) * t) * scale
+        worst = int(np.argmax(err / bound))
+        assert np.all(err <= bound), (t[worst], err[worst], theirs[worst])
 
 
 @pytest.mark.parametrize(
