@@ -665,4 +665,5 @@ def test_float32_initial_conditions_are_read_as_typed_like_the_parameters():
     t = np.linspace(0, 5, 11)
     typed = system.response(t, x0=np.float32(0.1), v0=np.float32(0.3))
     assert np.array_equal(typed, Oscillator(1, 0.1, 4).response(t, x0=0.1, v0=0.3))
-    assert typed[0] == 0.1  # not 0.10000000149011612
+    binary = Oscillator(1, 0.1, 4).response(t, x0=float(np.float32(0.1)), v0=0.3)
+    assert not np.array_equal(typed, binary)  # the binary value would differ by 1.5e-9
