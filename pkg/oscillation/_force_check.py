@@ -115,5 +115,6 @@ def check_harmonic(force: object) -> Harmonic:
     TypeError: force must be a Harmonic, got Step(amplitude=1, at=0) (Step)
     """
     if not isinstance(force, Harmonic):
-        raise TypeError(f"force must be a Harmonic, got {force!r} ({type(force).__name__})")
+        name = Harmonic.__name__
+        raise TypeError(f"force must be a {name}, got {force!r} ({type(force).__name__})")
     return force

@@ -23,6 +23,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any
 
+from .._force_check import check_harmonic
 from .._numbers import check_number
 from ..forcing import Force, Harmonic, Impulse, Pulse
 from ..model import Damping, Oscillator, check_system
@@ -250,8 +251,7 @@ def forced_story(system: Oscillator, force: Harmonic, x0: Any, v0: Any, t: Any =
     ((0.2, 6.0), (0.0, 4.0), 40.0)
     """
     system = check_system(system)
-    if not isinstance(force, Harmonic):
-        raise TypeError(f"force must be a Harmonic, got {force!r} ({type(force).__name__})")
+    force = check_harmonic(force)
     f0, w = float(force.amplitude), float(force.omega)
     start = _start(system, x0, v0)
     period = 2 * math.pi / w

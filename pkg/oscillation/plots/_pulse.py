@@ -60,7 +60,7 @@ def plot_pulse(
     0.333333
     """
     if not isinstance(pulse, Pulse):
-        raise TypeError(f"pulse must be a Pulse, got {pulse!r}")
+        raise TypeError(f"pulse must be a {Pulse.__name__}, got {pulse!r}")
     ax = axes_or_new(ax)
     a, w, height = float(pulse.at), float(pulse.width), pulse.height
     t0, t1 = float(t[0]), float(t[1])
