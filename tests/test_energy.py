@@ -150,3 +150,185 @@ def test_energy_checks_its_times_and_system():
         osc.energy.energy((1, 2, 3), [0.0, 1.0])
     with pytest.raises(TypeError, match="x0 must be a real number"):
         osc.Oscillator(1, 0.5, 1).energy([0.0, 1.0], x0="1")
+
+
+# -- dissipated and work exact on any grid (the grid only says where values are reported) ----
+def test_dissipated_on_a_coarse_grid_is_the_integral_of_r_v_squared():
+    # m = 2, r = 0.5, k = 3 from x0 = 1 at rest, underdamped: with a = r / 2m and
+    # w = sqrt(k/m - a^2), x = e^-at (cos wt + a/w sin wt), so v = -(k/m)/w e^-at sin wt.
+    # mpmath integrates r v^2 at 30 digits (the trapezoid on [0, 5, 10] gave 0.061 J at 10).
+    m, r, k = 2, 0.5, 3
+    e = osc.Oscillator(m, r, k).energy([0, 5, 10], x0=1)
+    with mpmath.workdps(30):
+        a = mpmath.mpf(r) / (2 * m)
+        w = mpmath.sqrt(mpmath.mpf(k) / m - a**2)
+
+        def power(s):
+            return r * ((k / mpmath.mpf(m)) / w * mpmath.exp(-a * s) * mpmath.sin(w * s)) ** 2
+
+        exact = [mpmath.quad(power, mpmath.linspace(0, b, 20)) if b else 0 for b in (0, 5, 10)]
+    assert float(exact[2]) == pytest.approx(1.385, abs=5e-4)  # at t = 10
+    assert np.abs(e.dissipated - np.array(exact, dtype=float)).max() < 1e-12 * e.initial
+    assert np.abs(e.balance).max() < 1e-12 * e.initial
+
+
+def _free_state(m, r, k, x0, v0, t):
+    """(x, v) of the free motion by hand at 40 digits: x = c1 e^{s1 t} + c2 e^{s2 t}
+    (complex roots when underdamped), or (x0 + (v0 + a x0) t) e^{-a t} at critical."""
+    m, r, k, x0, v0, t = (mpmath.mpf(q) for q in (m, r, k, x0, v0, t))
+    a = r / (2 * m)
+    d = r * r - 4 * m * k
+    if d == 0:
+        c = v0 + a * x0
+        return (x0 + c * t) * mpmath.exp(-a * t), (c - a * (x0 + c * t)) * mpmath.exp(-a * t)
+    root = mpmath.sqrt(mpmath.mpc(d)) / (2 * m)
+    s1, s2 = -a + root, -a - root
+    c1 = (v0 - s2 * x0) / (s1 - s2)
+    c2 = x0 - c1
+    x = c1 * mpmath.exp(s1 * t) + c2 * mpmath.exp(s2 * t)
+    v = c1 * s1 * mpmath.exp(s1 * t) + c2 * s2 * mpmath.exp(s2 * t)
+    return mpmath.re(x), mpmath.re(v)
+
+
+@pytest.mark.parametrize(
+    ("params", "times"),
+    [
+        ((2, 0.5, 3), [0, 5, 10]),  # the issue's coarse grid
+        ((1, 0.01, 100), [0, 0.05, 300, 1000]),  # light damping, a long span
+        ((1, 30, 2), [0, 0.01, 1, 40]),  # heavy damping: a fast and a slow decay
+        ((1, 2, 1), [0, 3, 8]),  # critical
+        ((1, 2 + 1e-9, 1), [0, 3, 8]),  # near critical, overdamped
+        ((1, 2 - 1e-9, 1), [0, 3, 8]),  # near critical, underdamped
+    ],
+)
+def test_dissipated_of_free_motion_is_what_the_energy_lost(params, times):
+    # Without a force, dissipated(t) = initial - kinetic(t) - potential(t) exactly; the
+    # state comes from the hand formula of _free_state at 40 digits.
+    m, r, k = params
+    e = osc.Oscillator(m, r, k).energy(times, x0=1, v0=-0.5)
+    with mpmath.workdps(40):
+        initial = mpmath.mpf(m) * 0.25 / 2 + mpmath.mpf(k) / 2
+        lost = []
+        for b in times:
+            x, v = _free_state(m, r, k, 1, -0.5, b)
+            lost.append(float(initial - m * v * v / 2 - k * x * x / 2))
+    assert np.abs(e.dissipated - lost).max() < 1e-12 * e.initial
+    assert np.all(e.work == 0)
+
+
+def _reference(params, force, times, x0=0.0, v0=0.0):
+    """``solve_ivp`` (DOP853, rtol 1e-12) of the augmented system ``(x, v, E_diss, W)``,
+    ``E_diss' = r v^2``, ``W' = f v``, piece by piece between the force's knots (the force
+    evaluated inside each piece); each impulse J makes v jump by J/m and adds
+    J (v- + v+)/2 to W. Fully independent of the package's responses."""
+    from scipy.integrate import solve_ivp
+
+    m, r, k = params
+    blows = [(float(b.at), float(b.strength)) for b in force.impulses]
+    knots = {b for b, _ in blows}
+    for term in force.terms:
+        if isinstance(term, (osc.Step, osc.Ramp)):
+            knots.add(float(term.at))
+        elif isinstance(term, osc.Pulse):
+            knots |= {float(term.at), float(term.at) + float(term.width)}
+        elif isinstance(term, osc.Sampled):
+            knots |= set(term.times.tolist())
+    end = float(times[-1])
+    edges = sorted({0.0, end} | {b for b in knots if 0 < b < end})
+    times = np.asarray(times, dtype=float)
+    out = np.empty((4, times.size))
+    state = np.array([x0, v0, 0.0, 0.0])
+    for i, lo in enumerate(edges):
+        for at, j in blows:
+            if at == lo:
+                before = state[1]
+                state[1] += j / m
+                state[3] += j * (before + state[1]) / 2
+        out[:, times == lo] = state[:, None]
+        if i + 1 == len(edges):
+            break
+        hi = edges[i + 1]
+        inside = (times > lo) & (times < hi)
+        inner = (np.nextafter(lo, hi), np.nextafter(hi, lo))
+
+        def rhs(s, y, inner=inner):
+            f = float(force(min(max(s, inner[0]), inner[1])))
+            return [y[1], (f - r * y[1] - k * y[0]) / m, r * y[1] ** 2, f * y[1]]
+
+        sol = solve_ivp(
+            rhs, (lo, hi), state, method="DOP853", t_eval=[*times[inside], hi],
+            rtol=1e-12, atol=1e-15,
+        )  # fmt: skip
+        out[:, inside] = sol.y[:, :-1]
+        state = sol.y[:, -1]
+    return out
+
+
+FORCED = [
+    ((1, 0.25, 4), osc.Harmonic(2, 2), [0, 5, 10]),  # light damping at resonance
+    ((2, 16, 800), osc.Harmonic(1, 1, kind="sin"), [0, 1]),  # the issue's system
+    ((1, 30, 2), osc.Harmonic(3, 7, phase=0.4), [0, 0.3, 6]),  # heavy damping
+    ((1, 2 + 1e-9, 1), osc.Step(2, at=0.5) - osc.Step(2, at=3.25), [0, 5, 10]),  # near crit
+    ((1, 0.3, 2), osc.Ramp(0.5, at=1) - osc.Ramp(0.5, at=2), [0, 4, 9]),
+    ((1, 0.3, 2), osc.Pulse(2, width=0.3, at=1.1), [0, 1.2, 5]),  # a report inside the pulse
+    ((1, 0.3, 2), osc.Impulse(2, at=1) + osc.Impulse(-1, at=4), [0, 1, 4, 10]),
+    ((3, 1, 5), osc.Sampled([0.5, 1, 2.5, 3], [1, -2, 0.5, 2]), [0, 2, 7]),
+    ((1, 0.4, 3), osc.Harmonic(1, 1.5) + osc.Impulse(1, at=2) + osc.Step(-1, at=6), [0, 10]),
+]
+
+
+@pytest.mark.parametrize(("params", "force", "times"), FORCED)
+def test_dissipated_and_work_against_the_augmented_ode(params, force, times):
+    ref = _reference(params, force, times, x0=0.5, v0=0.25)
+    e = osc.Oscillator(*params).energy(times, x0=0.5, v0=0.25, force=force)
+    scale = max(e.initial, np.abs(ref[2]).max(), np.abs(ref[3]).max())
+    assert np.abs(e.dissipated - ref[2]).max() < 1e-9 * scale
+    assert np.abs(e.work - ref[3]).max() < 1e-9 * scale
+    assert np.abs(e.balance).max() < 1e-12 * scale
+
+
+@pytest.mark.parametrize(("params", "force", "times"), FORCED)
+def test_a_coarse_grid_reports_what_a_fine_grid_does(params, force, times):
+    fine = np.union1d(np.linspace(0, times[-1], 2001), times)
+    system = osc.Oscillator(*params)
+    coarse = system.energy(times, x0=0.5, v0=0.25, force=force)
+    dense = system.energy(fine, x0=0.5, v0=0.25, force=force)
+    scale = max(coarse.initial, np.abs(dense.dissipated).max(), np.abs(dense.work).max())
+    at = np.searchsorted(fine, times)
+    assert np.abs(coarse.dissipated - dense.dissipated[at]).max() < 1e-12 * scale
+    assert np.abs(coarse.work - dense.work[at]).max() < 1e-12 * scale
+    assert np.abs(dense.balance).max() < 1e-12 * scale
+
+
+def test_work_of_a_harmonic_force_by_quad_of_a_cross_checked_velocity():
+    # The integrand f v uses the package's velocity, first checked against the Arb
+    # reference (tests/reference.py) at 9 points; scipy's quad integrates it with a tiny
+    # epsabs on each second, the ten parts added by math.fsum.
+    from reference import states
+    from scipy.integrate import quad
+
+    system, force = osc.Oscillator(1, 0.25, 4), osc.Harmonic(2, 2)
+    probe = np.linspace(0, 10, 9)
+    _, vs = states((1, 0.25, 4), probe.tolist(), force=[("harmonic", 2.0, 2.0, "cos")])
+    assert np.abs(system.velocity(probe, force=force) - vs).max() < 1e-12 * max(map(abs, vs))
+
+    def power(s):
+        return 2 * math.cos(2 * s) * float(system.velocity(s, force=force))
+
+    parts = [quad(power, a, a + 1, epsabs=1e-13, epsrel=1e-13) for a in range(10)]
+    exact = math.fsum(value for value, _ in parts)
+    assert max(error for _, error in parts) < 1e-12
+    e = system.energy([0, 10], force=force)
+    assert e.work[-1] == pytest.approx(exact, rel=1e-12)
+
+
+def test_a_callable_force_agrees_with_the_same_force_as_a_class():
+    # The issue: a lambda raised AttributeError ('function' object has no attribute
+    # 'terms'). Its energies now come from quad of solve_ivp's velocity (rtol 1e-10).
+    system, t = osc.Oscillator(2, 16, 800), np.linspace(0, 1, 11)
+    numeric = system.energy(t, force=lambda s: math.sin(s))
+    exact = system.energy(t, force=osc.Harmonic(1, 1, kind="sin"))
+    scale = max(np.abs(exact.work).max(), np.abs(exact.dissipated).max())
+    for name in ("kinetic", "potential", "dissipated", "work"):
+        assert np.abs(getattr(numeric, name) - getattr(exact, name)).max() < 1e-8 * scale, name
+    assert np.abs(numeric.balance).max() < 1e-8 * scale

@@ -14,16 +14,20 @@ Examples
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ._force_check import check_force, unknown_term
+from ._integrate import force_value
+from ._kernel import consts, fastest
 from ._numbers import check_number
+from .forcing import Force, Harmonic, Impulse, Pulse, Ramp, Sampled, Step
 from .model import check_system
 
 if TYPE_CHECKING:
-    from .forcing import Force
     from .model import Oscillator
 
 __all__ = ["Energy", "energies", "energy"]
@@ -61,26 +65,122 @@ def _blows(
     return [(at, j, float(va)) for (at, j), va in zip(blows, after, strict=True)]
 
 
-def _split_at_blows(
-    t: np.ndarray, v: np.ndarray, blows: list[tuple[float, float, float]], m: float
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The grid to integrate on: ``t`` plus, at each blow, the velocity just before it.
+#: Gauss-Legendre nodes and weights on [-1, 1]: ``_ORDER`` points integrate a polynomial
+#: of degree ``2 _ORDER - 1`` exactly.
+_ORDER = 16
+_NODES, _WEIGHTS = np.polynomial.legendre.leggauss(_ORDER)
+#: The longest piece, times the fastest rate of the integrand: on such a piece the
+#: Gauss-Legendre error of ``e^{lambda s}`` is about ``(|lambda| h / 4 n)^{2n}``, 1e-38.
+_REACH = 4.0
+#: Pieces integrated at once (the nodes of a chunk are one call of the velocity).
+_CHUNK = 1 << 14
 
-    A zero-width step there carries the jump, so no trapezoid straddles it. Returns
-    the times, the velocities and the index in them of each point of ``t``.
+
+def _knots(force: Force | None) -> list[float]:
+    """Where the force jumps, kinks or starts: the velocity is analytic between them."""
+    knots: list[float] = []
+    for term in force.terms if force is not None else ():
+        match term:
+            case Impulse() | Step() | Ramp():
+                knots.append(float(term.at))
+            case Pulse():
+                knots += [float(term.at), float(term.at) + float(term.width)]
+            case Sampled():
+                knots += term.times.tolist()
+            case Harmonic():
+                pass
+            case _:  # pragma: no cover - check_force admits the ELEMENTARY classes only
+                raise unknown_term(term)
+    return knots
+
+
+def _rate(system: Oscillator, force: Any) -> float:
+    """The fastest rate of ``r v^2`` and ``f v``: twice the fastest of system and force."""
+    terms = force.terms if isinstance(force, Force) else ()
+    omegas = [float(h.omega) for h in terms if isinstance(h, Harmonic)]
+    return 2.0 * max([fastest(consts(system)), *omegas])
+
+
+def _pieces(
+    t: np.ndarray, knots: list[float], rate: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The pieces to integrate on: between the times and the knots, each ``<= _REACH/rate``.
+
+    Returns the starts and the ends of the pieces and, for each time of ``t``, the
+    number of pieces before it.
     """
-    ta, va, keep = t, v, np.arange(t.size)
-    for at, j, v_after in blows:
-        if not t[0] < at <= t[-1]:
-            continue
-        i = int(np.searchsorted(ta, at, side="left"))
-        insert_t, insert_v = [at, at], [v_after - j / m, v_after]
-        if ta[i] == at:
-            insert_t, insert_v = insert_t[:1], insert_v[:1]
-        ta = np.insert(ta, i, insert_t)
-        va = np.insert(va, i, insert_v)
-        keep = np.where(keep >= i, keep + len(insert_t), keep)
-    return ta, va, keep
+    end = float(t[-1])
+    edges = np.unique(np.concatenate([t, [b for b in knots if 0.0 < b < end]]))
+    gaps = np.diff(edges)
+    counts = np.maximum(1, np.ceil(gaps * rate / _REACH)).astype(np.int64)
+    gap = np.repeat(np.arange(gaps.size), counts)
+    before = np.concatenate(([0], np.cumsum(counts)))
+    j = np.arange(before[-1]) - before[gap]
+    lo = edges[gap] + gaps[gap] * (j / counts[gap])
+    hi = np.where(
+        j + 1 == counts[gap], edges[gap + 1], edges[gap] + gaps[gap] * ((j + 1) / counts[gap])
+    )
+    return lo, hi, before[np.searchsorted(edges, t)]
+
+
+def _exact_integrals(
+    system: Oscillator, t: np.ndarray, x0: Any, v0: Any, force: Force | None
+) -> tuple[np.ndarray, np.ndarray]:
+    """``dissipated`` and ``work`` on ``t`` for a force class: exact to rounding.
+
+    Gauss-Legendre quadrature of ``r v^2`` and ``f v`` on pieces between the times and
+    the force's knots, each short against the fastest rate (where the integrands are
+    analytic, so the rule is exact to rounding), with the closed-form velocity and force
+    at the nodes; an impulse adds ``J (v- + v+)/2`` to the work at its instant.
+    """
+    r = system.floats[1]
+    lo, hi, at_t = _pieces(t, _knots(force), _rate(system, force))
+    parts = np.zeros((2, lo.size))
+    for start in range(0, lo.size, _CHUNK):
+        a, b = lo[start : start + _CHUNK], hi[start : start + _CHUNK]
+        half = 0.5 * (b - a)
+        nodes = (a + b)[:, None] * 0.5 + half[:, None] * _NODES
+        v = system.velocity(nodes, x0=x0, v0=v0, force=force)
+        f = force(nodes) if force is not None else np.zeros_like(nodes)
+        parts[0, start : start + _CHUNK] = half * ((r * v * v) @ _WEIGHTS)
+        parts[1, start : start + _CHUNK] = half * ((f * v) @ _WEIGHTS)
+    totals = np.concatenate((np.zeros((2, 1)), np.cumsum(parts, axis=1)), axis=1)[:, at_t]
+    dissipated, work = totals
+    for at, j, v_after in _blows(system, x0, v0, force):
+        work = work + np.where(t >= at, j * (v_after - 0.5 * j / system.floats[0]), 0.0)
+    return dissipated, work
+
+
+def _numerical_integrals(
+    system: Oscillator, t: np.ndarray, x0: Any, v0: Any, force: Callable
+) -> tuple[np.ndarray, np.ndarray]:
+    """``dissipated`` and ``work`` on ``t`` for a callable force: the one numerical path.
+
+    On pieces between the times, each ``<= _REACH / rate`` (the system's rate), scipy's
+    adaptive ``quad_vec`` integrates ``(r v^2, f v)``; the velocity inside a piece is
+    :func:`~oscillation.response.velocity` of the callable (``solve_ivp``, rtol 1e-10)
+    from the state at the piece's start, itself from one ``solve_ivp`` run from 0.
+    """
+    from scipy.integrate import quad_vec
+
+    m, r, _ = system.floats
+    lo, hi, at_t = _pieces(t, [], _rate(system, None))
+    xs = system.response(lo, x0=x0, v0=v0, force=force)
+    vs = system.velocity(lo, x0=x0, v0=v0, force=force)
+    scale = 0.5 * m * max(1.0, float(np.abs(vs).max(initial=0.0))) ** 2
+    parts = np.zeros((2, lo.size))
+    for i, (a, b) in enumerate(zip(lo.tolist(), hi.tolist(), strict=True)):
+
+        def shifted(u: float, a: float = a) -> float:
+            return force_value(force, a + u)
+
+        def power(s: float, i: int = i, a: float = a, shifted: Callable = shifted) -> np.ndarray:
+            v = float(system.velocity(s - a, x0=xs[i], v0=vs[i], force=shifted))
+            return np.array([r * v * v, force_value(force, s) * v])
+
+        parts[:, i] = quad_vec(power, a, b, epsabs=1e-13 * scale, epsrel=1e-12)[0]
+    totals = np.concatenate((np.zeros((2, 1)), np.cumsum(parts, axis=1)), axis=1)[:, at_t]
+    return totals[0], totals[1]
 
 
 def energies(
@@ -137,22 +237,14 @@ def energies(
     """
     system = check_system(system)
     t = _check_times(t)
-    m, r, k = system.floats
+    force = check_force(force, allow_callable=True)
+    m, _, k = system.floats
     x = system.response(t, x0=x0, v0=v0, force=force)
     v = system.velocity(t, x0=x0, v0=v0, force=force)
-    blows = _blows(system, x0, v0, force)
-    ta, va, keep = _split_at_blows(t, v, blows, m)
-
-    def cumulative(values: np.ndarray) -> np.ndarray:
-        steps = 0.5 * np.diff(ta) * (values[1:] + values[:-1])
-        return np.concatenate(([0.0], np.cumsum(steps)))[keep]
-
-    dissipated = cumulative(r * va**2)
-    work = np.zeros_like(t)
-    if force is not None:
-        work = cumulative(force(ta) * va)
-        for at, j, v_after in blows:
-            work = work + np.where(t >= at, j * (v_after - 0.5 * j / m), 0.0)
+    if force is None or isinstance(force, Force):
+        dissipated, work = _exact_integrals(system, t, x0, v0, force)
+    else:
+        dissipated, work = _numerical_integrals(system, t, x0, v0, force)
     return {
         "kinetic": 0.5 * m * v**2,
         "potential": 0.5 * k * x**2,
