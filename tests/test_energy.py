@@ -166,7 +166,8 @@ def test_dissipated_on_a_coarse_grid_is_the_integral_of_r_v_squared():
         def power(s):
             return r * ((k / mpmath.mpf(m)) / w * mpmath.exp(-a * s) * mpmath.sin(w * s)) ** 2
 
-        exact = [mpmath.quad(power, mpmath.linspace(0, b, 20)) if b else 0 for b in (0, 5, 10)]
+        first, second = mpmath.quad(power, [0, 2.5, 5]), mpmath.quad(power, [5, 7.5, 10])
+        exact = [0, first, first + second]
     assert float(exact[2]) == pytest.approx(1.385, abs=5e-4)  # at t = 10
     assert np.abs(e.dissipated - np.array(exact, dtype=float)).max() < 1e-12 * e.initial
     assert np.abs(e.balance).max() < 1e-12 * e.initial
@@ -282,8 +283,8 @@ def test_dissipated_and_work_against_the_augmented_ode(params, force, times):
     ref = _reference(params, force, times, x0=0.5, v0=0.25)
     e = osc.Oscillator(*params).energy(times, x0=0.5, v0=0.25, force=force)
     scale = max(e.initial, np.abs(ref[2]).max(), np.abs(ref[3]).max())
-    assert np.abs(e.dissipated - ref[2]).max() < 1e-9 * scale
-    assert np.abs(e.work - ref[3]).max() < 1e-9 * scale
+    assert np.abs(e.dissipated - ref[2]).max() < 1e-11 * scale
+    assert np.abs(e.work - ref[3]).max() < 1e-11 * scale
     assert np.abs(e.balance).max() < 1e-12 * scale
 
 

@@ -4,6 +4,17 @@ Plain numpy on the closed-form responses (no matplotlib): :func:`energies` is wh
 :func:`oscillation.plots.plot_energy` and the energy bar of
 :func:`oscillation.animation.mass_spring` draw.
 
+The dissipated energy ``∫ r v² dt`` and the work ``∫ f v dt`` are exact to rounding and
+do not depend on the grid ``t``, which only says where they are reported: the exact
+velocity is integrated by Gauss-Legendre quadrature (16 points) on pieces between the
+reported times and the force's knots (where it jumps, kinks or starts), each piece
+shorter than 4 over twice the fastest rate of the system and the force, where the
+integrands are analytic and the rule is exact to rounding. An impulse ``J δ(t − a)``
+does the work ``J (v(a⁻) + v(a⁺))/2`` at its instant. A Python callable force is the
+one numerical path: adaptive Gauss-Legendre quadrature of ``solve_ivp``'s velocity
+(DOP853, ``rtol=1e-10``), good to about 1e-9 of the energy (a jump in the callable
+blurs its step, as in :func:`oscillation.response.response`).
+
 Examples
 --------
 >>> import oscillation as osc
@@ -72,6 +83,8 @@ _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(_ORDER)
 #: The longest piece, times the fastest rate of the integrand: on such a piece the
 #: Gauss-Legendre error of ``e^{lambda s}`` is about ``(|lambda| h / 4 n)^{2n}``, 1e-38.
 _REACH = 4.0
+#: The most halvings of a piece in the adaptive quadrature of a callable force.
+_DEPTH = 30
 #: Pieces integrated at once (the nodes of a chunk are one call of the velocity).
 _CHUNK = 1 << 14
 
@@ -151,34 +164,45 @@ def _exact_integrals(
     return dissipated, work
 
 
+def _gauss(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The Gauss-Legendre nodes of each piece ``[lo, hi]`` (a row each) and its half width."""
+    half = 0.5 * (hi - lo)
+    return (0.5 * (lo + hi))[:, None] + half[:, None] * _NODES, half
+
+
 def _numerical_integrals(
     system: Oscillator, t: np.ndarray, x0: Any, v0: Any, force: Callable
 ) -> tuple[np.ndarray, np.ndarray]:
     """``dissipated`` and ``work`` on ``t`` for a callable force: the one numerical path.
 
-    On pieces between the times, each ``<= _REACH / rate`` (the system's rate), scipy's
-    adaptive ``quad_vec`` integrates ``(r v^2, f v)``; the velocity inside a piece is
-    :func:`~oscillation.response.velocity` of the callable (``solve_ivp``, rtol 1e-10)
-    from the state at the piece's start, itself from one ``solve_ivp`` run from 0.
+    Adaptive quadrature of ``(r v^2, f v)``: on pieces between the times, each at most
+    ``_REACH / rate`` long, the Gauss-Legendre rule of a piece is compared with that of
+    its two halves; the halves are kept where they agree to 1e-10 of the integrand's
+    size, the others halved again (at most ``_DEPTH`` times). The velocity at all the
+    nodes of a round is one call of :func:`~oscillation.response.velocity` with the
+    callable (``solve_ivp``, DOP853, rtol 1e-10), the force the callable itself.
     """
-    from scipy.integrate import quad_vec
-
-    m, r, _ = system.floats
+    r = system.floats[1]
     lo, hi, at_t = _pieces(t, [], _rate(system, None))
-    xs = system.response(lo, x0=x0, v0=v0, force=force)
-    vs = system.velocity(lo, x0=x0, v0=v0, force=force)
-    scale = 0.5 * m * max(1.0, float(np.abs(vs).max(initial=0.0))) ** 2
-    parts = np.zeros((2, lo.size))
-    for i, (a, b) in enumerate(zip(lo.tolist(), hi.tolist(), strict=True)):
-
-        def shifted(u: float, a: float = a) -> float:
-            return force_value(force, a + u)
-
-        def power(s: float, i: int = i, a: float = a, shifted: Callable = shifted) -> np.ndarray:
-            v = float(system.velocity(s - a, x0=xs[i], v0=vs[i], force=shifted))
-            return np.array([r * v * v, force_value(force, s) * v])
-
-        parts[:, i] = quad_vec(power, a, b, epsabs=1e-13 * scale, epsrel=1e-12)[0]
+    owner, parts, size = np.arange(lo.size), np.zeros((2, lo.size)), 0.0
+    for depth in range(_DEPTH + 1):
+        if not lo.size:
+            break
+        mid = 0.5 * (lo + hi)
+        nodes, half = _gauss(np.concatenate([lo, lo, mid]), np.concatenate([hi, mid, hi]))
+        v = system.velocity(nodes, x0=x0, v0=v0, force=force)
+        f = np.array([force_value(force, s) for s in nodes.ravel().tolist()])
+        power = np.stack([r * v * v, f.reshape(nodes.shape) * v])
+        size = size or max(float(np.abs(power).max()), 1e-300)
+        sums = half * (power @ _WEIGHTS)
+        whole, halves = np.split(sums, [lo.size], axis=1)
+        halves = halves[:, : lo.size] + halves[:, lo.size :]
+        done = np.abs(whole - halves).max(axis=0) <= 1e-10 * size * (hi - lo)
+        if depth == _DEPTH:
+            done[:] = True
+        np.add.at(parts, (slice(None), owner[done]), halves[:, done])
+        lo, mid, hi, owner = lo[~done], mid[~done], hi[~done], owner[~done]
+        lo, hi, owner = np.concatenate([lo, mid]), np.concatenate([mid, hi]), np.tile(owner, 2)
     totals = np.concatenate((np.zeros((2, 1)), np.cumsum(parts, axis=1)), axis=1)[:, at_t]
     return totals[0], totals[1]
 
@@ -193,10 +217,13 @@ def energies(
     """Kinetic, potential and dissipated energy, and the work done by the force, on ``t``.
 
     ``kinetic = m v²/2``, ``potential = k x²/2``; ``dissipated = ∫ r v² dt`` and
-    ``work = ∫ f v dt`` are integrated by the trapezoidal rule on ``t`` (use a fine
-    grid), with the velocity jump of each impulse kept out of the trapezoids; an
-    impulse ``J δ(t - a)`` adds ``J`` times the mean of the velocities just before and
-    after it to the work.
+    ``work = ∫ f v dt`` from 0 are exact to rounding on any grid, however coarse:
+    ``t`` only says where they are reported. They are integrated from the closed-form
+    velocity by Gauss-Legendre quadrature on short pieces between the times and the
+    force's knots (see the module's notes); an impulse ``J δ(t - a)`` adds ``J`` times
+    the mean of the velocities just before and after it to the work. A callable force
+    is integrated numerically (the velocity from ``solve_ivp``, ``rtol=1e-10``, then
+    adaptive quadrature): about 1e-9 of the energy.
 
     Parameters
     ----------
@@ -206,8 +233,8 @@ def energies(
         Times, 1-D, sorted (non-decreasing) and starting at 0.
     x0, v0 : number
         Initial state.
-    force : Force, optional
-        The driving force.
+    force : Force or callable, optional
+        The driving force: a force class, a sum of them, or a Python callable ``f(t)``.
 
     Returns
     -------
@@ -219,16 +246,15 @@ def energies(
     TypeError
         When ``system`` is not an :class:`~oscillation.Oscillator`.
     ValueError
-        When ``t`` is not 1-D, not sorted, or does not start at 0 (the message names
-        the offending value).
+        When ``t`` is not 1-D, not finite, not sorted, or does not start at 0 (the
+        message names ``t`` and the offending value).
 
     Examples
     --------
     >>> import oscillation as osc
-    >>> t = np.linspace(0, 10, 20001)
-    >>> e = energies(osc.Oscillator(1, 0.2, 1), t, x0=2)
+    >>> e = energies(osc.Oscillator(1, 0.2, 1), [0.0, 5.0, 10.0], x0=2)
     >>> total = e["kinetic"] + e["potential"] + e["dissipated"]
-    >>> bool(np.allclose(total, 2.0, atol=1e-6))  # k x0^2 / 2 is conserved overall
+    >>> bool(np.allclose(total, 2.0, rtol=0, atol=1e-14))  # k x0^2 / 2, on 3 points
     True
     >>> energies(osc.Oscillator(1, 0.2, 1), [0.0, 2.0, 1.0], x0=2)
     Traceback (most recent call last):
@@ -292,7 +318,10 @@ class Energy:
 
     @property
     def balance(self) -> np.ndarray:
-        """``kinetic + potential + dissipated - work - initial``: zero up to the quadrature."""
+        """``kinetic + potential + dissipated - work - initial``: zero to rounding.
+
+        (About 1e-9 of the energy for a callable force, integrated numerically.)
+        """
         return self.kinetic + self.potential + self.dissipated - self.work - self.initial
 
 
@@ -306,8 +335,10 @@ def energy(
     """The energy budget of the motion on ``t``: :func:`energies` with the initial energy.
 
     Energy is conserved overall: ``kinetic + potential + dissipated = initial + work``
-    at every time, up to the trapezoidal rule of ``dissipated`` and ``work``
-    (:attr:`Energy.balance` is that difference).
+    at every time. ``dissipated`` and ``work`` are exact to rounding and independent
+    of the grid (see :func:`energies`), so :attr:`Energy.balance`, that difference, is
+    zero to rounding on any ``t``, however coarse (about 1e-9 of the energy for a
+    callable force, the one numerical path).
 
     Parameters
     ----------
@@ -317,8 +348,9 @@ def energy(
         Times, 1-D, sorted (non-decreasing) and starting at 0 (s).
     x0, v0 : number
         The state just before ``t = 0``: displacement (m) and velocity (m/s).
-    force : Force, optional
-        The driving force (N).
+    force : Force or callable, optional
+        The driving force (N): a force class, a sum of them, or a Python callable
+        ``f(t)`` (integrated numerically).
 
     Returns
     -------
@@ -330,15 +362,18 @@ def energy(
     TypeError
         When ``system`` is not an :class:`~oscillation.Oscillator`.
     ValueError
-        When ``t`` is not 1-D, not sorted, or does not start at 0.
+        When ``t`` is not 1-D, not finite, not sorted, or does not start at 0 (the
+        message names ``t`` and the offending value).
 
     Examples
     --------
     >>> import oscillation as osc
-    >>> t = np.linspace(0, 10, 20001)
-    >>> e = energy(osc.Oscillator(1, 0.2, 1), t, x0=2)
-    >>> e.initial, bool(np.abs(e.balance).max() < 1e-6)
+    >>> e = energy(osc.Oscillator(1, 0.2, 1), [0, 5, 10], x0=2)
+    >>> e.initial, bool(np.abs(e.balance).max() < 1e-14)
     (2.0, True)
+    >>> e = energy(osc.Oscillator(2, 0.5, 3), [0, 5, 10], x0=1)  # exact on 3 points
+    >>> e.dissipated.round(6).tolist()
+    [0.0, 1.086388, 1.385266]
     """
     parts = energies(system, t, x0=x0, v0=v0, force=force)
     m, _, k = system.floats
