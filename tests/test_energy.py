@@ -278,6 +278,7 @@ FORCED = [
 ]
 
 
+@pytest.mark.slow  # an augmented solve_ivp at rtol 1e-12 per case: about a second each
 @pytest.mark.parametrize(("params", "force", "times"), FORCED)
 def test_dissipated_and_work_against_the_augmented_ode(params, force, times):
     ref = _reference(params, force, times, x0=0.5, v0=0.25)

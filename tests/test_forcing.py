@@ -306,6 +306,19 @@ def test_support_and_impulses_of_each_class_and_of_sums():
     assert Step().impulses == ()
 
 
+def test_knots_and_frequency_of_each_class_and_of_sums():
+    """By hand: where each force jumps, bends or strikes, and how fast it oscillates."""
+    from oscillation import Ramp, Sampled
+
+    assert Impulse(at=2).knots == Step(at=2).knots == Ramp(at=2).knots == (2.0,)
+    assert Pulse(1, width=0.5, at=1).knots == (1.0, 1.5)
+    assert Sampled([0, 1, 3], [1, 0, 2]).knots == (0.0, 1.0, 3.0)
+    assert Harmonic(1, 3).knots == Wind().knots == ()
+    assert (Step(at=3) + Pulse(1, width=2, at=1) + Impulse(at=3)).knots == (1.0, 3.0)
+    assert Step().frequency == Wind().frequency == 0.0
+    assert (Harmonic(1, 3) + Harmonic(2, 0.5, kind="sin") + Step()).frequency == 3.0
+
+
 def test_pulse_by_its_height():
     """The issue's "100 N pulse lasting 0.1 s": area 10 N s, by hand."""
     from fractions import Fraction

@@ -266,9 +266,9 @@ class Methods:
     def energy(
         self: Oscillator,
         t: np.typing.ArrayLike,
-        x0: Any = 0,
-        v0: Any = 0,
-        force: Force | None = None,
+        x0: Number = 0,
+        v0: Number = 0,
+        force: Force | Callable[[float], float] | None = None,
     ) -> Energy:
         """Kinetic, potential and dissipated energy and the work of the force on ``t``.
 

@@ -31,11 +31,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ._force_check import check_force, unknown_term
+from ._force_check import check_force
 from ._integrate import force_value
 from ._kernel import consts, fastest
-from ._numbers import check_number
-from .forcing import Force, Harmonic, Impulse, Pulse, Ramp, Sampled, Step
+from ._numbers import Number, check_number
+from .forcing import Force
 from .model import check_system
 
 if TYPE_CHECKING:
@@ -89,29 +89,10 @@ _DEPTH = 30
 _CHUNK = 1 << 14
 
 
-def _knots(force: Force | None) -> list[float]:
-    """Where the force jumps, kinks or starts: the velocity is analytic between them."""
-    knots: list[float] = []
-    for term in force.terms if force is not None else ():
-        match term:
-            case Impulse() | Step() | Ramp():
-                knots.append(float(term.at))
-            case Pulse():
-                knots += [float(term.at), float(term.at) + float(term.width)]
-            case Sampled():
-                knots += term.times.tolist()
-            case Harmonic():
-                pass
-            case _:  # pragma: no cover - check_force admits the ELEMENTARY classes only
-                raise unknown_term(term)
-    return knots
-
-
 def _rate(system: Oscillator, force: Any) -> float:
     """The fastest rate of ``r v^2`` and ``f v``: twice the fastest of system and force."""
-    terms = force.terms if isinstance(force, Force) else ()
-    omegas = [float(h.omega) for h in terms if isinstance(h, Harmonic)]
-    return 2.0 * max([fastest(consts(system)), *omegas])
+    frequency = force.frequency if isinstance(force, Force) else 0.0
+    return 2.0 * max(fastest(consts(system)), frequency)
 
 
 def _pieces(
@@ -147,7 +128,7 @@ def _exact_integrals(
     at the nodes; an impulse adds ``J (v- + v+)/2`` to the work at its instant.
     """
     r = system.floats[1]
-    lo, hi, at_t = _pieces(t, _knots(force), _rate(system, force))
+    lo, hi, at_t = _pieces(t, list(force.knots) if force is not None else [], _rate(system, force))
     parts = np.zeros((2, lo.size))
     for start in range(0, lo.size, _CHUNK):
         a, b = lo[start : start + _CHUNK], hi[start : start + _CHUNK]
@@ -328,9 +309,9 @@ class Energy:
 def energy(
     system: Oscillator,
     t: np.typing.ArrayLike,
-    x0: Any = 0,
-    v0: Any = 0,
-    force: Force | None = None,
+    x0: Number = 0,
+    v0: Number = 0,
+    force: Force | Callable[[float], float] | None = None,
 ) -> Energy:
     """The energy budget of the motion on ``t``: :func:`energies` with the initial energy.
 

@@ -1,15 +1,10 @@
 """Driving forces ``f(t)``: plain frozen dataclasses; ``+``, ``-`` and ``*`` make new ones.
 
-The numeric and symbolic layers read these fields; the classes themselves know
-nothing of sympy, except :meth:`Force.__call__`, which evaluates the force's ordinary
-(non-impulsive) part on an array for plotting (numpy), and :class:`Sampled`, which
-holds its samples as numpy arrays.
-
-Force algebra is exact: ``c * f`` for a real number ``c`` is a force of the same
-class with its size (``strength``, ``amplitude`` or ``values``) multiplied by ``c``
-(``3 * Step(2, at=1) == Step(6, at=1)``; ints, Fractions and sympy numbers stay
-exact), a sum is scaled term by term, ``-f`` is ``(-1) * f`` and ``f - g`` is
-``f + (-1) * g``.
+The numeric and symbolic layers read these fields; the classes know nothing of sympy
+and use numpy only to evaluate themselves on an array (:meth:`Force.__call__`) and, for
+:class:`Sampled`, to hold the samples. Force algebra is exact: ``c * f`` multiplies the
+size of each term (``3 * Step(2, at=1) == Step(6, at=1)``; ints, Fractions and sympy
+numbers stay exact), ``-f`` is ``(-1) * f`` and ``f - g`` is ``f + (-1) * g``.
 
 Every layer checks a force with ``_force_check.check_force`` and then handles each
 term in one dispatch over the classes of :data:`ELEMENTARY` (a ``match`` statement or a
@@ -127,9 +122,39 @@ class Force:
             return None
         return min(a for a, _ in spans), max(b for _, b in spans)
 
+    @property
+    def knots(self) -> tuple[float, ...]:
+        """The times where the force jumps, bends or strikes, sorted: smooth between them.
+
+        Examples
+        --------
+        >>> (Pulse(1, width=0.5, at=1) + Ramp(at=3) + Harmonic(1, 2)).knots
+        (1.0, 1.5, 3.0)
+        """
+        return tuple(sorted({knot for term in self.terms for knot in term._knots()}))
+
+    @property
+    def frequency(self) -> float:
+        """The largest angular frequency among the terms (rad/s); 0 for a force with none.
+
+        Examples
+        --------
+        >>> (Step() + Harmonic(1, 2) + Harmonic(1, 5)).frequency
+        5.0
+        """
+        return max((term._frequency() for term in self.terms), default=0.0)
+
     def _span(self) -> tuple[float, float] | None:
         """The interval of one term outside which it vanishes (``None``: never vanishes)."""
         return None
+
+    def _knots(self) -> tuple[float, ...]:
+        """The times where one term jumps, bends or strikes (none for a smooth one)."""
+        return ()
+
+    def _frequency(self) -> float:
+        """The angular frequency of one term (0: it does not oscillate)."""
+        return 0.0
 
     def __add__(self, other: object) -> ForceSum:
         if not isinstance(other, Force):
@@ -259,6 +284,9 @@ class Impulse(Force):
     def _span(self) -> tuple[float, float]:
         return float(self.at), float(self.at)
 
+    def _knots(self) -> tuple[float, ...]:
+        return (float(self.at),)
+
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
 
@@ -353,6 +381,9 @@ class Pulse(Force):
     def _span(self) -> tuple[float, float]:
         return float(self.at), float(self.at) + float(self.width)
 
+    def _knots(self) -> tuple[float, ...]:
+        return self._span()
+
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
 
@@ -396,6 +427,9 @@ class Step(Force):
 
     def __str__(self) -> str:
         return f"{fmt(self.amplitude)} u(t − {fmt(self.at)})"
+
+    def _knots(self) -> tuple[float, ...]:
+        return (float(self.at),)
 
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
@@ -444,6 +478,9 @@ class Ramp(Force):
     def __str__(self) -> str:
         at = fmt(self.at)
         return f"{fmt(self.slope)} (t − {at}) u(t − {at})"
+
+    def _knots(self) -> tuple[float, ...]:
+        return (float(self.at),)
 
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
@@ -505,6 +542,9 @@ class Harmonic(Force):
             phase = fmt(self.phase)
             shift = f" − {phase[1:]}" if phase.startswith("-") else f" + {phase}"
         return f"{fmt(self.amplitude)} {self.kind}({fmt(self.omega)}t{shift})"
+
+    def _frequency(self) -> float:
+        return float(self.omega)
 
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
@@ -645,6 +685,9 @@ class Sampled(Force):
 
     def _span(self) -> tuple[float, float]:
         return float(self.times[0]), float(self.times[-1])
+
+    def _knots(self) -> tuple[float, ...]:
+        return tuple(self.times.tolist())
 
     def _values(self, t: np.ndarray) -> np.ndarray:
         import numpy as np
