@@ -333,5 +333,5 @@ def test_the_builders_share_the_keywords_and_their_text():
         for name in ("fps", "dpi", "title", "caption", "number"):
             assert params[name].kind is inspect.Parameter.KEYWORD_ONLY, (build, name)
             assert params[name].default is None, (build, name)
-        assert "{keywords}" not in build.__doc__
+        assert "%(" not in build.__doc__
         assert "The paper's figure number, when this is one of its figures." in build.__doc__

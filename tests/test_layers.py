@@ -30,6 +30,7 @@ NAMES = ["parameters", "numeric", "pictures", "animation", "applications"]
 MODULES = {
     "oscillation._numbers": PARAMETERS,
     "oscillation._optional": PARAMETERS,
+    "oscillation._docs": PARAMETERS,
     "oscillation._near_critical": PARAMETERS,
     "oscillation.model": PARAMETERS,
     "oscillation._facade": PARAMETERS,

@@ -14,15 +14,11 @@ Examples
 
 from __future__ import annotations
 
-import textwrap
-from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import Any
 
 from .._numbers import check_number
 
-F = TypeVar("F", bound=Callable[..., Any])
-
-__all__ = ["defaults", "frame_rate", "reset_defaults", "shares_keywords"]
+__all__ = ["defaults", "frame_rate", "reset_defaults"]
 
 _FACTORY: dict[str, Any] = {
     # Frames per second of an animation in time (the mass on its spring) and the base's.
@@ -86,48 +82,3 @@ def frame_rate(fps: float | None, key: str = "fps") -> float:
     """
     value = defaults[key] if fps is None else fps
     return float(check_number("fps", value, positive=True))
-
-
-#: The text of the keywords every animation builder shares, for its Parameters section.
-_KEYWORDS_DOC = """\
-fps : float, optional
-    Playback rate, frames per second (default ``defaults["{key}"]``, see :data:`defaults`).
-dpi : float, optional
-    Resolution (default ``defaults["dpi"]``); the picture, ``defaults["figsize"]``
-    inches (taller with more panels), sits above a blank band for the video's controls.
-title : str, optional
-    The title drawn (default: what the animation shows, with the system).
-caption : str, optional
-    Alternative text (default: a description of the animation).
-number : int, optional
-    The paper's figure number, when this is one of its figures."""
-
-
-def shares_keywords(key: str) -> Callable[[F], F]:
-    """A decorator: the shared keywords' text where the docstring has ``{keywords}``.
-
-    Parameters
-    ----------
-    key : str
-        The entry of :data:`defaults` that gives the builder's frame rate.
-
-    Examples
-    --------
-    >>> @shares_keywords("sweep.fps")
-    ... def f():
-    ...     '''Summary.
-    ...
-    ...     Parameters
-    ...     ----------
-    ...     {keywords}
-    ...     '''
-    >>> "sweep.fps" in f.__doc__, "number : int" in f.__doc__
-    (True, True)
-    """
-    text = textwrap.indent(_KEYWORDS_DOC.format(key=key), "    ")
-
-    def decorate(func: F) -> F:
-        func.__doc__ = (func.__doc__ or "").replace("    {keywords}", text)
-        return func
-
-    return decorate

@@ -23,12 +23,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._docs import fill
 from .._numbers import check_count
 from ..forcing import Force, Impulse
 from ..model import check_system
 from ..plots._format import describe_force, fmt, system_text
 from ..plots._style import PALETTE, text_size
-from ._defaults import defaults, shares_keywords
+from ._defaults import defaults
 from ._frame import animation_figure
 from ._player import Animation, Panel, compose
 
@@ -293,7 +294,7 @@ def _mass_spring_caption(
     )
 
 
-@shares_keywords("fps")
+@fill(fps_key="fps")
 def mass_spring(
     system: Oscillator,
     *,
@@ -333,7 +334,7 @@ def mass_spring(
         Add a bar under the mechanism splitting the energy into kinetic, potential and
         dissipated parts (see :func:`oscillation.energy.energies`). The picture is 1 inch
         taller with a force panel, 0.8 inch with the energy bar.
-    {keywords}
+    %(animation_keywords)s
 
     Returns
     -------

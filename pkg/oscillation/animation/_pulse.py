@@ -15,11 +15,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._docs import fill
 from ..convergence import PulseResponses, pulse_responses
 from ..model import check_system
 from ..plots._format import fmt, system_text
 from ..plots._style import PALETTE, text_size
-from ._defaults import frame_rate, shares_keywords
+from ._defaults import frame_rate
 from ._frame import animation_figure
 from ._player import Animation, Panel, compose
 
@@ -56,7 +57,7 @@ class PulseAnimation(Animation):
 
 
 # -- the pulse converging to an impulse (paper Fig. 11) ---------------------------------------
-@shares_keywords("pulse.fps")
+@fill(fps_key="pulse.fps")
 def pulse_convergence(
     system: Oscillator,
     at: float,
@@ -89,7 +90,7 @@ def pulse_convergence(
         Area of the pulse, strength of the impulse.
     t_max : float, optional
         End of the time axis (default ``5 * at``, or 15 when ``at == 0``).
-    {keywords}
+    %(animation_keywords)s
 
     Returns
     -------

@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._docs import fill
 from .._numbers import check_number
 from ..forcing import Force, ForceSum, Harmonic
 from ..model import Oscillator, check_system
@@ -34,7 +35,7 @@ from ..plots._superposition import (
     time_axis,
 )
 from ..superposition import as_blows, beat_envelope
-from ._defaults import defaults, frame_rate, shares_keywords
+from ._defaults import defaults, frame_rate
 from ._frame import animation_figure
 from ._player import Animation, Panel, compose
 
@@ -111,7 +112,7 @@ def _blows_response_panel(
     return Panel([newest, total, label], update)
 
 
-@shares_keywords("sweep.fps")
+@fill(fps_key="sweep.fps")
 def blows(
     system: Oscillator,
     force: Force,
@@ -143,7 +144,7 @@ def blows(
         The number of blows, one per frame.
     span, t_max
         As for :func:`plot_blows`.
-    {keywords}
+    %(animation_keywords)s
 
     Returns
     -------
@@ -249,7 +250,7 @@ def _beats_panel(
     return Panel([line, upper, lower, label], update)
 
 
-@shares_keywords("sweep.fps")
+@fill(fps_key="sweep.fps")
 def beats_sweep(
     system: Oscillator,
     omegas: Sequence[float],
@@ -282,7 +283,7 @@ def beats_sweep(
     t_max : float, optional
         End of the time axis (default two beat periods of the first ω, ``4π/|ω0 − ω|``,
         a whole period of the slow factor ``sin((ω0 − ω)t/2)``).
-    {keywords}
+    %(animation_keywords)s
 
     Returns
     -------

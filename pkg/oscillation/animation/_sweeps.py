@@ -21,12 +21,13 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
+from .._docs import fill
 from .._inputs import omega_grid
 from .._numbers import check_number
 from ..model import Oscillator, check_system
 from ..plots._format import fmt
 from ..plots._style import PALETTE, phase_axis, text_size
-from ._defaults import frame_rate, shares_keywords
+from ._defaults import frame_rate
 from ._frame import animation_figure
 from ._player import Animation, Panel
 
@@ -188,7 +189,7 @@ def _sweep(
     )  # fmt: skip
 
 
-@shares_keywords("sweep.fps")
+@fill(fps_key="sweep.fps")
 def resonance_sweep(
     system: Oscillator,
     r: Sequence[float] | None = None,
@@ -221,7 +222,7 @@ def resonance_sweep(
         The ω axis (default ``(ω0/2, 3 ω0/2)``, ``ω0 = sqrt(k/m)``).
     background : sequence of float
         Damping constants whose curves are drawn in grey behind (default none).
-    {keywords}
+    %(animation_keywords)s
 
     Returns
     -------
@@ -240,7 +241,7 @@ def resonance_sweep(
     return _sweep(data, background, fps, dpi, title, caption, number)
 
 
-@shares_keywords("sweep.fps")
+@fill(fps_key="sweep.fps")
 def phase_sweep(
     system: Oscillator,
     r: Sequence[float] | None = None,
@@ -263,7 +264,7 @@ def phase_sweep(
     ----------
     system, r, omega, background
         As for :func:`resonance_sweep`.
-    {keywords}
+    %(animation_keywords)s
 
     Returns
     -------
