@@ -60,7 +60,7 @@ def test_heavy_packages_load_on_first_use():
 # The layers of CONTRIBUTING.md, lowest first. A module may import from its own layer
 # and the layers below; the rules below are checked on the source (every import
 # statement, also those inside functions, which is how heavy packages load on use).
-PARAMETERS = {"model", "_facade", "forcing", "_numbers", "_optional", "_near_critical"}
+PARAMETERS = {"model", "_facade", "forcing", "_numbers", "_optional", "_near_critical", "_docs"}
 #: The pictures are the two picture packages and the applications on top of them.
 PICTURES = {"plots", "animation", "figures", "cli", "explore"}
 PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"

@@ -57,6 +57,71 @@ force : Force, optional
     "omega": """\
 omega : float or array_like
     Angular frequencies ``w >= 0`` (rad/s), any shape.""",
+    "harmonic_force": """\
+force : Harmonic
+    The periodic force, ``F0 cos(w t + phi)`` or ``F0 sin(w t + phi)``.""",
+    "peak_F0": """\
+F0 : number
+    The force amplitude (N; its sign does not matter).""",
+    "times": """\
+t : array_like
+    Times ``>= 0`` (s).""",
+    # -- the time responses (response.py and the oscillator's methods) -------------
+    "response_t": """\
+t : float or array_like
+    Times ``t >= 0`` (s), any shape; a scalar gives a scalar.""",
+    "response_x0_v0": """\
+x0, v0 : number
+    The initial displacement (m) and velocity (m/s), just before ``t = 0``: an
+    impulse at ``t = 0`` adds to ``v0``.""",
+    "response_force": """\
+force : Force, callable or None
+    An :class:`~oscillation.Impulse`, :class:`~oscillation.Pulse`,
+    :class:`~oscillation.Step`, :class:`~oscillation.Harmonic`,
+    :class:`~oscillation.Sampled`, a sum or multiple of them, or a Python callable
+    ``f(t)`` of one float returning a real number (a numpy scalar or a 0-d array
+    such as ``np.where(...)`` too). The force classes have exact closed forms; a
+    callable is integrated numerically (``solve_ivp``, DOP853, ``rtol=1e-10``),
+    the only non-exact path. The integrator sees the callable only where it
+    steps: a force that is nonzero only on an interval shorter than its step
+    (``lambda t: 100.0 if 5 <= t < 5.01 else 0.0``) can be missed entirely, and
+    a jump blurs the steps around it. Give ``breakpoints`` (or ``max_step``) for
+    such a callable, or better an exact force: :class:`~oscillation.Pulse`,
+    :class:`~oscillation.Step` or, for measured data, :class:`~oscillation.Sampled`.""",
+    "callable_keywords": """\
+max_step : float, keyword-only
+    For a callable force only: the largest step of ``solve_ivp`` (no limit by
+    default).
+breakpoints : array_like, keyword-only
+    For a callable force only: times (``>= 0``) where it jumps or starts a burst;
+    the integration restarts at each, so that no step straddles one.""",
+    # -- the energy on a grid (energy.py) --------------------------------------------
+    "energy_t": """\
+t : array_like
+    Times, 1-D, sorted (non-decreasing) and starting at 0 (s).""",
+    # -- the step response (stepinfo.py, the step plot) ------------------------------
+    "step_levels": """\
+amplitude : number
+    The height of the step (N), nonzero.
+settling : number
+    The settling band as a fraction of ``|x_ss|``, ``0 < settling < 1``.
+rise : (number, number)
+    The two levels of the rise time, fractions of ``x_ss`` with
+    ``0 < rise[0] < rise[1] <= 1``.""",
+    # -- the pulse against the impulse (convergence.py, its plot and animation) -------
+    "pulse_at": """\
+at : float
+    Start of the pulse, time of the impulse.""",
+    "pulse_strength": """\
+strength : float
+    Area of the pulse, strength of the impulse.""",
+    "pulse_t_max": """\
+t_max : float, optional
+    End of the time span (default ``5 at``, or 15 when ``at == 0``).""",
+    # -- the symbolic layer ----------------------------------------------------------
+    "sympy_force": """\
+force : Force or sympy expression, optional
+    The driving force (N): a force class, a sum of them, or a sympy expression in ``t``.""",
     # -- the pictures --------------------------------------------------------------
     "systems": """\
 systems : Oscillator or sequence of Oscillator
@@ -64,6 +129,9 @@ systems : Oscillator or sequence of Oscillator
     "t_span": """\
 t : (start, stop)
     The time span (s).""",
+    "num_omega": """\
+num : int
+    Points per curve when ``omega`` is a span.""",
     "ax": """\
 ax : Axes, optional
     Where to draw (default: new axes on a new figure).""",

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
+from ._docs import fill
+
 if TYPE_CHECKING:
     from collections.abc import Callable
 
@@ -32,6 +34,7 @@ class Methods:
     __slots__ = ()
 
     # -- time responses (numpy, response.py) ----------------------------------------
+    @fill()
     def response(
         self: Oscillator,
         t: np.typing.ArrayLike,
@@ -50,18 +53,10 @@ class Methods:
 
         Parameters
         ----------
-        t : array_like
-            Times ``>= 0`` (s); a scalar gives a scalar.
-        x0, v0 : number
-            The initial displacement (m) and velocity (m/s).
-        force : Force, optional
-            The driving force (N): a force class, a sum of them, or a Python callable ``f(t)``.
-        max_step : float, keyword-only
-            For a callable force only: the largest step of ``solve_ivp`` (no limit by
-            default).
-        breakpoints : array_like, keyword-only
-            For a callable force only: times (``>= 0``) where it jumps or starts a burst;
-            the integration restarts at each, so that no step straddles one.
+        %(response_t)s
+        %(response_x0_v0)s
+        %(response_force)s
+        %(callable_keywords)s
 
         Examples
         --------
@@ -75,6 +70,7 @@ class Methods:
             self, t, x0=x0, v0=v0, force=force, max_step=max_step, breakpoints=breakpoints
         )
 
+    @fill()
     def velocity(
         self: Oscillator,
         t: np.typing.ArrayLike,
@@ -89,16 +85,10 @@ class Methods:
 
         Parameters
         ----------
-        t : array_like
-            Times ``>= 0`` (s); a scalar gives a scalar.
-        x0, v0 : number
-            The initial displacement (m) and velocity (m/s).
-        force : Force, optional
-            The driving force (N), as in :meth:`response`.
-        max_step : float, keyword-only
-            As in :meth:`response` (callable forces only).
-        breakpoints : array_like, keyword-only
-            As in :meth:`response` (callable forces only).
+        %(response_t)s
+        %(response_x0_v0)s
+        %(response_force)s
+        %(callable_keywords)s
 
         Examples
         --------
@@ -112,6 +102,7 @@ class Methods:
             self, t, x0=x0, v0=v0, force=force, max_step=max_step, breakpoints=breakpoints
         )
 
+    @fill()
     def steady_state(self: Oscillator, force: Harmonic) -> SteadyState:
         """The periodic part of the response to a :class:`~oscillation.Harmonic` force.
 
@@ -119,8 +110,7 @@ class Methods:
 
         Parameters
         ----------
-        force : Harmonic
-            The periodic force.
+        %(harmonic_force)s
 
         Examples
         --------
@@ -134,6 +124,7 @@ class Methods:
         return steady_state(self, force)
 
     # -- frequency domain (numpy, frequency.py) -------------------------------------
+    @fill()
     def frequency_response(
         self: Oscillator, omega: np.typing.ArrayLike
     ) -> tuple[np.ndarray, np.ndarray]:
@@ -143,8 +134,7 @@ class Methods:
 
         Parameters
         ----------
-        omega : array_like
-            Angular frequencies ``>= 0`` (rad/s).
+        %(omega)s
 
         Examples
         --------
@@ -157,6 +147,7 @@ class Methods:
 
         return frequency_response(self, omega)
 
+    @fill()
     def transmissibility(
         self: Oscillator, omega: np.typing.ArrayLike
     ) -> tuple[np.ndarray, np.ndarray]:
@@ -166,8 +157,7 @@ class Methods:
 
         Parameters
         ----------
-        omega : array_like
-            Angular frequencies ``>= 0`` (rad/s).
+        %(omega)s
 
         Examples
         --------
@@ -179,6 +169,7 @@ class Methods:
 
         return transmissibility(self, omega)
 
+    @fill()
     def peak_amplitude(self: Oscillator, F0: Number = 1) -> float:
         """The largest steady-state amplitude ``max_w F0 |H(i w)|`` (``inf`` when ``r == 0``).
 
@@ -186,8 +177,7 @@ class Methods:
 
         Parameters
         ----------
-        F0 : number
-            The force amplitude (N).
+        %(peak_F0)s
 
         Examples
         --------
@@ -232,6 +222,7 @@ class Methods:
         return half_power_bandwidth(self)
 
     # -- step-response specifications and energy (numpy) ------------------------------
+    @fill()
     def step_info(
         self: Oscillator,
         amplitude: Number = 1,
@@ -245,12 +236,7 @@ class Methods:
 
         Parameters
         ----------
-        amplitude : number
-            The height of the step (N), nonzero.
-        settling : number
-            The settling band as a fraction of the steady state, in ``(0, 1)``.
-        rise : (number, number)
-            The two levels of the rise time, fractions of the steady state.
+        %(step_levels)s
 
         Examples
         --------
@@ -263,6 +249,7 @@ class Methods:
 
         return step_info(self, amplitude=amplitude, settling=settling, rise=rise)
 
+    @fill()
     def energy(
         self: Oscillator,
         t: np.typing.ArrayLike,
@@ -276,12 +263,9 @@ class Methods:
 
         Parameters
         ----------
-        t : array_like
-            Times, 1-D, sorted and starting at 0 (s).
-        x0, v0 : number
-            The initial displacement (m) and velocity (m/s).
-        force : Force, optional
-            The driving force (N).
+        %(energy_t)s
+        %(response_x0_v0)s
+        %(force)s
 
         Examples
         --------
@@ -295,6 +279,7 @@ class Methods:
         return energy(self, t, x0=x0, v0=v0, force=force)
 
     # -- symbolic (sympy, symbolic.py) ------------------------------------------------
+    @fill()
     def equation(self: Oscillator, force: Any = None) -> Any:
         """The equation of motion ``m x'' + r x' + k x = f(t)`` as a sympy ``Eq``.
 
@@ -302,8 +287,7 @@ class Methods:
 
         Parameters
         ----------
-        force : Force, optional
-            The driving force (N): a force class, a sum of them, or a sympy expression in ``t``.
+        %(sympy_force)s
 
         Examples
         --------
@@ -315,6 +299,7 @@ class Methods:
 
         return equation(self, force)
 
+    @fill()
     def solve(self: Oscillator, x0: Any = 0, v0: Any = 0, force: Any = None) -> Any:
         """The exact solution ``Eq(x(t), ...)``; exact for exact inputs.
 
@@ -322,10 +307,8 @@ class Methods:
 
         Parameters
         ----------
-        x0, v0 : number
-            The initial displacement (m) and velocity (m/s).
-        force : Force, optional
-            The driving force (N): a force class, a sum of them, or a sympy expression in ``t``.
+        %(response_x0_v0)s
+        %(sympy_force)s
 
         Examples
         --------

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
+from ._docs import fill
 from .forcing import Impulse, Pulse
 from .model import check_system
 
@@ -52,6 +53,7 @@ class PulseResponses(NamedTuple):
     errors: np.ndarray
 
 
+@fill()
 def pulse_responses(
     system: Oscillator,
     at: float,
@@ -67,16 +69,12 @@ def pulse_responses(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    at : float
-        Start of the pulse, time of the impulse.
+    %(system)s
+    %(pulse_at)s
     widths : array_like
         Pulse widths, positive.
-    strength : float
-        Area of the pulse, strength of the impulse.
-    t_max : float, optional
-        End of the time span.
+    %(pulse_strength)s
+    %(pulse_t_max)s
     num : int
         Grid points.
 
@@ -105,6 +103,7 @@ def pulse_responses(
     return PulseResponses(t, x_impulse, x_pulses, errors)
 
 
+@fill()
 def pulse_errors(
     system: Oscillator,
     at: float,
@@ -119,16 +118,12 @@ def pulse_errors(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    at : float
-        Start of the pulse, time of the impulse.
+    %(system)s
+    %(pulse_at)s
     widths : array_like
         Pulse widths.
-    strength : float
-        Area of the pulse, strength of the impulse.
-    t_max : float, optional
-        End of the time span.
+    %(pulse_strength)s
+    %(pulse_t_max)s
     num : int
         Grid points.
 

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ._docs import fill
 from ._numbers import check_number
 from .model import check_system
 
@@ -83,6 +84,7 @@ def _split_at_blows(
     return ta, va, keep
 
 
+@fill()
 def energies(
     system: Oscillator,
     t: np.typing.ArrayLike,
@@ -100,8 +102,7 @@ def energies(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
     t : array_like
         Times, 1-D, sorted (non-decreasing) and starting at 0.
     x0, v0 : number
@@ -204,6 +205,7 @@ class Energy:
         return self.kinetic + self.potential + self.dissipated - self.work - self.initial
 
 
+@fill()
 def energy(
     system: Oscillator,
     t: np.typing.ArrayLike,
@@ -219,10 +221,8 @@ def energy(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    t : array_like
-        Times, 1-D, sorted (non-decreasing) and starting at 0 (s).
+    %(system)s
+    %(energy_t)s
     x0, v0 : number
         The state just before ``t = 0``: displacement (m) and velocity (m/s).
     force : Force, optional

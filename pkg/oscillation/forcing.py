@@ -23,6 +23,7 @@ import dataclasses
 from dataclasses import KW_ONLY, dataclass
 from typing import TYPE_CHECKING, ClassVar
 
+from ._docs import fill
 from ._numbers import Number, as_array, check_number, check_samples, fmt, is_real_number
 
 if TYPE_CHECKING:
@@ -152,6 +153,7 @@ class Force:
             raise TypeError(f"cannot scale the force {self!r} ({type(self).__name__})")
         return dataclasses.replace(self, **{field: factor * getattr(self, field)})
 
+    @fill()
     def __call__(self, t: np.typing.ArrayLike) -> np.ndarray:
         """The force's value at times ``t >= 0`` (an impulse, having no point values, gives 0).
 
@@ -160,8 +162,7 @@ class Force:
 
         Parameters
         ----------
-        t : array_like
-            Times ``>= 0`` (s).
+        %(times)s
 
         Examples
         --------

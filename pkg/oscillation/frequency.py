@@ -25,6 +25,7 @@ import math
 
 import numpy as np
 
+from ._docs import fill
 from ._numbers import Number, as_array, check_number
 from .model import Oscillator, check_system
 
@@ -37,6 +38,7 @@ __all__ = [
 ]
 
 
+@fill()
 def frequency_response(
     system: Oscillator, omega: np.typing.ArrayLike
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -44,10 +46,8 @@ def frequency_response(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    omega : float or array_like
-        Angular frequencies ``w >= 0`` (rad/s), any shape.
+    %(system)s
+    %(omega)s
 
     Returns
     -------
@@ -125,6 +125,7 @@ def _huge_frequencies(
     return mag, phase
 
 
+@fill()
 def peak_amplitude(system: Oscillator, F0: Number = 1) -> float:
     """The largest steady-state amplitude ``max_w |F0| |H(i w)|``.
 
@@ -134,10 +135,8 @@ def peak_amplitude(system: Oscillator, F0: Number = 1) -> float:
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    F0 : number
-        The force amplitude (its sign does not matter).
+    %(system)s
+    %(peak_F0)s
 
     Returns
     -------
@@ -163,6 +162,7 @@ def peak_amplitude(system: Oscillator, F0: Number = 1) -> float:
     return f0 / kf
 
 
+@fill()
 def half_power_band(system: Oscillator) -> tuple[float, float]:
     """The half-power (-3 dB) band: where ``|H(i w)| >= peak / sqrt(2)`` around the peak.
 
@@ -176,8 +176,7 @@ def half_power_band(system: Oscillator) -> tuple[float, float]:
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
 
     Returns
     -------
@@ -218,6 +217,7 @@ def half_power_band(system: Oscillator) -> tuple[float, float]:
     return 0.0, math.sqrt(u)
 
 
+@fill()
 def half_power_bandwidth(system: Oscillator) -> float:
     """The width ``hi - lo`` of :func:`half_power_band`, computed without cancellation.
 
@@ -225,8 +225,7 @@ def half_power_bandwidth(system: Oscillator) -> float:
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
 
     Returns
     -------
@@ -250,6 +249,7 @@ def half_power_bandwidth(system: Oscillator) -> float:
     return span / (hi + lo)
 
 
+@fill()
 def transmissibility(
     system: Oscillator, omega: np.typing.ArrayLike
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -262,10 +262,8 @@ def transmissibility(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    omega : float or array_like
-        Angular frequencies ``w >= 0`` (rad/s), any shape.
+    %(system)s
+    %(omega)s
 
     Returns
     -------

@@ -36,6 +36,7 @@ from typing import Any
 
 import numpy as np
 
+from ._docs import fill
 from ._force_check import check_force, check_harmonic, unknown_term
 from ._integrate import check_breakpoints, integrate
 from ._kernel import Consts, check_horizon, consts, fastest, free_v, free_x, phi1, psi, psi2
@@ -328,6 +329,7 @@ def _evaluate(
     return _finish(out, scalar)
 
 
+@fill()
 def response(
     system: Oscillator,
     t: np.typing.ArrayLike,
@@ -342,32 +344,11 @@ def response(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    t : float or array_like
-        Times ``t >= 0`` (any shape).
-    x0, v0 : number
-        The initial displacement and velocity (just before ``t = 0``: an impulse at
-        ``t = 0`` adds to ``v0``).
-    force : Force, callable or None
-        An :class:`~oscillation.Impulse`, :class:`~oscillation.Pulse`,
-        :class:`~oscillation.Step`, :class:`~oscillation.Harmonic`,
-        :class:`~oscillation.Sampled`, a sum or multiple of them, or a Python callable
-        ``f(t)`` of one float returning a real number (a numpy scalar or a 0-d array
-        such as ``np.where(...)`` too). The force classes have exact closed forms; a
-        callable is integrated numerically (``solve_ivp``, DOP853, ``rtol=1e-10``),
-        the only non-exact path. The integrator sees the callable only where it
-        steps: a force that is nonzero only on an interval shorter than its step
-        (``lambda t: 100.0 if 5 <= t < 5.01 else 0.0``) can be missed entirely, and
-        a jump blurs the steps around it. Give ``breakpoints`` (or ``max_step``) for
-        such a callable, or better an exact force: :class:`~oscillation.Pulse`,
-        :class:`~oscillation.Step` or, for measured data, :class:`~oscillation.Sampled`.
-    max_step : float, keyword-only
-        For a callable force only: the largest step of ``solve_ivp`` (no limit by
-        default).
-    breakpoints : array_like, keyword-only
-        For a callable force only: times (``>= 0``) where it jumps or starts a burst;
-        the integration restarts at each, so that no step straddles one.
+    %(system)s
+    %(response_t)s
+    %(response_x0_v0)s
+    %(response_force)s
+    %(callable_keywords)s
 
     Returns
     -------
@@ -415,6 +396,7 @@ def response(
     return _evaluate(system, t, x0, v0, force, "x", max_step, breakpoints)
 
 
+@fill()
 def velocity(
     system: Oscillator,
     t: np.typing.ArrayLike,
@@ -429,19 +411,13 @@ def velocity(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    t : float or array_like
-        Times ``t >= 0``.
-    x0, v0 : number
-        Initial displacement and velocity.
+    %(system)s
+    %(response_t)s
+    %(response_x0_v0)s
     force : Force, callable or None
         As in :func:`response`. At the instant of an :class:`~oscillation.Impulse`
         the velocity already includes its jump ``strength/m``.
-    max_step : float, keyword-only
-        As in :func:`response` (callable forces only).
-    breakpoints : array_like, keyword-only
-        As in :func:`response` (callable forces only).
+    %(callable_keywords)s
 
     Returns
     -------
@@ -494,13 +470,13 @@ class SteadyState:
     system: Oscillator
     force: Harmonic
 
+    @fill()
     def __call__(self, t: np.typing.ArrayLike) -> np.ndarray:
         """The steady-state displacement at ``t >= 0``.
 
         Parameters
         ----------
-        t : array_like
-            Times ``>= 0`` (s).
+        %(times)s
 
         Examples
         --------
@@ -513,13 +489,13 @@ class SteadyState:
         check_horizon(arr.reshape(-1), [self.omega])
         return _finish(self.amplitude * np.cos(self.omega * arr + self.phase), scalar)
 
+    @fill()
     def velocity(self, t: np.typing.ArrayLike) -> np.ndarray:
         """The steady-state velocity at ``t >= 0``.
 
         Parameters
         ----------
-        t : array_like
-            Times ``>= 0`` (s).
+        %(times)s
 
         Examples
         --------
@@ -533,6 +509,7 @@ class SteadyState:
         check_horizon(arr.reshape(-1), [w])
         return _finish(-w * self.amplitude * np.sin(w * arr + self.phase), scalar)
 
+    @fill()
     def transient(self, t: np.typing.ArrayLike, x0: Number = 0, v0: Number = 0) -> np.ndarray:
         """Total response minus the steady state: free motion from the corrected state.
 
@@ -541,8 +518,7 @@ class SteadyState:
 
         Parameters
         ----------
-        t : array_like
-            Times ``>= 0`` (s).
+        %(times)s
         x0, v0 : number
             The initial displacement and velocity of the whole response.
 
@@ -585,15 +561,14 @@ class SteadyState:
         return symbolic_steady_state(self.system, self.force)
 
 
+@fill()
 def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
     """The steady-state (periodic) response to a :class:`~oscillation.Harmonic` force.
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    force : Harmonic
-        ``F0 cos(w t + phi)`` or ``F0 sin(w t + phi)``.
+    %(system)s
+    %(harmonic_force)s
 
     Returns
     -------

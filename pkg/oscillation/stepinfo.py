@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import TYPE_CHECKING
 
+from ._docs import fill
 from ._numbers import Number, check_number, exact, exact_float, is_sympy, to_sympy
 from .model import Damping, check_system
 
@@ -129,6 +130,7 @@ def _x_ss(system: Oscillator, amplitude: Number) -> float:
     return float(Fraction(amp) / k)
 
 
+@fill()
 def step_info(
     system: Oscillator,
     amplitude: Number = 1,
@@ -144,15 +146,8 @@ def step_info(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    amplitude : number
-        The height of the step (N), nonzero.
-    settling : number
-        The settling band as a fraction of ``|x_ss|``, ``0 < settling < 1``.
-    rise : (number, number)
-        The two levels of the rise time, fractions of ``x_ss`` with
-        ``0 < rise[0] < rise[1] <= 1``.
+    %(system)s
+    %(step_levels)s
 
     Returns
     -------

@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from ._docs import fill
 from ._force_check import check_harmonic
 from ._numbers import as_array, check_count, check_number
 from .forcing import Force, ForceSum, Harmonic, Impulse
@@ -114,6 +115,7 @@ def _slow_amplitude(system: Oscillator, force: Harmonic, t: np.ndarray) -> np.nd
     return (big_x + b) + b * np.expm1((-a + 1j * (wd - w)) * t)
 
 
+@fill()
 def beat_envelope(system: Oscillator, force: Harmonic, t: np.typing.ArrayLike) -> np.ndarray:
     """The envelope ``|Z(t)|`` of the response from rest, ``x(t) = Re(Z(t) e^{iωt})``.
 
@@ -132,8 +134,7 @@ def beat_envelope(system: Oscillator, force: Harmonic, t: np.typing.ArrayLike) -
         ``t = 0``.
     force : Harmonic
         The driving force.
-    t : array_like
-        Times ``>= 0`` (s).
+    %(times)s
 
     Returns
     -------

@@ -319,8 +319,7 @@ def mass_spring(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
     x0, v0 : number
         Initial displacement and velocity.
     force : Force, optional

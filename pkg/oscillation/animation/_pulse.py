@@ -86,8 +86,7 @@ def pulse_convergence(
         Start of the pulse and time of the impulse.
     widths : sequence of float
         The pulse widths ``eps``, one per frame.
-    strength : float
-        Area of the pulse, strength of the impulse.
+    %(pulse_strength)s
     t_max : float, optional
         End of the time axis (default ``5 * at``, or 15 when ``at == 0``).
     %(animation_keywords)s

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from .._docs import fill
 from .._numbers import fmt
 
 if TYPE_CHECKING:
@@ -30,13 +31,13 @@ if TYPE_CHECKING:
 __all__ = ["describe_force", "fmt", "system_text"]
 
 
+@fill()
 def system_text(system: Oscillator) -> str:
     """``"m = ..., r = ..., k = ..."`` for an oscillator.
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
 
     Returns
     -------

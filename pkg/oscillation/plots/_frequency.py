@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._docs import fill
 from .._inputs import as_systems, omega_grid
 from .._optional import require
 from ..model import Oscillator
@@ -133,6 +134,7 @@ def _is_log(ax: Axes | None) -> bool:
     return ax is not None and ax.get_xscale() == "log"
 
 
+@fill()
 def plot_amplitude(
     systems: Oscillator | Sequence[Oscillator] | Sequence[float],
     m: Any = None,
@@ -160,14 +162,11 @@ def plot_amplitude(
     omega : (low, high) or array_like, optional
         The frequency span (rad/s), or the frequencies themselves (default ``(1, 3)``
         for damping constants, else ``(0, 3 w0)``, or :func:`bode_range` on a log axis).
-    ax : Axes, optional
-        Where to draw.
-    num : int
-        Points per curve when ``omega`` is a span.
+    %(ax)s
+    %(num_omega)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------
@@ -197,6 +196,7 @@ def plot_amplitude(
     return ax
 
 
+@fill()
 def plot_phase(
     systems: Oscillator | Sequence[Oscillator] | Sequence[float],
     m: Any = None,
@@ -219,14 +219,11 @@ def plot_phase(
         Mass and spring constant for damping constants (default 1 and 4).
     omega : (low, high) or array_like, optional
         The frequency span (rad/s) or the frequencies, as for :func:`plot_amplitude`.
-    ax : Axes, optional
-        Where to draw.
-    num : int
-        Points per curve when ``omega`` is a span.
+    %(ax)s
+    %(num_omega)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------
@@ -268,6 +265,7 @@ def _bode_axes(
     phase_ax.set_xlabel("frequency (Hz)" if Hz else "ω (rad/s)")
 
 
+@fill()
 def plot_bode(
     systems: Oscillator | Sequence[Oscillator],
     omega: tuple[float, float] | np.typing.ArrayLike | None = None,
@@ -286,8 +284,7 @@ def plot_bode(
 
     Parameters
     ----------
-    systems : Oscillator or sequence of Oscillator
-        One curve each.
+    %(systems)s
     omega : (low, high) or array_like, optional
         The frequency span or the frequencies, in rad/s even when ``Hz`` (as in
         python-control); default :func:`bode_range` of the systems (``num`` points,
@@ -300,8 +297,7 @@ def plot_bode(
         Phase in degrees (else radians).
     ax : (Axes, Axes), optional
         The magnitude and the phase axes (default: a new figure with two panels).
-    num : int
-        Points per curve when ``omega`` is a span.
+    %(num_omega)s
     asymptotes : bool
         Also draw the straight-line asymptotes of each ``(m, k)`` (grey, dashed): the
         magnitude ``1/k`` below the corner ``w0 = sqrt(k/m)`` and ``1/(m w^2)`` (-40 dB
@@ -379,6 +375,7 @@ def _asymptotes(
                     color=PALETTE["grey"], markersize=4, zorder=2.5)  # fmt: skip
 
 
+@fill()
 def plot_transmissibility(
     systems: Oscillator | Sequence[Oscillator],
     omega: tuple[float, float] | np.typing.ArrayLike | None = None,
@@ -401,14 +398,11 @@ def plot_transmissibility(
         The frequency span or the frequencies (rad/s); default :func:`bode_range`.
     dB : bool
         ``20 log10 |T|`` on a linear axis instead of ``|T|`` on a log axis.
-    ax : Axes, optional
-        Where to draw.
-    num : int
-        Points per curve when ``omega`` is a span.
+    %(ax)s
+    %(num_omega)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._docs import fill
 from ._style import PALETTE, axes_or_new, line_style, text_size
 
 if TYPE_CHECKING:
@@ -33,6 +34,7 @@ if TYPE_CHECKING:
 __all__ = ["plot_decrement", "plot_record"]
 
 
+@fill()
 def plot_record(
     t: np.typing.ArrayLike,
     x: np.typing.ArrayLike,
@@ -51,12 +53,10 @@ def plot_record(
         Peaks to mark (from :func:`oscillation.identify.find_peaks`).
     fit : FreeFit, optional
         A fit to draw as a curve (from :func:`oscillation.identify.fit_free_response`).
-    ax : Axes, optional
-        Where to draw.
+    %(ax)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------
@@ -87,6 +87,7 @@ def plot_record(
     return ax
 
 
+@fill()
 def plot_decrement(estimate: DecrementEstimate, *, ax: Axes | None = None) -> Axes:
     """``ln x_n`` of the peaks against ``n``, and the line of slope ``-delta`` through them.
 
@@ -94,12 +95,10 @@ def plot_decrement(estimate: DecrementEstimate, *, ax: Axes | None = None) -> Ax
     ----------
     estimate : DecrementEstimate
         From :func:`oscillation.identify.decrement_estimate`.
-    ax : Axes, optional
-        Where to draw.
+    %(ax)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------

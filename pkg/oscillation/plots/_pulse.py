@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._docs import fill
 from ..convergence import pulse_errors
 from ..forcing import Pulse
 from ..model import Oscillator, check_system
@@ -31,6 +32,7 @@ __all__ = [
 ]
 
 
+@fill()
 def plot_pulse(
     pulse: Pulse,
     *,
@@ -43,14 +45,11 @@ def plot_pulse(
     ----------
     pulse : Pulse
         The pulse.
-    t : (start, stop)
-        The time span.
-    ax : Axes, optional
-        Where to draw.
+    %(t_span)s
+    %(ax)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------
@@ -95,6 +94,7 @@ def plot_pulse(
     return ax
 
 
+@fill()
 def plot_pulse_error(
     system: Oscillator,
     at: float,
@@ -112,8 +112,7 @@ def plot_pulse_error(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
     at : float
         Start of the pulse.
     widths : array_like, optional
@@ -122,12 +121,10 @@ def plot_pulse_error(
         Area of the pulse.
     t_max : float, optional
         End of the time span compared.
-    ax : Axes, optional
-        Where to draw.
+    %(ax)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._docs import fill
 from .._inputs import time_grid
 from .._optional import require
 from ..forcing import Step
@@ -33,6 +34,7 @@ __all__ = [
 ]
 
 
+@fill()
 def plot_step_info(
     system: Oscillator,
     amplitude: Any = 1,
@@ -51,8 +53,7 @@ def plot_step_info(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
     amplitude : number
         The height of the step (N), nonzero.
     settling : number
@@ -62,14 +63,12 @@ def plot_step_info(
     t : (start, stop), optional
         The time span; default from 0 to 1.3 times the settling time (ten damped
         periods for an undamped system).
-    ax : Axes, optional
-        Where to draw.
+    %(ax)s
     num : int
         Points on the curve.
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------

@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._docs import fill
 from .._force_check import check_harmonic
 from .._numbers import check_count, check_number
 from .._optional import require
@@ -146,6 +147,7 @@ def secular_growth(system: Oscillator, amplitude: float, t: np.ndarray) -> np.nd
     return abs(float(amplitude)) * t / (2 * m * system.natural_frequency)
 
 
+@fill()
 def plot_beats(
     system: Oscillator,
     force: Harmonic,
@@ -163,18 +165,15 @@ def plot_beats(
         An undamped or underdamped oscillator (:func:`~oscillation.superposition.beat_envelope`).
     force : Harmonic
         The driving force.
-    t : (start, stop)
-        The time span.
+    %(t_span)s
     secular : bool
         Also draw ``±F0 t/(2 m ω0)``, the envelope of the undamped resonance (dotted).
-    ax : Axes, optional
-        Where to draw.
+    %(ax)s
     num : int
         Points per curve.
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------

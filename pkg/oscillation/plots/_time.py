@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._docs import fill
 from .._inputs import as_systems, time_grid
 from ..energy import energies
 from ..forcing import Force, Harmonic
@@ -42,6 +43,7 @@ __all__ = [
 ]
 
 
+@fill()
 def plot_displacement(
     systems: Oscillator | Sequence[Oscillator],
     *,
@@ -58,26 +60,21 @@ def plot_displacement(
 
     Parameters
     ----------
-    systems : Oscillator or sequence of Oscillator
-        One curve each.
-    x0, v0 : number
-        Initial displacement and velocity.
-    force : Force, optional
-        The driving force.
+    %(systems)s
+    %(x0_v0)s
+    %(force)s
     t : (start, stop) or array_like
         The time span (``num`` points) or the times themselves.
     labels : sequence of str, optional
         One per curve (default ``"r = ..."``).
     label_at : float, optional
         Also write each label next to its curve at this time (as the paper does).
-    ax : Axes, optional
-        Where to draw.
+    %(ax)s
     num : int
         Points per curve when ``t`` is a span.
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------
@@ -112,6 +109,7 @@ def plot_displacement(
     return ax
 
 
+@fill()
 def plot_comparison(
     r_values: Sequence[Any] = (7, 2, 0.5, 0.2),
     *,
@@ -133,14 +131,11 @@ def plot_comparison(
         Mass and spring constant.
     x0 : number
         Initial displacement (released at rest).
-    t : (start, stop)
-        The time span.
-    ax : Axes, optional
-        Where to draw.
+    %(t_span)s
+    %(ax)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------
@@ -153,6 +148,7 @@ def plot_comparison(
     return plot_displacement(systems, x0=x0, t=t, labels=labels, ax=ax)
 
 
+@fill()
 def plot_forced_response(
     system: Oscillator,
     force: Force,
@@ -168,24 +164,19 @@ def plot_forced_response(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
     force : Force
         The driving force (a :class:`~oscillation.Harmonic` for ``steady=True``).
-    t : (start, stop)
-        The time span.
-    x0, v0 : number
-        Initial state.
+    %(t_span)s
+    %(x0_v0)s
     steady : bool
         Also draw the steady-state response (dashed).
-    ax : Axes, optional
-        Where to draw.
+    %(ax)s
     num : int
         Points on the curve.
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------
@@ -209,6 +200,7 @@ def plot_forced_response(
     return ax
 
 
+@fill()
 def plot_steady_state(
     system: Oscillator,
     force: Harmonic,
@@ -221,20 +213,16 @@ def plot_steady_state(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
     force : Harmonic
         The periodic input.
-    t : (start, stop)
-        The time span.
-    ax : Axes, optional
-        Where to draw.
+    %(t_span)s
+    %(ax)s
     num : int
         Points per curve.
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------
@@ -279,6 +267,7 @@ def plot_steady_state(
     return ax
 
 
+@fill()
 def plot_energy(
     system: Oscillator,
     *,
@@ -296,22 +285,17 @@ def plot_energy(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    x0, v0 : number
-        Initial state.
-    force : Force, optional
-        The driving force.
+    %(system)s
+    %(x0_v0)s
+    %(force)s
     t : (start, stop)
         The time span (starting at 0).
-    ax : Axes, optional
-        Where to draw.
+    %(ax)s
     num : int
         Points on the grid.
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------
@@ -341,6 +325,7 @@ def plot_energy(
     return ax
 
 
+@fill()
 def plot_phase_portrait(
     systems: Oscillator | Sequence[Oscillator],
     *,
@@ -358,22 +343,17 @@ def plot_phase_portrait(
     ----------
     systems : Oscillator or sequence of Oscillator
         One trajectory each.
-    x0, v0 : number
-        Initial state.
-    force : Force, optional
-        The driving force.
-    t : (start, stop)
-        The time span.
+    %(x0_v0)s
+    %(force)s
+    %(t_span)s
     labels : sequence of str, optional
         One per trajectory (default ``"r = ..."``).
-    ax : Axes, optional
-        Where to draw.
+    %(ax)s
     num : int
         Points per trajectory.
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
+
 
     Examples
     --------
