@@ -28,6 +28,7 @@ __all__ = [
     "to_exact_sympy",
     "to_sympy",
     "to_sympy_as_typed",
+    "unpack_pair",
 ]
 
 if TYPE_CHECKING:
@@ -52,6 +53,34 @@ def is_sympy(value: object) -> bool:
     if sympy is not None and isinstance(value, sympy.Basic):
         return True
     return (type(value).__module__ or "").startswith("sympy")
+
+
+def unpack_pair(name: str, value: Any, what: str) -> tuple[Any, Any]:
+    """``value`` as its two items, or a ``TypeError`` naming ``name``.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, used in the error message.
+    value : object
+        What the user gave.
+    what : str
+        What the two items are, for the message: ``"(low, high) of fractions"``.
+
+    Examples
+    --------
+    >>> unpack_pair("rise", (0.1, 0.9), "(low, high)")
+    (0.1, 0.9)
+    >>> unpack_pair("rise", 0.5, "(low, high)")
+    Traceback (most recent call last):
+    ...
+    TypeError: rise must be a pair (low, high), got 0.5
+    """
+    try:
+        first, second = value
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a pair {what}, got {value!r}") from None
+    return first, second
 
 
 def check_number(

@@ -173,6 +173,23 @@ def parse_figure_list(text: str) -> list[int]:
     return out
 
 
+#: The force options: the flag, the names of its numbers, and its help.
+_FORCE_OPTIONS = (
+    ("--impulse", ("AT", "STRENGTH"), "a hammer blow STRENGTH*delta(t-AT)"),
+    ("--step", ("AT", "AMPLITUDE"), "a constant force AMPLITUDE switched on at t = AT"),
+    (
+        "--pulse",
+        ("AT", "WIDTH", "STRENGTH"),
+        "a rectangular pulse of area STRENGTH from AT to AT+WIDTH",
+    ),
+    (
+        "--harmonic",
+        ("F0", "OMEGA"),
+        "a driving force F0*cos(OMEGA t) (with --sin: F0*sin(OMEGA t))",
+    ),
+)
+
+
 def _system_arguments(parser: argparse.ArgumentParser) -> None:
     """The oscillator, its initial state and the forces, shared by ``animate`` and ``plot``."""
     parser.add_argument("--m", type=parse_number, required=True, help="mass (kg), > 0")
@@ -180,22 +197,10 @@ def _system_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--k", type=parse_number, required=True, help="spring constant, > 0")
     parser.add_argument("--x0", type=parse_number, default=0, help="initial displacement")
     parser.add_argument("--v0", type=parse_number, default=0, help="initial velocity")
-    parser.add_argument(
-        "--impulse", type=parse_number, nargs=2, metavar=("AT", "STRENGTH"),
-        help="a hammer blow STRENGTH*delta(t-AT)",
-    )  # fmt: skip
-    parser.add_argument(
-        "--step", type=parse_number, nargs=2, metavar=("AT", "AMPLITUDE"),
-        help="a constant force AMPLITUDE switched on at t = AT",
-    )  # fmt: skip
-    parser.add_argument(
-        "--pulse", type=parse_number, nargs=3, metavar=("AT", "WIDTH", "STRENGTH"),
-        help="a rectangular pulse of area STRENGTH from AT to AT+WIDTH",
-    )  # fmt: skip
-    parser.add_argument(
-        "--harmonic", type=parse_number, nargs=2, metavar=("F0", "OMEGA"),
-        help="a driving force F0*cos(OMEGA t) (with --sin: F0*sin(OMEGA t))",
-    )  # fmt: skip
+    for flag, metavar, text in _FORCE_OPTIONS:
+        parser.add_argument(
+            flag, type=parse_number, nargs=len(metavar), metavar=metavar, help=text
+        )
     parser.add_argument("--sin", action="store_true", help="use sine for --harmonic")
 
 

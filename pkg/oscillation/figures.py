@@ -34,6 +34,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from . import animation, plots
+from ._docs import fill
 from ._numbers import check_count
 from .animation import Animation, defaults
 from .forcing import Harmonic, Impulse, Pulse
@@ -214,13 +215,21 @@ STATIC = tuple(n for n, i in FIGURES.items() if not i.animated)
 ANIMATED = tuple(n for n, i in FIGURES.items() if i.animated)
 
 
+#: The parameter of caption and figure_info.
+_FIGURE_N = """\
+n : int
+    The figure number, 1 to 20."""
+
+
+@fill(figure_n=_FIGURE_N)
 def caption(n: int) -> str:
     """The caption (alternative text) of figure ``n``.
 
+    The ``caption`` of :func:`figure_info`.
+
     Parameters
     ----------
-    n : int
-        The figure number, 1 to 20.
+    %(figure_n)s
 
     Returns
     -------
@@ -240,13 +249,13 @@ def caption(n: int) -> str:
     return figure_info(n).caption
 
 
+@fill(figure_n=_FIGURE_N)
 def figure_info(n: Any) -> FigureInfo:
     """The :class:`FigureInfo` of figure ``n``; a ``ValueError`` for any other value.
 
     Parameters
     ----------
-    n : int
-        The figure number, 1 to 20.
+    %(figure_n)s
 
     Returns
     -------

@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ._numbers import as_array, check_number
+from ._numbers import as_array, check_number, unpack_pair
 
 if TYPE_CHECKING:
     from ._numbers import Number
@@ -335,10 +335,7 @@ def _guess(
     if guess is None:
         est = decrement_estimate(t, x)
         return est.natural_frequency, min(max(est.damping_ratio, 0.0), 0.99)
-    try:
-        w0, zeta = guess
-    except (TypeError, ValueError):
-        raise TypeError(f"guess must be a pair (w0, zeta), got {guess!r}") from None
+    w0, zeta = unpack_pair("guess", guess, "(w0, zeta)")
     w0 = float(check_number("guess[0]", w0, positive=True))
     zeta = float(check_number("guess[1]", zeta, nonnegative=True))
     if not zeta < 1:

@@ -32,7 +32,7 @@ from fractions import Fraction
 from typing import TYPE_CHECKING
 
 from ._docs import fill
-from ._numbers import Number, check_number, exact, exact_float, is_sympy, to_sympy
+from ._numbers import Number, check_number, exact, exact_float, is_sympy, to_sympy, unpack_pair
 from .model import Damping, check_system
 
 if TYPE_CHECKING:
@@ -91,10 +91,7 @@ def _check_levels(settling: Number, rise: tuple[Number, Number]) -> tuple[float,
     band = float(check_number("settling", settling, positive=True))
     if not band < 1:
         raise ValueError(f"settling must be below 1 (a fraction of x_ss), got {settling!r}")
-    try:
-        lo, hi = rise
-    except (TypeError, ValueError):
-        raise TypeError(f"rise must be a pair (low, high) of fractions, got {rise!r}") from None
+    lo, hi = unpack_pair("rise", rise, "(low, high) of fractions")
     lo_f = float(check_number("rise[0]", lo, positive=True))
     hi_f = float(check_number("rise[1]", hi, positive=True))
     if not lo_f < hi_f <= 1:

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -134,6 +134,33 @@ def _is_log(ax: Axes | None) -> bool:
     return ax is not None and ax.get_xscale() == "log"
 
 
+def _frequency_curves(
+    systems: Any,
+    m: Any,
+    k: Any,
+    omega: Any,
+    ax: Axes | None,
+    num: int,
+    value: Callable[[Oscillator, np.ndarray], np.ndarray],
+) -> Axes:
+    """One curve ``value(system, w)`` per system: the body of plot_amplitude and plot_phase.
+
+    The systems and the grid as :func:`_frequency_systems` and :func:`_omega` read them
+    (a log grid on a log axis); the curves' labels, the frequency axis and the legend.
+    """
+    items = _frequency_systems(systems, m, k)
+    ax = axes_or_new(ax)
+    w = _omega(omega, items, num, log=_is_log(ax), paper=_paper(systems))
+    for i, system in enumerate(items):
+        y = value(system, w)
+        y = np.where(np.isfinite(y), y, np.nan)  # r = 0: the magnitude is infinite at w0
+        ax.plot(w, y, linewidth=1.8, label=_label(system, items), **line_style(i))
+    ax.set_xlim(w[0], w[-1])
+    ax.set_xlabel("ω (rad/s)")
+    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
+    return ax
+
+
 @fill()
 def plot_amplitude(
     systems: Oscillator | Sequence[Oscillator] | Sequence[float],
@@ -179,20 +206,12 @@ def plot_amplitude(
     >>> round(float(ax.get_lines()[0].get_ydata()[0]), 2)  # about 1/k at low frequency
     0.25
     """
-    items = _frequency_systems(systems, m, k)
-    ax = axes_or_new(ax)
-    log = _is_log(ax)
-    w = _omega(omega, items, num, log=log, paper=_paper(systems))
-    for i, system in enumerate(items):
-        mag, _ = system.frequency_response(w)
-        mag = np.where(np.isfinite(mag), mag, np.nan)  # r = 0: infinite at w0
-        ax.plot(w, amplitude * mag, linewidth=1.8, label=_label(system, items), **line_style(i))
-    ax.set_xlim(w[0], w[-1])
+    ax = _frequency_curves(
+        systems, m, k, omega, ax, num, lambda s, w: amplitude * s.frequency_response(w)[0]
+    )
     if ax.get_yscale() == "linear":
         ax.set_ylim(bottom=0.0)
-    ax.set_xlabel("ω (rad/s)")
     ax.set_ylabel(f"A = {fmt(amplitude)} |H(iω)| (m)")
-    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
     return ax
 
 
@@ -232,16 +251,8 @@ def plot_phase(
     >>> round(float(phi[abs(w - 2).argmin()]), 6)  # -π/2 at the natural frequency
     -1.570796
     """
-    items = _frequency_systems(systems, m, k)
-    ax = axes_or_new(ax)
-    w = _omega(omega, items, num, log=_is_log(ax), paper=_paper(systems))
-    for i, system in enumerate(items):
-        _, phase = system.frequency_response(w)
-        ax.plot(w, phase, linewidth=1.8, label=_label(system, items), **line_style(i))
+    ax = _frequency_curves(systems, m, k, omega, ax, num, lambda s, w: s.frequency_response(w)[1])
     phase_axis(ax)
-    ax.set_xlim(w[0], w[-1])
-    ax.set_xlabel("ω (rad/s)")
-    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
     return ax
 
 
