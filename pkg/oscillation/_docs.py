@@ -140,6 +140,15 @@ Returns
 -------
 Axes
     ``ax``, or the new axes, with the curves drawn.""",
+    # -- the animations' classes: their handles, given by keyword ------------------
+    "animation_handles": """\
+Its constructor is :class:`Animation`'s, the handles below given by keyword.
+
+Attributes
+----------""",
+    "curves_t": """\
+t : ndarray
+    The time grid of the curves.""",
     # -- the animations (``%(fps_key)s``: the builder's entry of the defaults table) --
     "animation_keywords": """\
 fps : float, optional
@@ -194,7 +203,8 @@ def substitute(doc: str, entries: Mapping[str, str]) -> str:
         line = doc[line_start : match.start()]
         indent = line[: len(line) - len(line.lstrip())]
         text = substitute(textwrap.dedent(entries[name]).strip("\n"), entries)
-        return text.replace("\n", "\n" + indent)
+        first, *rest = text.split("\n")
+        return "\n".join([first, *(indent + line if line else line for line in rest)])
 
     return _PLACEHOLDER.sub(replace, doc)
 

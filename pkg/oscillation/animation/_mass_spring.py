@@ -49,13 +49,11 @@ __all__ = [
 ]
 
 
+@fill()
 class MassSpringAnimation(Animation):
     """What :func:`mass_spring` returns: an :class:`Animation` with handles on its parts.
 
-    Its constructor is :class:`Animation`'s, the handles below given by keyword.
-
-    Attributes
-    ----------
+    %(animation_handles)s
     system : Oscillator
         The oscillator animated.
     x : ndarray

@@ -36,15 +36,12 @@ __all__ = [
 ]
 
 
+@fill()
 class PulseAnimation(Animation):
     """What :func:`pulse_convergence` returns: an :class:`Animation` with its curves.
 
-    Its constructor is :class:`Animation`'s, the handles below given by keyword.
-
-    Attributes
-    ----------
-    t : ndarray
-        The time grid of the curves.
+    %(animation_handles)s
+    %(curves_t)s
     pulse_line : matplotlib.lines.Line2D
         The response to the pulse of the current width (the moving curve).
     errors : ndarray

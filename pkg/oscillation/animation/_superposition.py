@@ -46,15 +46,12 @@ if TYPE_CHECKING:
 __all__ = ["BeatsAnimation", "BlowsAnimation", "beats_sweep", "blows"]
 
 
+@fill()
 class BlowsAnimation(Animation):
     """What :func:`blows` returns: an :class:`Animation` with the blows and their sums.
 
-    Its constructor is :class:`Animation`'s, the handles below given by keyword.
-
-    Attributes
-    ----------
-    t : ndarray
-        The time grid of the curves.
+    %(animation_handles)s
+    %(curves_t)s
     train : ForceSum
         The blows (:func:`~oscillation.superposition.as_blows`).
     sums : ndarray
@@ -190,15 +187,12 @@ def blows(
     )  # fmt: skip
 
 
+@fill()
 class BeatsAnimation(Animation):
     """What :func:`beats_sweep` returns: an :class:`Animation` with its curves.
 
-    Its constructor is :class:`Animation`'s, the handles below given by keyword.
-
-    Attributes
-    ----------
-    t : ndarray
-        The time grid of the curves.
+    %(animation_handles)s
+    %(curves_t)s
     responses, envelopes : ndarray
         Row ``i``: ``x(t)`` and ``|Z(t)|`` at the ``i``-th driving frequency.
     secular : ndarray

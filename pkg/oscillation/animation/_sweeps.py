@@ -38,13 +38,11 @@ if TYPE_CHECKING:
 __all__ = ["SweepAnimation", "phase_sweep", "resonance_sweep"]
 
 
+@fill()
 class SweepAnimation(Animation):
     """What :func:`resonance_sweep` and :func:`phase_sweep` return: an :class:`Animation`.
 
-    Its constructor is :class:`Animation`'s, the handles below given by keyword.
-
-    Attributes
-    ----------
+    %(animation_handles)s
     omega : ndarray
         The frequency grid.
     curves : list of ndarray
