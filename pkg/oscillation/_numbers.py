@@ -13,6 +13,8 @@ import sys
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
+from ._docs import fill
+
 __all__ = [
     "Number",
     "as_array",
@@ -30,6 +32,13 @@ __all__ = [
     "to_sympy_as_typed",
     "unpack_pair",
 ]
+
+#: The parameters of the checks: what to name in a message, and what to check.
+_CHECKED = """\
+name : str
+    The parameter's name, used in the error message.
+value : object
+    What the user gave."""
 
 if TYPE_CHECKING:
     from typing import TypeAlias
@@ -55,15 +64,13 @@ def is_sympy(value: object) -> bool:
     return (type(value).__module__ or "").startswith("sympy")
 
 
+@fill(checked=_CHECKED)
 def unpack_pair(name: str, value: Any, what: str) -> tuple[Any, Any]:
     """``value`` as its two items, or a ``TypeError`` naming ``name``.
 
     Parameters
     ----------
-    name : str
-        The parameter's name, used in the error message.
-    value : object
-        What the user gave.
+    %(checked)s
     what : str
         What the two items are, for the message: ``"(low, high) of fractions"``.
 
@@ -83,6 +90,7 @@ def unpack_pair(name: str, value: Any, what: str) -> tuple[Any, Any]:
     return first, second
 
 
+@fill(checked=_CHECKED)
 def check_number(
     name: str,
     value: object,
@@ -94,10 +102,7 @@ def check_number(
 
     Parameters
     ----------
-    name : str
-        The parameter's name, used in the error message.
-    value : object
-        What the user gave.
+    %(checked)s
     positive, nonnegative : bool
         Also require ``value > 0`` (or ``value >= 0``).
 
@@ -147,6 +152,7 @@ def check_number(
     return value
 
 
+@fill(checked=_CHECKED)
 def check_count(name: str, value: object) -> int:
     """``value`` as an ``int >= 1`` (a number of frames, blows, samples), else raise.
 
@@ -156,10 +162,7 @@ def check_count(name: str, value: object) -> int:
 
     Parameters
     ----------
-    name : str
-        The parameter's name, used in the error message.
-    value : object
-        What the user gave.
+    %(checked)s
 
     Examples
     --------

@@ -194,7 +194,6 @@ def plot_amplitude(
 
     %(returns_axes)s
 
-
     Examples
     --------
     >>> ax = plot_amplitude([1.0])
@@ -242,7 +241,6 @@ def plot_phase(
     %(num_omega)s
 
     %(returns_axes)s
-
 
     Examples
     --------
@@ -413,7 +411,6 @@ def plot_transmissibility(
     %(num_omega)s
 
     %(returns_axes)s
-
 
     Examples
     --------

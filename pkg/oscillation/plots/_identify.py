@@ -57,7 +57,6 @@ def plot_record(
 
     %(returns_axes)s
 
-
     Examples
     --------
     >>> from oscillation.identify import FreeFit
@@ -98,7 +97,6 @@ def plot_decrement(estimate: DecrementEstimate, *, ax: Axes | None = None) -> Ax
     %(ax)s
 
     %(returns_axes)s
-
 
     Examples
     --------

@@ -50,7 +50,6 @@ def plot_pulse(
 
     %(returns_axes)s
 
-
     Examples
     --------
     >>> import math, oscillation as osc
@@ -124,7 +123,6 @@ def plot_pulse_error(
     %(ax)s
 
     %(returns_axes)s
-
 
     Examples
     --------

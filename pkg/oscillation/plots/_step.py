@@ -69,7 +69,6 @@ def plot_step_info(
 
     %(returns_axes)s
 
-
     Examples
     --------
     >>> import oscillation as osc

@@ -174,7 +174,6 @@ def plot_beats(
 
     %(returns_axes)s
 
-
     Examples
     --------
     >>> import oscillation as osc

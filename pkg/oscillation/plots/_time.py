@@ -75,7 +75,6 @@ def plot_displacement(
 
     %(returns_axes)s
 
-
     Examples
     --------
     >>> import oscillation as osc
@@ -136,7 +135,6 @@ def plot_comparison(
 
     %(returns_axes)s
 
-
     Examples
     --------
     >>> ax = plot_comparison((7, 2))
@@ -176,7 +174,6 @@ def plot_forced_response(
         Points on the curve.
 
     %(returns_axes)s
-
 
     Examples
     --------
@@ -222,7 +219,6 @@ def plot_steady_state(
         Points per curve.
 
     %(returns_axes)s
-
 
     Examples
     --------
@@ -296,7 +292,6 @@ def plot_energy(
 
     %(returns_axes)s
 
-
     Examples
     --------
     >>> import oscillation as osc
@@ -353,7 +348,6 @@ def plot_phase_portrait(
         Points per trajectory.
 
     %(returns_axes)s
-
 
     Examples
     --------
