@@ -13,6 +13,8 @@ import sys
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
+from ._docs import fill
+
 __all__ = [
     "Number",
     "as_array",
@@ -28,7 +30,15 @@ __all__ = [
     "to_exact_sympy",
     "to_sympy",
     "to_sympy_as_typed",
+    "unpack_pair",
 ]
+
+#: The parameters of the checks: what to name in a message, and what to check.
+_CHECKED = """\
+name : str
+    The parameter's name, used in the error message.
+value : object
+    What the user gave."""
 
 if TYPE_CHECKING:
     from typing import TypeAlias
@@ -54,6 +64,33 @@ def is_sympy(value: object) -> bool:
     return (type(value).__module__ or "").startswith("sympy")
 
 
+@fill(checked=_CHECKED)
+def unpack_pair(name: str, value: Any, what: str) -> tuple[Any, Any]:
+    """``value`` as its two items, or a ``TypeError`` naming ``name``.
+
+    Parameters
+    ----------
+    %(checked)s
+    what : str
+        What the two items are, for the message: ``"(low, high) of fractions"``.
+
+    Examples
+    --------
+    >>> unpack_pair("rise", (0.1, 0.9), "(low, high)")
+    (0.1, 0.9)
+    >>> unpack_pair("rise", 0.5, "(low, high)")
+    Traceback (most recent call last):
+    ...
+    TypeError: rise must be a pair (low, high), got 0.5
+    """
+    try:
+        first, second = value
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a pair {what}, got {value!r}") from None
+    return first, second
+
+
+@fill(checked=_CHECKED)
 def check_number(
     name: str,
     value: object,
@@ -65,10 +102,7 @@ def check_number(
 
     Parameters
     ----------
-    name : str
-        The parameter's name, used in the error message.
-    value : object
-        What the user gave.
+    %(checked)s
     positive, nonnegative : bool
         Also require ``value > 0`` (or ``value >= 0``).
 
@@ -118,6 +152,7 @@ def check_number(
     return value
 
 
+@fill(checked=_CHECKED)
 def check_count(name: str, value: object) -> int:
     """``value`` as an ``int >= 1`` (a number of frames, blows, samples), else raise.
 
@@ -127,10 +162,7 @@ def check_count(name: str, value: object) -> int:
 
     Parameters
     ----------
-    name : str
-        The parameter's name, used in the error message.
-    value : object
-        What the user gave.
+    %(checked)s
 
     Examples
     --------
@@ -511,3 +543,45 @@ def check_samples(name: str, value: Any) -> np.ndarray:
         raise ValueError(f"{name} must be finite, got {name}[{i}] = {float(arr[i])!r}")
     arr.flags.writeable = False
     return arr
+
+
+def check_series(times: Any, values: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Samples of a function of time: read-only float arrays, or an error naming the field.
+
+    At least 2 ``times``, ``>= 0`` and strictly increasing, and as many ``values``, all
+    finite (:func:`check_samples`).
+
+    Parameters
+    ----------
+    times, values : array_like
+        The sample times (s) and the values at them.
+
+    Examples
+    --------
+    >>> check_series([0, 1], [2, 3])
+    (array([0., 1.]), array([2., 3.]))
+    >>> check_series([0, 2, 1], [1, 2, 3])
+    Traceback (most recent call last):
+    ...
+    ValueError: times must be strictly increasing, got times[2] = 1.0 after times[1] = 2.0
+    """
+    import numpy as np
+
+    times = check_samples("times", times)
+    values = check_samples("values", values)
+    if times.size < 2:
+        raise ValueError(f"times must hold at least 2 samples, got {times.size}")
+    if values.size != times.size:
+        raise ValueError(
+            f"values must have as many entries as times ({times.size}), got {values.size}"
+        )
+    if times[0] < 0:
+        raise ValueError(f"times must be non-negative, got times[0] = {float(times[0])!r}")
+    down = np.flatnonzero(np.diff(times) <= 0)
+    if down.size:
+        i = int(down[0]) + 1
+        raise ValueError(
+            f"times must be strictly increasing, got times[{i}] = {float(times[i])!r} "
+            f"after times[{i - 1}] = {float(times[i - 1])!r}"
+        )
+    return times, values

@@ -31,6 +31,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ._docs import fill
 from ._force_check import check_force
 from ._integrate import force_value
 from ._kernel import consts, fastest
@@ -188,6 +189,7 @@ def _numerical_integrals(
     return totals[0], totals[1]
 
 
+@fill()
 def energies(
     system: Oscillator,
     t: np.typing.ArrayLike,
@@ -208,8 +210,7 @@ def energies(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
     t : array_like
         Times, 1-D, sorted (non-decreasing) and starting at 0.
     x0, v0 : number
@@ -306,6 +307,7 @@ class Energy:
         return self.kinetic + self.potential + self.dissipated - self.work - self.initial
 
 
+@fill()
 def energy(
     system: Oscillator,
     t: np.typing.ArrayLike,
@@ -323,10 +325,8 @@ def energy(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    t : array_like
-        Times, 1-D, sorted (non-decreasing) and starting at 0 (s).
+    %(system)s
+    %(energy_t)s
     x0, v0 : number
         The state just before ``t = 0``: displacement (m) and velocity (m/s).
     force : Force or callable, optional

@@ -18,12 +18,13 @@ import dataclasses
 from dataclasses import KW_ONLY, dataclass
 from typing import TYPE_CHECKING, ClassVar
 
+from ._docs import fill
 from ._numbers import (
     Number,
     as_array,
     as_typed,
     check_number,
-    check_samples,
+    check_series,
     exact,
     fmt,
     is_real_number,
@@ -186,6 +187,7 @@ class Force:
             raise TypeError(f"cannot scale the force {self!r} ({type(self).__name__})")
         return dataclasses.replace(self, **{field: factor * getattr(self, field)})
 
+    @fill()
     def __call__(self, t: np.typing.ArrayLike) -> np.ndarray:
         """The force's value at times ``t >= 0`` (an impulse, having no point values, gives 0).
 
@@ -194,8 +196,7 @@ class Force:
 
         Parameters
         ----------
-        t : array_like
-            Times ``>= 0`` (s).
+        %(times)s
 
         Examples
         --------
@@ -638,25 +639,7 @@ class Sampled(Force):
     values: np.ndarray
 
     def __post_init__(self) -> None:
-        import numpy as np
-
-        times = check_samples("times", self.times)
-        values = check_samples("values", self.values)
-        if times.size < 2:
-            raise ValueError(f"times must hold at least 2 samples, got {times.size}")
-        if values.size != times.size:
-            raise ValueError(
-                f"values must have as many entries as times ({times.size}), got {values.size}"
-            )
-        if times[0] < 0:
-            raise ValueError(f"times must be non-negative, got times[0] = {float(times[0])!r}")
-        down = np.flatnonzero(np.diff(times) <= 0)
-        if down.size:
-            i = int(down[0]) + 1
-            raise ValueError(
-                f"times must be strictly increasing, got times[{i}] = {float(times[i])!r} "
-                f"after times[{i - 1}] = {float(times[i - 1])!r}"
-            )
+        times, values = check_series(self.times, self.values)
         object.__setattr__(self, "times", times)
         object.__setattr__(self, "values", values)
 

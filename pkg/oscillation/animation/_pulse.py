@@ -15,11 +15,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._docs import fill
 from ..convergence import PulseResponses, pulse_responses
 from ..model import check_system
 from ..plots._format import fmt, system_text
 from ..plots._style import PALETTE, text_size
-from ._defaults import frame_rate, shares_keywords
+from ._defaults import frame_rate
 from ._frame import animation_figure
 from ._player import Animation, Panel, compose
 
@@ -35,15 +36,12 @@ __all__ = [
 ]
 
 
+@fill()
 class PulseAnimation(Animation):
     """What :func:`pulse_convergence` returns: an :class:`Animation` with its curves.
 
-    Its constructor is :class:`Animation`'s, the handles below given by keyword.
-
-    Attributes
-    ----------
-    t : ndarray
-        The time grid of the curves.
+    %(animation_handles)s
+    %(curves_t)s
     pulse_line : matplotlib.lines.Line2D
         The response to the pulse of the current width (the moving curve).
     errors : ndarray
@@ -56,7 +54,7 @@ class PulseAnimation(Animation):
 
 
 # -- the pulse converging to an impulse (paper Fig. 11) ---------------------------------------
-@shares_keywords("pulse.fps")
+@fill(fps_key="pulse.fps")
 def pulse_convergence(
     system: Oscillator,
     at: float,
@@ -85,11 +83,10 @@ def pulse_convergence(
         Start of the pulse and time of the impulse.
     widths : sequence of float
         The pulse widths ``eps``, one per frame.
-    strength : float
-        Area of the pulse, strength of the impulse.
+    %(pulse_strength)s
     t_max : float, optional
         End of the time axis (default ``5 * at``, or 15 when ``at == 0``).
-    {keywords}
+    %(animation_keywords)s
 
     Returns
     -------

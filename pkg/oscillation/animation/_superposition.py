@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._docs import fill
 from .._numbers import check_number
 from ..forcing import Force, ForceSum, Harmonic
 from ..model import Oscillator, check_system
@@ -34,7 +35,7 @@ from ..plots._superposition import (
     time_axis,
 )
 from ..superposition import as_blows, beat_envelope
-from ._defaults import defaults, frame_rate, shares_keywords
+from ._defaults import defaults, frame_rate
 from ._frame import animation_figure
 from ._player import Animation, Panel, compose
 
@@ -45,15 +46,12 @@ if TYPE_CHECKING:
 __all__ = ["BeatsAnimation", "BlowsAnimation", "beats_sweep", "blows"]
 
 
+@fill()
 class BlowsAnimation(Animation):
     """What :func:`blows` returns: an :class:`Animation` with the blows and their sums.
 
-    Its constructor is :class:`Animation`'s, the handles below given by keyword.
-
-    Attributes
-    ----------
-    t : ndarray
-        The time grid of the curves.
+    %(animation_handles)s
+    %(curves_t)s
     train : ForceSum
         The blows (:func:`~oscillation.superposition.as_blows`).
     sums : ndarray
@@ -111,7 +109,7 @@ def _blows_response_panel(
     return Panel([newest, total, label], update)
 
 
-@shares_keywords("sweep.fps")
+@fill(fps_key="sweep.fps")
 def blows(
     system: Oscillator,
     force: Force,
@@ -143,7 +141,7 @@ def blows(
         The number of blows, one per frame.
     span, t_max
         As for :func:`plot_blows`.
-    {keywords}
+    %(animation_keywords)s
 
     Returns
     -------
@@ -189,15 +187,12 @@ def blows(
     )  # fmt: skip
 
 
+@fill()
 class BeatsAnimation(Animation):
     """What :func:`beats_sweep` returns: an :class:`Animation` with its curves.
 
-    Its constructor is :class:`Animation`'s, the handles below given by keyword.
-
-    Attributes
-    ----------
-    t : ndarray
-        The time grid of the curves.
+    %(animation_handles)s
+    %(curves_t)s
     responses, envelopes : ndarray
         Row ``i``: ``x(t)`` and ``|Z(t)|`` at the ``i``-th driving frequency.
     secular : ndarray
@@ -249,7 +244,7 @@ def _beats_panel(
     return Panel([line, upper, lower, label], update)
 
 
-@shares_keywords("sweep.fps")
+@fill(fps_key="sweep.fps")
 def beats_sweep(
     system: Oscillator,
     omegas: Sequence[float],
@@ -282,7 +277,7 @@ def beats_sweep(
     t_max : float, optional
         End of the time axis (default two beat periods of the first ω, ``4π/|ω0 − ω|``,
         a whole period of the slow factor ``sin((ω0 − ω)t/2)``).
-    {keywords}
+    %(animation_keywords)s
 
     Returns
     -------

@@ -18,11 +18,12 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._docs import fill
 from .._inputs import as_systems, omega_grid
 from .._optional import require
 from ..model import Oscillator
@@ -133,6 +134,34 @@ def _is_log(ax: Axes | None) -> bool:
     return ax is not None and ax.get_xscale() == "log"
 
 
+def _frequency_curves(
+    systems: Any,
+    m: Any,
+    k: Any,
+    omega: Any,
+    ax: Axes | None,
+    num: int,
+    value: Callable[[Oscillator, np.ndarray], np.ndarray],
+) -> Axes:
+    """One curve ``value(system, w)`` per system: the body of plot_amplitude and plot_phase.
+
+    The systems and the grid as :func:`_frequency_systems` and :func:`_omega` read them
+    (a log grid on a log axis); the curves' labels, the frequency axis and the legend.
+    """
+    items = _frequency_systems(systems, m, k)
+    ax = axes_or_new(ax)
+    w = _omega(omega, items, num, log=_is_log(ax), paper=_paper(systems))
+    for i, system in enumerate(items):
+        y = value(system, w)
+        y = np.where(np.isfinite(y), y, np.nan)  # r = 0: the magnitude is infinite at w0
+        ax.plot(w, y, linewidth=1.8, label=_label(system, items), **line_style(i))
+    ax.set_xlim(w[0], w[-1])
+    ax.set_xlabel("ω (rad/s)")
+    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
+    return ax
+
+
+@fill()
 def plot_amplitude(
     systems: Oscillator | Sequence[Oscillator] | Sequence[float],
     m: Any = None,
@@ -160,14 +189,10 @@ def plot_amplitude(
     omega : (low, high) or array_like, optional
         The frequency span (rad/s), or the frequencies themselves (default ``(1, 3)``
         for damping constants, else ``(0, 3 w0)``, or :func:`bode_range` on a log axis).
-    ax : Axes, optional
-        Where to draw.
-    num : int
-        Points per curve when ``omega`` is a span.
+    %(ax)s
+    %(num_omega)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
 
     Examples
     --------
@@ -180,23 +205,16 @@ def plot_amplitude(
     >>> round(float(ax.get_lines()[0].get_ydata()[0]), 2)  # about 1/k at low frequency
     0.25
     """
-    items = _frequency_systems(systems, m, k)
-    ax = axes_or_new(ax)
-    log = _is_log(ax)
-    w = _omega(omega, items, num, log=log, paper=_paper(systems))
-    for i, system in enumerate(items):
-        mag, _ = system.frequency_response(w)
-        mag = np.where(np.isfinite(mag), mag, np.nan)  # r = 0: infinite at w0
-        ax.plot(w, amplitude * mag, linewidth=1.8, label=_label(system, items), **line_style(i))
-    ax.set_xlim(w[0], w[-1])
+    ax = _frequency_curves(
+        systems, m, k, omega, ax, num, lambda s, w: amplitude * s.frequency_response(w)[0]
+    )
     if ax.get_yscale() == "linear":
         ax.set_ylim(bottom=0.0)
-    ax.set_xlabel("ω (rad/s)")
     ax.set_ylabel(f"A = {fmt(amplitude)} |H(iω)| (m)")
-    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
     return ax
 
 
+@fill()
 def plot_phase(
     systems: Oscillator | Sequence[Oscillator] | Sequence[float],
     m: Any = None,
@@ -219,14 +237,10 @@ def plot_phase(
         Mass and spring constant for damping constants (default 1 and 4).
     omega : (low, high) or array_like, optional
         The frequency span (rad/s) or the frequencies, as for :func:`plot_amplitude`.
-    ax : Axes, optional
-        Where to draw.
-    num : int
-        Points per curve when ``omega`` is a span.
+    %(ax)s
+    %(num_omega)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
 
     Examples
     --------
@@ -235,16 +249,8 @@ def plot_phase(
     >>> round(float(phi[abs(w - 2).argmin()]), 6)  # -π/2 at the natural frequency
     -1.570796
     """
-    items = _frequency_systems(systems, m, k)
-    ax = axes_or_new(ax)
-    w = _omega(omega, items, num, log=_is_log(ax), paper=_paper(systems))
-    for i, system in enumerate(items):
-        _, phase = system.frequency_response(w)
-        ax.plot(w, phase, linewidth=1.8, label=_label(system, items), **line_style(i))
+    ax = _frequency_curves(systems, m, k, omega, ax, num, lambda s, w: s.frequency_response(w)[1])
     phase_axis(ax)
-    ax.set_xlim(w[0], w[-1])
-    ax.set_xlabel("ω (rad/s)")
-    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
     return ax
 
 
@@ -268,6 +274,7 @@ def _bode_axes(
     phase_ax.set_xlabel("frequency (Hz)" if Hz else "ω (rad/s)")
 
 
+@fill()
 def plot_bode(
     systems: Oscillator | Sequence[Oscillator],
     omega: tuple[float, float] | np.typing.ArrayLike | None = None,
@@ -286,8 +293,7 @@ def plot_bode(
 
     Parameters
     ----------
-    systems : Oscillator or sequence of Oscillator
-        One curve each.
+    %(systems)s
     omega : (low, high) or array_like, optional
         The frequency span or the frequencies, in rad/s even when ``Hz`` (as in
         python-control); default :func:`bode_range` of the systems (``num`` points,
@@ -300,8 +306,7 @@ def plot_bode(
         Phase in degrees (else radians).
     ax : (Axes, Axes), optional
         The magnitude and the phase axes (default: a new figure with two panels).
-    num : int
-        Points per curve when ``omega`` is a span.
+    %(num_omega)s
     asymptotes : bool
         Also draw the straight-line asymptotes of each ``(m, k)`` (grey, dashed): the
         magnitude ``1/k`` below the corner ``w0 = sqrt(k/m)`` and ``1/(m w^2)`` (-40 dB
@@ -379,6 +384,7 @@ def _asymptotes(
                     color=PALETTE["grey"], markersize=4, zorder=2.5)  # fmt: skip
 
 
+@fill()
 def plot_transmissibility(
     systems: Oscillator | Sequence[Oscillator],
     omega: tuple[float, float] | np.typing.ArrayLike | None = None,
@@ -401,14 +407,10 @@ def plot_transmissibility(
         The frequency span or the frequencies (rad/s); default :func:`bode_range`.
     dB : bool
         ``20 log10 |T|`` on a linear axis instead of ``|T|`` on a log axis.
-    ax : Axes, optional
-        Where to draw.
-    num : int
-        Points per curve when ``omega`` is a span.
+    %(ax)s
+    %(num_omega)s
 
-    Returns
-    -------
-    Axes
+    %(returns_axes)s
 
     Examples
     --------
