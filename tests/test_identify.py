@@ -169,3 +169,133 @@ def test_every_peak_of_a_coarse_exact_record():
     p = find_peaks(t, x)
     assert p.times.size == expected.size == 19
     assert np.allclose(p.times, expected * 2 * math.pi / wd, atol=0.05)
+
+
+# -- the damping ratio from a decrement or two peaks ----------------------------------------
+def test_damping_ratio_from_decrement_inverts_the_textbook_decrement():
+    """``delta = 2 pi zeta / sqrt(1 - zeta^2)`` at 40 digits (mpmath), inverted."""
+    import mpmath
+
+    from oscillation.identify import damping_ratio_from_decrement
+
+    mpmath.mp.dps = 40
+    for zeta in ("0.1", "0.001", "0.5", "0.99"):
+        z = mpmath.mpf(zeta)
+        delta = float(2 * mpmath.pi * z / mpmath.sqrt(1 - z * z))
+        want = float(z)
+        assert damping_ratio_from_decrement(delta) == pytest.approx(want, rel=4e-16), zeta
+    assert damping_ratio_from_decrement(0) == 0.0
+    for params in [(1, 0.4, 4), (2, 0.3, 5), (1, 1.9, 1)]:  # the model's own decrement
+        system = Oscillator(*params)
+        got = damping_ratio_from_decrement(system.log_decrement)
+        assert got == pytest.approx(system.damping_ratio, rel=1e-14), params
+
+
+def test_damping_ratio_from_peaks_of_an_integrated_record():
+    """Two maxima of a solve_ivp record, one and three damped periods apart."""
+    from oscillation.identify import damping_ratio_from_peaks
+
+    w0, zeta = 2.0, 0.1
+    wd = w0 * math.sqrt(1 - zeta**2)
+    td = 2 * math.pi / wd
+    t = np.array([0.0, td, 3 * td])
+    x = record(w0, zeta, 1.0, -zeta * w0, t)  # maxima at n T_d: x = e^{-a t} cos(wd t)
+    assert damping_ratio_from_peaks(x[0], x[1]) == pytest.approx(zeta, rel=1e-11)
+    assert damping_ratio_from_peaks(x[0], x[2], periods=3) == pytest.approx(zeta, rel=1e-11)
+    # close peaks keep their digits: delta = 1e-12 exactly from x1 = 1 + 1e-12
+    assert damping_ratio_from_peaks(1 + 2**-40, 1.0) == pytest.approx(
+        math.log1p(2**-40) / (2 * math.pi), rel=1e-15
+    )
+    assert damping_ratio_from_peaks(1.0, 1.0) == 0.0
+
+
+def test_damping_ratio_helpers_refuse_bad_input():
+    from oscillation.identify import damping_ratio_from_decrement, damping_ratio_from_peaks
+
+    with pytest.raises(ValueError, match=r"delta must be non-negative, got -0\.1"):
+        damping_ratio_from_decrement(-0.1)
+    with pytest.raises(TypeError, match="delta must be a real number"):
+        damping_ratio_from_decrement("0.1")
+    with pytest.raises(ValueError, match="delta must be finite"):
+        damping_ratio_from_decrement(math.inf)
+    with pytest.raises(ValueError, match="x1 must be positive, got 0"):
+        damping_ratio_from_peaks(0, 1)
+    with pytest.raises(ValueError, match="x2 must be positive, got -1"):
+        damping_ratio_from_peaks(1, -1)
+    with pytest.raises(ValueError, match=r"x2 must not exceed x1 \(a growing record\)"):
+        damping_ratio_from_peaks(1, 2)
+    with pytest.raises(TypeError, match=r"periods must be a positive integer, got 1\.5"):
+        damping_ratio_from_peaks(2, 1, periods=1.5)
+    with pytest.raises(ValueError, match="periods must be a positive integer, got 0"):
+        damping_ratio_from_peaks(2, 1, periods=0)
+
+
+# -- the peak finder: scipy's peaks without scipy ---------------------------------------------
+def _records():
+    rng = np.random.default_rng(7)
+    t = np.linspace(0, 30, 3001)
+    decay = np.exp(-0.1 * t) * np.cos(2 * t)
+    yield "decay", decay
+    yield "noisy decay", decay + 0.01 * rng.standard_normal(t.size)
+    yield "plateaus", np.round(4 * np.sin(t), 0)  # flat tops of many lengths
+    yield "edges", np.cos(t[:700])  # maxima at both ends of the record
+    yield "flat end", np.concatenate([np.sin(t[:500]), np.full(50, np.sin(t[499]))])
+    yield "integers", rng.integers(0, 4, 400).astype(float)  # ties everywhere
+    yield "constant", np.ones(50)
+    yield "noise", rng.standard_normal(5000)
+
+
+@pytest.mark.parametrize("prominence", [0.0, 0.005, 0.1, 1.0, 2.5])
+def test_peak_indices_are_scipys(prominence):
+    """The indices of ``scipy.signal.find_peaks(x, prominence=...)`` on every record."""
+    from scipy.signal import find_peaks as scipy_peaks
+
+    from oscillation.identify import _peak_indices
+
+    for name, x in _records():
+        want, _ = scipy_peaks(x, prominence=prominence if prominence > 0 else None)
+        got = _peak_indices(x, prominence)
+        assert np.array_equal(got, want), (name, prominence)
+
+
+def test_random_short_records_have_scipys_peaks():
+    """Small integer records: every plateau, tie and edge case, many times."""
+    from scipy.signal import find_peaks as scipy_peaks
+
+    from oscillation.identify import _peak_indices
+
+    rng = np.random.default_rng(3)
+    for _ in range(500):
+        x = rng.integers(0, 4, rng.integers(1, 25)).astype(float)
+        for level in (0.0, 1.0, 2.0):
+            want, _ = scipy_peaks(x, prominence=level if level > 0 else None)
+            assert np.array_equal(_peak_indices(x, level), want), (x, level)
+
+
+def test_identify_does_not_import_scipy():
+    """The decrement estimate needs numpy only (scipy.signal took 2 s to import)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, numpy as np\n"
+        "from oscillation.identify import decrement_estimate\n"
+        "t = np.linspace(0, 20, 4001)\n"
+        "decrement_estimate(t, np.exp(-0.1 * t) * np.cos(3 * t))\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy'))\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout
+    assert out.strip() == "[]"
+
+
+@pytest.mark.parametrize("size", [5, 6, 7, 8, 12])
+def test_short_records_raise_without_a_numpy_warning(size):
+    """Too few samples for the noise estimate or the peaks: one ValueError, no warning
+    (warnings are errors here; numpy's "Mean of empty slice" used to come first)."""
+    t = np.linspace(0, 1, size)
+    for x in (np.cos(t), np.cos(9 * t), np.zeros(size)):
+        with pytest.raises(ValueError, match=r"positive peak\(s\); the decrement needs"):
+            decrement_estimate(t, x)
+    assert find_peaks(t, np.cos(9 * t)).times.size <= 2

@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ._numbers import as_array, check_number
+from ._numbers import as_array, check_count, check_number
 
 if TYPE_CHECKING:
     from ._numbers import Number
@@ -43,6 +43,8 @@ __all__ = [
     "DecrementEstimate",
     "FreeFit",
     "Peaks",
+    "damping_ratio_from_decrement",
+    "damping_ratio_from_peaks",
     "decrement_estimate",
     "find_peaks",
     "fit_free_response",
@@ -85,7 +87,81 @@ def _noise_level(x: np.ndarray) -> float:
     by about ``(w dt)^6``, so the signal hardly counts unless it is sampled very coarsely.
     """
     d6 = np.diff(x, 6)
+    if d6.size == 0:  # 5 or 6 samples: no estimate (and no numpy warning), every maximum
+        return 0.0
     return float(1.4826 * np.median(np.abs(d6 - np.median(d6))) / math.sqrt(924.0))
+
+
+def _local_maxima(x: np.ndarray) -> np.ndarray:
+    """The indices of the local maxima of ``x``, as :func:`scipy.signal.find_peaks` has them.
+
+    A sample (or a run of equal samples: the middle one, rounded down) higher than its
+    neighbours on both sides; the first and the last sample never are one.
+    """
+    starts = np.flatnonzero(np.diff(x)) + 1  # where a run of equal samples starts
+    starts = np.concatenate(([0], starts))
+    ends = np.append(starts[1:] - 1, x.size - 1)
+    value = x[starts]
+    top = np.flatnonzero((value[1:-1] > value[:-2]) & (value[1:-1] > value[2:])) + 1
+    return (starts[top] + ends[top]) // 2
+
+
+def _side_minima(heights: list[float], valleys: list[float]) -> list[float]:
+    """For each peak, the lowest valley between it and the nearest higher peak before it.
+
+    ``valleys[i]`` is the lowest sample between peak ``i - 1`` and peak ``i`` (from the
+    start for ``i = 0``). One pass with a stack of the peaks not yet overtopped, each with
+    the lowest valley since the peak that overtops it: linear in the number of peaks.
+    """
+    stack: list[tuple[float, float]] = []
+    out = []
+    for height, low in zip(heights, valleys, strict=False):
+        while stack and stack[-1][0] <= height:  # equal heights are crossed, as scipy does
+            low = min(low, stack.pop()[1])
+        out.append(low)
+        stack.append((height, low))
+    return out
+
+
+def _peak_indices(x: np.ndarray, prominence: float = 0.0) -> np.ndarray:
+    """The indices of the local maxima of ``x`` with at least the given prominence.
+
+    The same indices as ``scipy.signal.find_peaks(x, prominence=prominence)`` (and as
+    ``find_peaks(x)`` for ``prominence = 0``), with numpy only, so that identifying a
+    record does not import scipy. A peak's prominence is its height above the higher of
+    the two lowest points between it and the nearest higher sample on each side (or the
+    end of the record).
+
+    Parameters
+    ----------
+    x : numpy.ndarray
+        The samples, 1-D, finite (checked by the caller).
+    prominence : float
+        The least prominence, ``>= 0``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The indices, increasing (integers).
+
+    Examples
+    --------
+    >>> x = np.array([0.0, 2.0, 1.0, 1.5, 1.5, 0.0, 3.0, 0.0])
+    >>> _peak_indices(x)
+    array([1, 3, 6])
+    >>> _peak_indices(x, prominence=1.0)
+    array([1, 6])
+    """
+    xa, level = x, prominence
+    index = _local_maxima(xa)
+    if level == 0 or index.size == 0:
+        return index
+    valleys = np.minimum.reduceat(xa, np.concatenate(([0], index))).tolist()
+    heights = xa[index].tolist()
+    left = _side_minima(heights, valleys[:-1])
+    right = _side_minima(heights[::-1], valleys[:0:-1])[::-1]
+    prom = np.array(heights) - np.maximum(left, right)
+    return index[prom >= level]
 
 
 def find_peaks(
@@ -98,7 +174,8 @@ def find_peaks(
     """The maxima of the record ``x(t)``, each refined by a least-squares parabola.
 
     Candidates are the local maxima of the samples that stand out from the rest by at
-    least ``prominence`` (:func:`scipy.signal.find_peaks`); each is then the vertex of
+    least ``prominence`` (the peaks and prominences of :func:`scipy.signal.find_peaks`,
+    computed here with numpy alone: :func:`_peak_indices`); each is then the vertex of
     the parabola fitted to the ``2 window + 1`` samples around it, which places it
     between the samples and averages out noise.
 
@@ -134,14 +211,12 @@ def find_peaks(
     >>> (p.times / np.pi).round(6), p.values.round(6)
     (array([1., 2., 3.]), array([1., 1., 1.]))
     """
-    from scipy.signal import find_peaks as scipy_peaks
-
     ta, xa = _record(t, x)
     if prominence is None:
         level = 10.0 * _noise_level(xa)
     else:
         level = float(check_number("prominence", prominence, nonnegative=True))
-    index, _ = scipy_peaks(xa, prominence=level if level > 0 else None)
+    index = _peak_indices(xa, level)
     if window is None:
         spacing = np.median(np.diff(index)) if index.size > 1 else 10.0
         window = max(1, int(spacing // 10))
@@ -274,6 +349,84 @@ def decrement_estimate(
         "natural_frequency": w0_err,
     }
     return DecrementEstimate(delta, zeta, wd, w0, stderr, peaks)
+
+
+def damping_ratio_from_decrement(delta: Number) -> float:
+    """The damping ratio ``zeta = delta / sqrt(4 pi^2 + delta^2)`` of a logarithmic decrement.
+
+    The inverse of ``delta = 2 pi zeta / sqrt(1 - zeta^2)``
+    (:attr:`Oscillator.log_decrement <oscillation.Oscillator.log_decrement>`), exact to
+    rounding (``hypot`` in the denominator).
+
+    Parameters
+    ----------
+    delta : number
+        The logarithmic decrement ``ln(x_n / x_{n+1})`` of successive peaks, ``>= 0``.
+
+    Returns
+    -------
+    float
+        ``zeta`` in ``[0, 1)``.
+
+    Raises
+    ------
+    TypeError
+        When ``delta`` is not a real number.
+    ValueError
+        For a negative or non-finite ``delta``.
+
+    Examples
+    --------
+    >>> import math
+    >>> delta = 2 * math.pi * 0.1 / math.sqrt(1 - 0.1**2)  # the decrement of zeta = 0.1
+    >>> round(damping_ratio_from_decrement(delta), 15)
+    0.1
+    >>> damping_ratio_from_decrement(0)
+    0.0
+    """
+    d = float(check_number("delta", delta, nonnegative=True))
+    return d / math.hypot(2.0 * math.pi, d)
+
+
+def damping_ratio_from_peaks(x1: Number, x2: Number, periods: int = 1) -> float:
+    """The damping ratio from two peaks ``periods`` damped periods apart.
+
+    ``delta = ln(x1 / x2) / periods`` (computed as ``log1p((x1 - x2) / x2)``, which keeps
+    the digits of close peaks), then :func:`damping_ratio_from_decrement`.
+
+    Parameters
+    ----------
+    x1, x2 : number
+        The earlier and the later peak (m), both positive, ``x2 <= x1``.
+    periods : int
+        How many damped periods separate them, ``>= 1``.
+
+    Returns
+    -------
+    float
+        ``zeta`` in ``[0, 1)``.
+
+    Raises
+    ------
+    TypeError
+        For a peak that is not a real number or a ``periods`` that is not an integer.
+    ValueError
+        For a peak that is not positive, ``x2 > x1`` (a growing record), or
+        ``periods < 1``.
+
+    Examples
+    --------
+    >>> round(damping_ratio_from_peaks(1.0, 0.5), 6)  # delta = ln 2
+    0.109653
+    >>> round(damping_ratio_from_peaks(1.0, 0.25, periods=2), 6)  # the same decrement
+    0.109653
+    """
+    a = float(check_number("x1", x1, positive=True))
+    b = float(check_number("x2", x2, positive=True))
+    n = check_count("periods", periods)
+    if b > a:
+        raise ValueError(f"x2 must not exceed x1 (a growing record), got x1={x1!r}, x2={x2!r}")
+    return damping_ratio_from_decrement(math.log1p((a - b) / b) / n)
 
 
 @dataclass(frozen=True)
