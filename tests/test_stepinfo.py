@@ -237,3 +237,141 @@ def test_bad_options_name_the_parameter(kwargs, error, words):
 def test_system_is_checked():
     with pytest.raises(TypeError, match="system must be an Oscillator"):
         step_info((1, 2, 3))
+
+
+# -- settling_time: the last exit from a band, against mpmath ---------------------------------
+def _free(m, r, k, x0, v0):
+    """The free motion in mpmath, the textbook closed form of each damping case."""
+    m, r, k, x0, v0 = (mpf(str(v)) for v in (m, r, k, x0, v0))
+    a, d = r / (2 * m), r * r - 4 * m * k
+    e = mpmath.exp
+    if d < 0:
+        wd = mpmath.sqrt(-d) / (2 * m)
+        return lambda t: (
+            e(-a * t) * (x0 * mpmath.cos(wd * t) + (v0 + a * x0) / wd * mpmath.sin(wd * t))
+        )
+    if d == 0:
+        return lambda t: e(-a * t) * (x0 + (v0 + a * x0) * t)
+    g = mpmath.sqrt(d) / (2 * m)
+    s1, s2 = -a + g, -a - g
+    c1 = (v0 - s2 * x0) / (s1 - s2)
+    return lambda t: c1 * e(s1 * t) + (x0 - c1) * e(s2 * t)
+
+
+def _last_exit_reference(x, band, end, points=2001):
+    """The last grid time with ``|x| >= band`` on ``[0, end]``, refined by findroot
+    (one band, or a list of them on the one grid)."""
+    bands = band if isinstance(band, list) else [band]
+    with mpmath.workdps(DPS):
+        ts = mpmath.linspace(0, end, points)
+        xs = [x(t) for t in ts]
+        found = []
+        for b in bands:
+            out = [i for i, v in enumerate(xs) if abs(v) >= b]
+            if not out:
+                found.append(0.0)
+                continue
+            i = out[-1]
+            assert i + 1 < len(ts), "the grid does not reach the settled state"
+            side, level = mpmath.sign(xs[i]), mpf(str(b))
+            # scaled by the band: findroot's tolerance is absolute
+            fn = lambda t, s=side, c=level: s * x(t) / c - 1  # noqa: E731
+            found.append(float(_refine(fn, ts[i], ts[i + 1])))
+    return found if isinstance(band, list) else found[0]
+
+
+SETTLE_CASES = [
+    # (m, r, k), x0, v0, band, grid end
+    ((1, 0.4, 4), 1, 0, 0.02, 30),
+    ((1, 0.4, 4), 0.3, -2, 0.001, 50),
+    ((2, 0.1, 5), -1, 0.5, 0.05, 150),
+    ((1, 3, 1), 1, 0, 0.02, 20),  # overdamped, monotone: one crossing
+    ((1, 3, 1), 1, -5, 0.02, 20),  # overdamped through 0: out again, a second crossing
+    ((1, 2, 1), 1, 0, 0.02, 20),  # critical, monotone
+    ((1, 2, 1), 2, -6, 0.01, 30),  # critical through 0
+]
+
+
+@pytest.mark.parametrize(("params", "x0", "v0", "band", "end"), SETTLE_CASES)
+def test_settling_time_of_free_motion_is_mpmaths(params, x0, v0, band, end):
+    from oscillation.stepinfo import settling_time
+
+    want = _last_exit_reference(_free(*params, x0, v0), band, end)
+    got = settling_time(Oscillator(*params), band, x0=x0, v0=v0)
+    assert got == pytest.approx(want, rel=1e-13), (params, x0, v0)
+    assert Oscillator(*params).settling_time(band, x0=x0, v0=v0) == got
+
+
+def test_settling_time_of_light_damping_and_tiny_bands():
+    """Thousands of periods and a band of 1e-200: the envelope skips to the last ones."""
+    from oscillation.stepinfo import settling_time
+
+    for params, x0, band in [((1, 0.4, 4), 1, 1e-200), ((1, 1e-3, 1), 1, 1e-3)]:
+        x = _free(*params, x0, 0)
+        got = settling_time(Oscillator(*params), band, x0=x0)
+        a = mpf(str(params[1])) / 2
+        guess = mpmath.log(1 / mpf(str(band))) / a  # the envelope's time: the answer near it
+        # the reference: the last extremum outside the band, by a grid on the last periods
+        want = _last_exit_reference(
+            lambda t, x=x, g=guess: x(t + g - 8), band, 16, points=801
+        ) + float(guess - 8)
+        assert got == pytest.approx(want, rel=1e-13), params
+
+
+def test_settling_time_undamped_and_already_settled():
+    from oscillation.stepinfo import settling_time
+
+    assert settling_time(Oscillator(1, 0, 4), 0.5, x0=1) == math.inf
+    assert settling_time(Oscillator(1, 0, 4), 1.0, x0=1) == math.inf  # reaches 1 each period
+    assert settling_time(Oscillator(1, 0, 4), 1.5, x0=1) == 0.0
+    assert settling_time(Oscillator(1, 0.4, 4), 2.0, x0=1) == 0.0
+    assert settling_time(Oscillator(1, 0.4, 4), 1e-9) == 0.0  # at rest
+
+
+@pytest.mark.parametrize("params", [(1, 0.4, 4), (1, 2, 1), (1, 4, 1), (2, 0.3, 5)])
+def test_settling_time_of_steps_is_mpmaths(params):
+    """``Step(2) - Step(1, at=3)`` from ``x0 = 0.5``: the piecewise closed form in mpmath."""
+    import oscillation as osc
+    from oscillation.stepinfo import settling_time
+
+    k = params[2]
+    y, _ = _unit_step(*params)  # x / x_ss of a unit step from rest
+    free = _free(*params, 0.5, 0)
+    kk = mpf(str(k))
+    final = mpf(1) / kk
+
+    def error(t):  # x(t) - x_final
+        out = free(t) + 2 * y(t) / kk
+        if t > 3:
+            out -= y(t - 3) / kk
+        return out - final
+
+    force = osc.Step(2) - osc.Step(1, at=3)
+    bands = [0.002, 0.05, 0.5]
+    for band, want in zip(bands, _last_exit_reference(error, bands, 80), strict=True):
+        got = settling_time(Oscillator(*params), band, x0=0.5, force=force)
+        assert got == pytest.approx(want, rel=1e-12, abs=1e-14), (params, band)
+    # a unit step from rest: step_info's settling time (band 2 % of x_ss)
+    info = step_info(Oscillator(*params))
+    assert settling_time(Oscillator(*params), 0.02 / k, force=osc.Step(1)) == pytest.approx(
+        info.settling_time, rel=1e-14
+    )
+
+
+def test_settling_time_refuses_bad_input():
+    import oscillation as osc
+    from oscillation.stepinfo import settling_time
+
+    system = Oscillator(1, 0.4, 4)
+    with pytest.raises(ValueError, match="band must be positive, got 0"):
+        settling_time(system, 0, x0=1)
+    with pytest.raises(ValueError, match=r"force must be None, a Step or a sum of Steps"):
+        settling_time(system, 0.1, force=osc.Harmonic(1, 2))
+    with pytest.raises(ValueError, match=r"force must be None, a Step or a sum of Steps"):
+        settling_time(system, 0.1, force=osc.Step(1) + osc.Impulse(at=1))
+    with pytest.raises(TypeError, match="force must be None, a Step or a sum of Steps"):
+        settling_time(system, 0.1, force=lambda t: 1.0)
+    with pytest.raises(TypeError, match="system must be"):
+        settling_time("system", 0.1)
+    with pytest.raises(TypeError, match="x0 must be a real number"):
+        settling_time(system, 0.1, x0="1")

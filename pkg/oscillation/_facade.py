@@ -363,3 +363,35 @@ class Methods:
         from .lti import to_control
 
         return to_control(self)
+
+    # -- settling and isolation (numpy, stepinfo.py and frequency.py) -----------------------
+    def settling_time(
+        self: Oscillator,
+        band: Number,
+        *,
+        x0: Number = 0,
+        v0: Number = 0,
+        force: Force | None = None,
+    ) -> float:
+        """The last time ``|x(t) - x_final| >= band``, exactly (``inf`` if never settled).
+
+        See :func:`oscillation.stepinfo.settling_time`.
+
+        Parameters
+        ----------
+        band : number
+            The half-width of the band around the final value (m), positive.
+        x0, v0 : number
+            The initial displacement (m) and velocity (m/s).
+        force : Step or ForceSum of Steps, optional
+            The driving force (N); ``None`` for free motion.
+
+        Examples
+        --------
+        >>> from oscillation import Oscillator
+        >>> round(Oscillator(1, 0.4, 4).settling_time(0.02, x0=1), 6)
+        19.19164
+        """
+        from .stepinfo import settling_time
+
+        return settling_time(self, band, x0=x0, v0=v0, force=force)

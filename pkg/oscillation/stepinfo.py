@@ -35,9 +35,10 @@ from ._numbers import Number, check_number, exact, exact_float, is_sympy, to_sym
 from .model import Damping, check_system
 
 if TYPE_CHECKING:
+    from .forcing import Force
     from .model import Oscillator
 
-__all__ = ["StepInfo", "step_info"]
+__all__ = ["StepInfo", "settling_time", "step_info"]
 
 
 @dataclass(frozen=True)
@@ -267,3 +268,198 @@ def _oscillating(
         peak_time=half,
         steady_state_value=x_ss,
     )
+
+
+# -- the settling time of any free or step-driven motion ------------------------------------
+def _step_levels(system: Oscillator, force: object) -> list[tuple[float, float]]:
+    """``(time, equilibrium)`` from each step on: the steps of ``force`` added up, over ``k``.
+
+    The first entry is ``(0, 0)`` unless a step starts at 0; the last equilibrium is the
+    final value. Free motion (``force=None``) is ``[(0, 0)]``.
+    """
+    from .forcing import Force, ForceSum, Step
+
+    if force is None:
+        terms: tuple = ()
+    elif isinstance(force, Step):
+        terms = (force,)
+    elif isinstance(force, ForceSum) and all(isinstance(p, Step) for p in force.terms):
+        terms = force.terms
+    elif isinstance(force, Force):
+        raise ValueError(
+            f"force must be None, a Step or a sum of Steps (a force with a final value "
+            f"to settle to), got {force!r}"
+        )
+    else:
+        raise TypeError(f"force must be None, a Step or a sum of Steps, got {force!r}")
+    levels, total = [(0.0, 0.0)], Fraction(0)
+    for at in sorted({exact(step.at) for step in terms}):
+        total = total + sum(exact(s.amplitude) for s in terms if exact(s.at) == at)
+        level = _x_ss(system, total) if total != 0 else 0.0
+        if at == 0:
+            levels[0] = (0.0, level)
+        else:
+            levels.append((float(at), level))
+    return levels
+
+
+def _free_zeros(
+    system: Oscillator, z0: float, w: float, horizon: float, first: float = 0.0
+) -> list[float]:
+    """The times ``first <= s <= horizon`` (``s > 0``) where the free motion from
+    ``(z0, w)`` is zero.
+
+    Closed forms: ``s_n = (theta + n pi) / w_d`` underdamped and undamped (and the first
+    one after ``horizon`` too, to close a bracket), at most one otherwise. ``horizon``
+    may be ``inf`` only when the motion is not oscillating.
+    """
+    m, r, _ = system.floats
+    a = r / (2 * m)
+    if z0 == 0 and w == 0:
+        return []
+    if system.damping in (Damping.UNDAMPED, Damping.UNDERDAMPED):
+        wd = system.damped_frequency
+        # z = R e^{-as} cos(wd s - phi): zero at wd s = phi + pi/2 (mod pi)
+        theta = math.fmod(math.atan2((w + a * z0) / wd, z0) + 1.5 * math.pi, math.pi)
+        zeros, n = [], max(0, math.floor(first * wd / math.pi) - 1)
+        while True:
+            s = (theta + n * math.pi) / wd
+            if s > 0 and s >= first:
+                zeros.append(s)
+                if s > horizon:
+                    return zeros
+            n += 1
+    if system.damping is Damping.CRITICAL:
+        slope = w + a * z0
+        s = -z0 / slope if slope != 0 else -1.0
+    else:
+        p1, p2 = (p.real for p in system.poles)
+        c1 = (w - p2 * z0) / (p1 - p2)
+        ratio = -(z0 - c1) / c1 if c1 != 0 else -1.0
+        s = math.log(ratio) / (p1 - p2) if ratio > 0 else -1.0
+    return [s] if 0 < s <= horizon else []
+
+
+def _last_exit(
+    system: Oscillator, band: float, offset: float, y0: float, u0: float, length: float
+) -> float | None:
+    """The last ``s`` in ``[0, length]`` with ``|offset + y(s)| >= band``, ``y`` the free
+    motion from ``(y0, u0)``; ``None`` when there is none (``offset = 0`` if infinite).
+
+    ``offset + y`` is monotone between the extrema of ``y`` (the zeros of its velocity,
+    in closed form), so the last extremum outside the band starts the one bracket of the
+    crossing, which Brent's method finds on the exact response.
+    """
+    m, r, k = system.floats
+    oscillating = system.damping in (Damping.UNDAMPED, Damping.UNDERDAMPED)
+    horizon, first = length, 0.0
+    if math.isinf(length) and oscillating:
+        a, wd = r / (2 * m), system.damped_frequency
+        amp = math.hypot(y0, (u0 + a * y0) / wd)  # y = amp e^{-as} cos(wd s - phi)
+        if amp < band:
+            return None
+        if a == 0:
+            return math.inf  # undamped: back to amplitude amp >= band each period
+        horizon = math.log(amp / band) / a  # after it the envelope is inside the band
+        # the extrema are amp (wd / w0) e^{-as}: skip to the last ones outside the band
+        first = max(0.0, horizon - math.log(system.natural_frequency / wd) / a - 2 * math.pi / wd)
+    zeros = _free_zeros(system, u0, -(r * u0 + k * y0) / m, horizon, first)
+    points = [0.0, *zeros] if first == 0 else zeros  # an extremum after first is outside
+    if math.isfinite(length):
+        points = [p for p in points if p < length] + [length]
+
+    def excess(s: float) -> float:
+        return abs(offset + float(system.response(s, x0=y0, v0=u0))) - band
+
+    outside = [i for i, p in enumerate(points) if excess(p) >= 0]
+    if not outside:
+        return None
+    i = outside[-1]
+    if i == len(points) - 1:
+        if math.isfinite(length) or oscillating:
+            return points[i]
+        # non-oscillating tail: monotone from the last extremum to 0, inside at last
+        slow = min(-p.real for p in system.poles)
+        points.append(_upper_bracket(excess, points[i] + 1.0 / slow))
+    lo, hi = points[i], points[i + 1]
+    side = math.copysign(1.0, offset + float(system.response(lo, x0=y0, v0=u0)))
+    return _root(
+        lambda s: side * (offset + float(system.response(s, x0=y0, v0=u0))) - band, lo, hi
+    )
+
+
+def settling_time(
+    system: Oscillator,
+    band: Number,
+    *,
+    x0: Number = 0,
+    v0: Number = 0,
+    force: Force | None = None,
+) -> float:
+    """The last time ``|x(t) - x_final| >= band``: after it ``x`` stays within ``band``.
+
+    ``x_final`` is 0 for free motion and ``(sum of the amplitudes) / k`` under a
+    :class:`~oscillation.Step` or a sum of steps (at any times). After the last switch
+    the error ``x - x_final`` is a free motion: its extrema (the zeros of the velocity,
+    in closed form) are checked from the last one inside the envelope bound
+    ``|e| <= A e^{-a t}`` back, and the crossing after the last one outside the band is
+    found by Brent's method on the exact response (relative error about 1e-15).
+    Critically and overdamped, the error has at most one extremum: at most two
+    crossings. Between steps the same search runs on each interval, latest first.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    band : number
+        The half-width of the band around ``x_final`` (m), positive (an absolute
+        displacement, not a fraction as in :func:`step_info`).
+    x0, v0 : number
+        The initial displacement (m) and velocity (m/s).
+    force : Step or ForceSum of Steps, optional
+        The driving force (N); ``None`` for free motion.
+
+    Returns
+    -------
+    float
+        The settling time (s): ``0.0`` when ``|x - x_final| < band`` from the start, and
+        ``inf`` for an undamped system whose oscillation about ``x_final`` reaches the
+        band (it never settles).
+
+    Raises
+    ------
+    TypeError
+        When ``system`` is not an oscillator, a number is not real, or ``force`` is not
+        a force.
+    ValueError
+        For a band that is not positive, or a force other than steps (a harmonic force,
+        a pulse, an impulse...: use :func:`step_info` or the response itself).
+
+    Examples
+    --------
+    >>> from oscillation import Oscillator, Step
+    >>> system = Oscillator(1, 0.4, 4)  # zeta = 0.1, a = 0.2
+    >>> round(settling_time(system, 0.02, x0=1), 6)
+    19.19164
+    >>> round(settling_time(system, 0.02 * 0.25, force=Step(1)), 6)  # step_info's 2 %
+    19.19164
+    >>> settling_time(Oscillator(1, 0, 1), 0.5, x0=1)  # undamped: never settles
+    inf
+    """
+    system = check_system(system)
+    width = float(check_number("band", band, positive=True))
+    xs, vs = float(check_number("x0", x0)), float(check_number("v0", v0))
+    levels = _step_levels(system, force)
+    x_final = levels[-1][1]
+    for j in range(len(levels) - 1, -1, -1):
+        start, level = levels[j]
+        end = levels[j + 1][0] if j + 1 < len(levels) else math.inf
+        if j == 0:
+            y0, u0 = xs - level, vs
+        else:  # the state at the switch, from the exact response
+            y0 = float(system.response(start, x0=x0, v0=v0, force=force)) - level
+            u0 = float(system.velocity(start, x0=x0, v0=v0, force=force))
+        found = _last_exit(system, width, level - x_final, y0, u0, end - start)
+        if found is not None:
+            return start + found
+    return 0.0
