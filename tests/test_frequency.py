@@ -332,3 +332,76 @@ def test_transmissibility_matches_python_control(params):
     mag, phase = transmissibility(Oscillator(*params), omega)
     assert np.allclose(mag, mag_c, rtol=1e-9)
     assert np.allclose(phase, phase_c, atol=1e-9)
+
+
+# -- isolation: where |T| stays below a level -------------------------------------------------
+def _transmissibility_mp(m, r, k):
+    m, r, k = (mpmath.mpf(str(v)) for v in (m, r, k))
+    return lambda w: mpmath.sqrt((k * k + (r * w) ** 2) / ((k - m * w * w) ** 2 + (r * w) ** 2))
+
+
+@pytest.mark.parametrize("level", [0.5, 0.25, 0.1, 1e-3, 1e-8])
+def test_isolation_frequency_undamped_is_the_hand_formula(level):
+    from oscillation.frequency import isolation_frequency
+
+    for m, k in [(1, 4), (2, 3), (0.5, 10)]:
+        w0 = mpmath.sqrt(mpmath.mpf(k) / mpmath.mpf(str(m)))
+        want = float(w0 * mpmath.sqrt(1 + 1 / mpmath.mpf(str(level))))
+        got = isolation_frequency(Oscillator(m, 0, k), level)
+        assert got == pytest.approx(want, rel=4e-16), (m, k, level)
+
+
+@pytest.mark.parametrize(
+    ("params", "level"),
+    [
+        ((1, 0.4, 4), 0.1),
+        ((1, 0.4, 4), 0.5),
+        ((2, 3, 5), 0.2),
+        ((1, 2, 1), 0.7),
+        ((1, 10, 1), 0.9),
+    ],
+)
+def test_isolation_frequency_is_mpmaths_root(params, level):
+    """findroot at 30 digits on ``|T(w)| = level`` above ``sqrt(2) w0``; |T| below it after."""
+    from oscillation.frequency import isolation_frequency, transmissibility
+
+    system = Oscillator(*params)
+    got = isolation_frequency(system, level)
+    with mpmath.workdps(30):
+        t_mp = _transmissibility_mp(*params)
+        lv = mpmath.mpf(str(level))
+        want = float(mpmath.findroot(lambda w: t_mp(w) / lv - 1, got * 1.01))
+    assert got == pytest.approx(want, rel=1e-14)
+    assert float(transmissibility(system, got)[0]) == pytest.approx(level, rel=1e-12)
+    above = got * np.linspace(1.0, 100.0, 2001)[1:]
+    assert np.all(transmissibility(system, above)[0] < level)
+    assert Oscillator(*params).isolation_frequency(level) == got
+
+
+def test_isolation_frequency_refuses_bad_levels():
+    from oscillation.frequency import isolation_frequency
+
+    system = Oscillator(1, 0.4, 4)
+    for level in (0, -0.5):
+        with pytest.raises(ValueError, match="level must be positive"):
+            isolation_frequency(system, level)
+    for level in (1, 1.5):
+        with pytest.raises(ValueError, match=r"level must be below 1"):
+            isolation_frequency(system, level)
+    with pytest.raises(TypeError, match="level must be a real number"):
+        isolation_frequency(system, "0.1")
+
+
+def test_half_power_bandwidth_is_exact_not_two_zeta_w0():
+    """w0 = 20, zeta = 0.1: the -3 dB edges by mpmath findroot, 4.0415 apart (not 4.0)."""
+    m, r, k = (mpmath.mpf(v) for v in (1, 4, 400))
+    with mpmath.workdps(30):
+        h = lambda w: 1 / abs(k - m * w * w + 1j * r * w)  # noqa: E731
+        wr = mpmath.sqrt(k / m - r * r / (2 * m * m))
+        half = h(wr) / mpmath.sqrt(2)
+        lo = mpmath.findroot(lambda w: h(w) / half - 1, 18)
+        hi = mpmath.findroot(lambda w: h(w) / half - 1, 22)
+        want = float(hi - lo)
+    got = Oscillator(1, 4, 400).half_power_bandwidth()
+    assert got == pytest.approx(want, rel=1e-13)
+    assert round(got, 4) == 4.0415

@@ -166,3 +166,56 @@ def test_response_is_the_real_part_of_z_times_the_carrier(system, force):
 def test_beats_bad_input(call, error, message):
     with pytest.raises(error, match=message):
         call()
+
+
+# -- the beat period -----------------------------------------------------------------------
+def test_beat_period_undamped_is_the_envelopes_period():
+    from oscillation.superposition import beat_period
+
+    system, force = osc.Oscillator(1, 0, 4), osc.Harmonic(2, 1.8)
+    period = beat_period(system, 1.8)
+    assert period == pytest.approx(2 * math.pi / 0.2, rel=1e-14)
+    t = np.linspace(0.1, 30, 50)
+    env = beat_envelope(system, force, t)
+    assert np.allclose(beat_envelope(system, force, t + period), env, rtol=1e-12, atol=0)
+    # the hand formula 2 F0 / |k - m w^2| |sin((w0 - w) t / 2)| has that period too
+    assert np.allclose(env, 2 * 2 / (4 - 1.8**2) * np.abs(np.sin(0.1 * t)), rtol=1e-12)
+
+
+@pytest.mark.parametrize(("params", "omega"), [((1, 0.04, 4), 1.8), ((2, 0.1, 5), 1.7)])
+def test_beat_period_damped_is_the_period_of_the_fading_term(params, omega):
+    """``G(t) = |Z(t)|^2 - |X|^2 = alpha e^{-2at} + beta e^{-at} cos(D t + phi)``, with
+    ``|X| = F0 / |k - m w^2 + i r w|`` by hand: ``G_n = G(t + n P)`` satisfies
+    ``G_2 - (rho + rho^2) G_1 + rho^3 G_0 = 0`` (``rho = e^{-aP}``) exactly when
+    ``P`` is the period of the cosine: ``2 pi / |w_d - w|``, not ``2 pi / |w0 - w|``."""
+    from oscillation.superposition import beat_period
+
+    m, r, k = params
+    system, force = osc.Oscillator(*params), osc.Harmonic(1.5, omega)
+    a = r / (2 * m)
+    x_amp2 = 1.5**2 / ((k - m * omega**2) ** 2 + (r * omega) ** 2)
+
+    def residual(period):
+        rho = math.exp(-a * period)
+        t = np.array([0.3, 2.0, 7.5])
+        g = [beat_envelope(system, force, t + n * period) ** 2 - x_amp2 for n in range(3)]
+        scale = np.max(np.abs(g))
+        return np.max(np.abs(g[2] - (rho + rho**2) * g[1] + rho**3 * g[0])) / scale
+
+    period = beat_period(system, omega)
+    wd = math.sqrt(k / m - a * a)
+    assert period == pytest.approx(2 * math.pi / abs(wd - omega), rel=1e-14)
+    assert residual(period) < 1e-10
+    assert residual(2 * math.pi / abs(math.sqrt(k / m) - omega)) > 1e-5  # the undamped one
+
+
+def test_beat_period_at_resonance_and_bad_input():
+    from oscillation.superposition import beat_period
+
+    assert beat_period(osc.Oscillator(1, 0, 4), 2.0) == math.inf
+    with pytest.raises(ValueError, match="system must be undamped or underdamped"):
+        beat_period(osc.Oscillator(1, 2, 1), 1.0)
+    with pytest.raises(ValueError, match="omega must be positive, got 0"):
+        beat_period(osc.Oscillator(1, 0, 4), 0)
+    with pytest.raises(TypeError, match="system must be"):
+        beat_period("system", 1.0)

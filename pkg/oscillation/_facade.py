@@ -395,3 +395,23 @@ class Methods:
         from .stepinfo import settling_time
 
         return settling_time(self, band, x0=x0, v0=v0, force=force)
+
+    def isolation_frequency(self: Oscillator, level: Number) -> float:
+        """The frequency above which the transmissibility stays below ``level``, exactly.
+
+        See :func:`oscillation.frequency.isolation_frequency`.
+
+        Parameters
+        ----------
+        level : number
+            The transmissibility to stay below, ``0 < level < 1``.
+
+        Examples
+        --------
+        >>> from oscillation import Oscillator
+        >>> round(Oscillator(1, 0, 4).isolation_frequency(0.25), 12)  # 2 sqrt(1 + 1/0.25)
+        4.472135955
+        """
+        from .frequency import isolation_frequency
+
+        return isolation_frequency(self, level)

@@ -22,16 +22,18 @@ it keeps its digits.
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import numpy as np
 
-from ._numbers import Number, as_array, check_number
+from ._numbers import Number, as_array, check_number, exact, exact_float, exact_sqrt, is_sympy
 from .model import Oscillator, check_system
 
 __all__ = [
     "frequency_response",
     "half_power_band",
     "half_power_bandwidth",
+    "isolation_frequency",
     "peak_amplitude",
     "transmissibility",
 ]
@@ -219,9 +221,12 @@ def half_power_band(system: Oscillator) -> tuple[float, float]:
 
 
 def half_power_bandwidth(system: Oscillator) -> float:
-    """The width ``hi - lo`` of :func:`half_power_band`, computed without cancellation.
+    """The width ``hi - lo`` of :func:`half_power_band`, exact, computed without cancellation.
 
-    For light damping it is close to ``r/m = w0/Q``.
+    This is the exact width of the band where ``|H(i w)| >= peak / sqrt(2)``, for any
+    damping with a resonance. The textbook ``2 zeta w0 = r/m = w0/Q`` is its
+    small-damping approximation: for ``w0 = 20``, ``zeta = 0.1`` the width is 4.0415,
+    not 4.0 (the example below; the relative excess grows like ``zeta^2``).
 
     Parameters
     ----------
@@ -241,6 +246,9 @@ def half_power_bandwidth(system: Oscillator) -> float:
     1e-09
     >>> half_power_bandwidth(Oscillator(1, 0, 1))
     0.0
+    >>> system = Oscillator(1, 4, 400)  # w0 = 20, zeta = 0.1: 2 zeta w0 = r/m = 4.0
+    >>> round(half_power_bandwidth(system), 6), 2 * system.damping_ratio * 20
+    (4.041461, 4.0)
     """
     lo, hi = half_power_band(system)
     if lo == 0.0 or lo == hi:
@@ -305,3 +313,56 @@ def transmissibility(
     if scalar:
         return mag[()], phase[()]
     return mag, phase
+
+
+def isolation_frequency(system: Oscillator, level: Number) -> float:
+    """The frequency above which the transmissibility ``|T(i w)|`` stays below ``level``.
+
+    ``|T|^2 = level^2`` is, with ``u = w^2`` and ``L = level``, the quadratic
+    ``L^2 m^2 u^2 + (r^2 (L^2 - 1) - 2 L^2 k m) u + (L^2 - 1) k^2 = 0``; for ``L < 1``
+    its constant term is negative, so it has one positive root, and ``|T| < L`` for
+    every larger ``w`` (``|T| -> 0`` at high frequency and never equals ``L`` again).
+    The root is ``u = (-b + sqrt(b^2 - 4 a c)) / (2 a)`` with ``b < 0``: no
+    cancellation; ``b`` and the discriminant are computed exactly from the exact
+    ``m, r, k`` and ``level``. For ``r = 0`` it is ``w0 sqrt(1 + 1/level)``.
+
+    Parameters
+    ----------
+    system : Oscillator
+        The oscillator.
+    level : number
+        The transmissibility to stay below, ``0 < level < 1``.
+
+    Returns
+    -------
+    float
+        ``w`` (rad/s) with ``|T(i w)| = level``, above ``sqrt(2) w0``.
+
+    Raises
+    ------
+    TypeError
+        When ``system`` is not an oscillator or ``level`` not a real number.
+    ValueError
+        For ``level`` outside ``(0, 1)`` (``|T| >= 1`` up to ``sqrt(2) w0``).
+
+    Examples
+    --------
+    >>> from oscillation import Oscillator
+    >>> round(isolation_frequency(Oscillator(1, 0, 4), 0.25), 12)  # 2 sqrt(1 + 4)
+    4.472135955
+    >>> w = isolation_frequency(Oscillator(1, 0.4, 4), 0.1)
+    >>> round(w, 6), round(float(transmissibility(Oscillator(1, 0.4, 4), w)[0]), 12)
+    (7.312058, 0.1)
+    """
+    system = check_system(system)
+    check_number("level", level, positive=True)
+    if not float(level) < 1:
+        raise ValueError(f"level must be below 1 (|T| >= 1 up to sqrt(2) w0), got {level!r}")
+    values = (system.exact.m, system.exact.r, system.exact.k, exact(level))
+    m, r, k, lv = (Fraction(exact_float(v)) if is_sympy(v) else v for v in values)
+    l2 = lv * lv
+    a = l2 * m * m
+    b = r * r * (l2 - 1) - 2 * l2 * k * m  # negative
+    c = (l2 - 1) * k * k  # negative
+    u = (float(-b) + exact_sqrt(b * b - 4 * a * c)) / float(2 * a)
+    return math.sqrt(u)

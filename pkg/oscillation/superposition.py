@@ -23,11 +23,11 @@ from typing import Any
 import numpy as np
 
 from ._force_check import check_harmonic
-from ._numbers import as_array, check_count, check_number
+from ._numbers import Number, as_array, check_count, check_number
 from .forcing import Force, ForceSum, Harmonic, Impulse
 from .model import Oscillator, check_system
 
-__all__ = ["as_blows", "beat_envelope"]
+__all__ = ["as_blows", "beat_envelope", "beat_period"]
 
 
 # -- a force as a sum of blows -------------------------------------------------------------
@@ -114,6 +114,17 @@ def _slow_amplitude(system: Oscillator, force: Harmonic, t: np.ndarray) -> np.nd
     return (big_x + b) + b * np.expm1((-a + 1j * (wd - w)) * t)
 
 
+def _check_oscillating(system: Oscillator) -> Oscillator:
+    """``system``, checked, if its free motion oscillates (undamped or underdamped)."""
+    system = check_system(system)
+    if system.damping not in (system.damping.UNDAMPED, system.damping.UNDERDAMPED):
+        raise ValueError(
+            f"system must be undamped or underdamped (beats need a free oscillation), "
+            f"got {system!r}, which is {system.damping}"
+        )
+    return system
+
+
 def beat_envelope(system: Oscillator, force: Harmonic, t: np.typing.ArrayLike) -> np.ndarray:
     """The envelope ``|Z(t)|`` of the response from rest, ``x(t) = Re(Z(t) e^{iωt})``.
 
@@ -148,13 +159,54 @@ def beat_envelope(system: Oscillator, force: Harmonic, t: np.typing.ArrayLike) -
     >>> env.round(6).tolist(), round(2 * 2 / (4 - 1.8**2), 6)
     ([0.0, 5.263158], 5.263158)
     """
-    system = check_system(system)
+    system = _check_oscillating(system)
     force = check_harmonic(force)
-    if system.damping not in (system.damping.UNDAMPED, system.damping.UNDERDAMPED):
-        raise ValueError(
-            f"system must be undamped or underdamped (beats need a free oscillation), "
-            f"got {system!r}, which is {system.damping}"
-        )
     arr, scalar = as_array("t", t)
     out = np.abs(_slow_amplitude(system, force, arr))
     return out[()] if scalar else out
+
+
+def beat_period(system: Oscillator, omega: Number) -> float:
+    """The period of the beats of the response from rest to a force of frequency ``omega``.
+
+    Undamped, the envelope :func:`beat_envelope` is ``|sin((w0 - w) t / 2)|`` times a
+    constant: it repeats every ``2 pi / |w0 - w|``. With damping the free part of the
+    response rotates at ``w_d``, so ``Z(t) = X + B e^{(-a + i(w_d - w)) t}`` and
+    ``|Z|^2 = |X|^2 + |B|^2 e^{-2at} + 2 |X B| e^{-at} cos((w_d - w) t + phi)``: the
+    beats fade as ``e^{-at}``, and what repeats is their phase. The period returned for
+    ``r > 0`` is ``2 pi / |w_d - w|``, the exact period of the oscillating term (the
+    spacing of the envelope's maxima tends to it as the beats fade); it is not
+    ``2 pi / |w0 - w|``.
+
+    Parameters
+    ----------
+    system : Oscillator
+        An undamped or underdamped oscillator.
+    omega : number
+        The angular frequency of the force (rad/s), positive.
+
+    Returns
+    -------
+    float
+        ``2 pi / |w_d - w|`` (s), ``w_d = w0`` when ``r = 0``; ``inf`` at ``w = w_d``
+        (no beats: resonance undamped, a plain decay of the transient damped).
+
+    Raises
+    ------
+    TypeError
+        When ``system`` is not an oscillator or ``omega`` not a real number.
+    ValueError
+        For ``omega <= 0``, or a critically or overdamped system (no free oscillation).
+
+    Examples
+    --------
+    >>> import oscillation as osc
+    >>> round(beat_period(osc.Oscillator(1, 0, 4), 1.8), 12)  # 2 pi / 0.2 = 10 pi
+    31.415926535898
+    >>> round(beat_period(osc.Oscillator(1, 0.4, 4), 1.8), 6)  # w_d = sqrt(3.96)
+    33.07377
+    """
+    system = _check_oscillating(system)
+    w = float(check_number("omega", omega, positive=True))
+    detune = abs(system.damped_frequency - w)
+    return 2 * math.pi / detune if detune > 0 else math.inf
