@@ -175,7 +175,7 @@ def find_peaks(
 
     Candidates are the local maxima of the samples that stand out from the rest by at
     least ``prominence`` (the peaks and prominences of :func:`scipy.signal.find_peaks`,
-    computed here with numpy alone: :func:`_peak_indices`); each is then the vertex of
+    computed here with numpy alone, so that scipy is not imported); each is the vertex of
     the parabola fitted to the ``2 window + 1`` samples around it, which places it
     between the samples and averages out noise.
 
