@@ -422,12 +422,49 @@ def test_no_warnings_at_extremes():
 def test_steady_state_amplitude_and_phase():
     """Amplitude F0 |H(iw)| and phase arg H(iw) from the complex H (numpy complex, independent)."""
     system = Oscillator(2, 0.5, 3)
-    for kind, shift in (("cos", 0.0), ("sin", -math.pi / 2)):
+    for kind in ("cos", "sin"):
         ss = system.steady_state(Harmonic(1.5, 0.8, kind=kind))
         h = 1 / (3 - 2 * 0.8**2 + 1j * 0.5 * 0.8)
         assert ss.amplitude == pytest.approx(1.5 * abs(h), rel=1e-14)
-        assert ss.phase == pytest.approx(np.angle(h) + shift, rel=1e-14)
+        assert ss.phase == pytest.approx(np.angle(h), rel=1e-14)  # the lag, for either kind
         assert ss.omega == 0.8
+        assert ss.kind == kind
+
+
+@pytest.mark.parametrize("kind", ["cos", "sin"])
+@pytest.mark.parametrize("phi", [0.0, 0.7, -2.5])
+def test_steady_state_phase_is_the_lag_behind_the_force(kind, phi):
+    """phase = arg H(iw) in [-pi, 0] (hand formula atan2(-r w, k - m w^2)) for a sine too;
+    the wave is the force's: F0 |H| cos/sin(w t + phi + phase), checked against the Arb
+    reference long after the start, and it agrees with symbolic.amplitude_phase."""
+    sympy = pytest.importorskip("sympy")
+    from oscillation import symbolic
+
+    params = (1.0, 0.25, 4.0)
+    system = Oscillator(*params)
+    force = Harmonic(2.0, 3.0, kind=kind, phase=phi)
+    ss = system.steady_state(force)
+    lag = math.atan2(-0.25 * 3.0, 4.0 - 9.0)  # -2.9927 rad (the issue: -4.563 for a sine)
+    assert ss.phase == pytest.approx(lag, rel=1e-15)
+    assert -math.pi <= ss.phase <= 0
+    exact = Oscillator(1, Fraction(1, 4), 4)
+    _, angle = symbolic.amplitude_phase(exact, Harmonic(2, 3, kind=kind, phase=Fraction(0)))
+    assert float(angle) == pytest.approx(ss.phase, rel=1e-15)
+    assert isinstance(angle, sympy.Expr)
+    wave = np.cos if kind == "cos" else np.sin
+    c, s = math.cos(phi), math.sin(phi)  # the reference knows F0 cos(wt) and F0 sin(wt) only
+    parts = (2 * c, -2 * s) if kind == "cos" else (2 * s, 2 * c)
+    terms = [("harmonic", parts[0], 3.0, "cos"), ("harmonic", parts[1], 3.0, "sin")]
+    late = np.array([300.0, 301.1, 302.5])
+    xl, vl = ref.states(params, late, force=terms)
+    f0h = 2.0 / abs(complex(4.0 - 9.0, 0.75))
+    assert np.allclose(f0h * wave(3.0 * late + phi + lag), xl, rtol=0, atol=1e-11)
+    assert np.allclose(ss(late), xl, rtol=0, atol=1e-11)
+    assert np.allclose(ss.velocity(late), vl, rtol=0, atol=1e-10)
+    times = [0.0, 0.3, 2.0]
+    x_all, _ = ref.states(params, times, 0.5, -1.0, terms)
+    total = ss(times) + ss.transient(times, x0=0.5, v0=-1.0)
+    assert np.allclose(total, x_all, rtol=0, atol=1e-13)
 
 
 def test_steady_state_plus_transient_is_the_response():
@@ -508,14 +545,14 @@ def test_pulse_as_a_difference_of_steps_keeps_its_digits():
 
 
 def test_steady_state_with_a_phase():
-    """The phase of the force shifts the steady state's: amplitude F0 |H|, phase arg H + phi."""
+    """The force's phase shifts the wave, not the lag: amplitude F0 |H|, phase arg H."""
     params = (1.0, 0.5, 4.0)
     system = Oscillator(*params)
     h = 1 / complex(4 - 1.5**2, 0.5 * 1.5)  # H(1.5 i)
-    for kind, shift in (("cos", 0.0), ("sin", -math.pi / 2)):
+    for kind in ("cos", "sin"):
         ss = system.steady_state(Harmonic(2.0, 1.5, kind=kind, phase=0.7))
         assert ss.amplitude == pytest.approx(2 * abs(h), rel=1e-14)
-        assert ss.phase == pytest.approx(math.atan2(h.imag, h.real) + 0.7 + shift, rel=1e-14)
+        assert ss.phase == pytest.approx(math.atan2(h.imag, h.real), rel=1e-14)
         # the total response minus the steady state decays: free motion
         t = np.array([200.0, 201.3])
         assert np.allclose(system.response(t, force=ss.force), ss(t), rtol=0, atol=1e-9)

@@ -463,11 +463,16 @@ def velocity(
 # -- steady state ------------------------------------------------------------------
 @dataclass(frozen=True)
 class SteadyState:
-    """The periodic part ``amplitude * cos(omega t + phase)`` of a harmonically driven response.
+    """The periodic part of a harmonically driven response: the force's wave, delayed.
 
-    For ``Harmonic(F0, w, kind="cos", phase=phi)``, ``amplitude = F0 |H(i w)|`` (signed
-    like ``F0``) and ``phase = arg H(i w) + phi`` (``arg H`` in ``[-pi, 0]``); for
-    ``kind="sin"``, since ``sin(w t) = cos(w t - pi/2)``, it is ``arg H(i w) + phi - pi/2``.
+    For ``Harmonic(F0, w, kind=kind, phase=phi)`` the steady state is
+    ``amplitude * cos(w t + phi + phase)`` for ``kind="cos"`` and
+    ``amplitude * sin(w t + phi + phase)`` for ``kind="sin"``: the force's own wave,
+    scaled by ``|H(i w)|`` and shifted by ``phase = arg H(i w)``, in ``[-pi, 0]``, the lag
+    behind the force whatever its kind or phase (the angle of
+    :func:`oscillation.symbolic.amplitude_phase` and
+    :func:`oscillation.frequency.frequency_response`). ``amplitude = F0 |H(i w)|`` is
+    signed like ``F0``.
 
     Parameters
     ----------
@@ -476,16 +481,19 @@ class SteadyState:
     system : Oscillator
         The driven oscillator.
     force : Harmonic
-        The driving force.
+        The driving force; its ``kind`` and ``phase`` give the wave and the offset ``phi``.
 
     Examples
     --------
     >>> from oscillation import Oscillator, Harmonic
     >>> ss = Oscillator(1, 0.25, 4).steady_state(Harmonic(2, 2))
-    >>> ss.amplitude, ss.phase, ss.omega
-    (4.0, -1.5707963267948966, 2.0)
+    >>> ss.amplitude, ss.phase, ss.omega, ss.kind
+    (4.0, -1.5707963267948966, 2.0, 'cos')
     >>> float(ss(0.0)).__round__(12)
     0.0
+    >>> sine = Oscillator(1, 0.25, 4).steady_state(Harmonic(2, 3, kind="sin"))
+    >>> round(sine.phase, 6), sine.kind  # arg H(3i) = atan2(-0.75, -5): a sine, delayed
+    (-2.992703, 'sin')
     """
 
     amplitude: float
@@ -493,6 +501,15 @@ class SteadyState:
     omega: float
     system: Oscillator
     force: Harmonic
+
+    @property
+    def kind(self) -> str:
+        """``"cos"`` or ``"sin"``: the force's wave, which the steady state follows."""
+        return self.force.kind
+
+    def _angle(self, arr: np.ndarray) -> np.ndarray:
+        """``w t + phi + phase``: the argument of the wave at the times ``arr``."""
+        return self.omega * arr + (float(self.force.phase) + self.phase)
 
     def __call__(self, t: np.typing.ArrayLike) -> np.ndarray:
         """The steady-state displacement at ``t >= 0``.
@@ -511,7 +528,8 @@ class SteadyState:
         """
         arr, scalar = as_array("t", t)
         check_horizon(arr.reshape(-1), [self.omega])
-        return _finish(self.amplitude * np.cos(self.omega * arr + self.phase), scalar)
+        wave = np.cos if self.kind == "cos" else np.sin
+        return _finish(self.amplitude * wave(self._angle(arr)), scalar)
 
     def velocity(self, t: np.typing.ArrayLike) -> np.ndarray:
         """The steady-state velocity at ``t >= 0``.
@@ -531,7 +549,9 @@ class SteadyState:
         arr, scalar = as_array("t", t)
         w = self.omega
         check_horizon(arr.reshape(-1), [w])
-        return _finish(-w * self.amplitude * np.sin(w * arr + self.phase), scalar)
+        angle = self._angle(arr)
+        slope = -np.sin(angle) if self.kind == "cos" else np.cos(angle)
+        return _finish(w * self.amplitude * slope, scalar)
 
     def transient(self, t: np.typing.ArrayLike, x0: Number = 0, v0: Number = 0) -> np.ndarray:
         """Total response minus the steady state: free motion from the corrected state.
@@ -598,8 +618,9 @@ def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
     Returns
     -------
     SteadyState
-        With ``amplitude = F0 |H(i w)|``, ``phase = arg H(i w) + phi`` (minus ``pi/2``
-        for a sine), ``omega = w``; callable on ``t``.
+        With ``amplitude = F0 |H(i w)|``, ``phase = arg H(i w)`` (the lag behind the
+        force, in ``[-pi, 0]``, for either kind and any ``phi``), ``omega = w``;
+        callable on ``t``.
 
     Raises
     ------
@@ -614,7 +635,7 @@ def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
     >>> from oscillation import Oscillator, Harmonic
     >>> ss = steady_state(Oscillator(1, 0.5, 1), Harmonic(1, 1, kind="sin"))
     >>> round(ss.amplitude, 12), round(ss.phase, 12)  # H(i) = -2i: 2 sin(t - pi/2)
-    (2.0, -3.14159265359)
+    (2.0, -1.570796326795)
     """
     from .frequency import frequency_response
 
@@ -627,5 +648,4 @@ def steady_state(system: Oscillator, force: Harmonic) -> SteadyState:
             f"no steady state: the undamped system is driven at its natural frequency "
             f"omega = {force.omega!r}; response() gives the growing t sin(w t) solution"
         )
-    phase = float(phase) + float(force.phase) - (0.0 if force.kind == "cos" else math.pi / 2)
-    return SteadyState(float(force.amplitude) * float(mag), phase, w, system, force)
+    return SteadyState(float(force.amplitude) * float(mag), float(phase), w, system, force)
