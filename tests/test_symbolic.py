@@ -891,6 +891,43 @@ def test_star_import_binds_no_symbols():
     assert osc.omega is sym.omega
 
 
+SYMBOL_NAMES = [
+    "t",
+    "s",
+    "omega",
+    "x",
+    "X",
+    "F",
+    "m",
+    "r",
+    "k",
+    "x_0",
+    "v_0",
+    "d",
+    "F_0",
+    "eps",
+    "a",
+]
+
+
+def test_symbolic_star_import_leaves_a_students_variables_alone():
+    """``from oscillation.symbolic import *`` binds the functions, not t, m, r, k, ...;
+    the symbols stay importable by name."""
+    namespace: dict = {name: f"the student's {name}" for name in SYMBOL_NAMES}
+    exec("from oscillation.symbolic import *", namespace)
+    for name in SYMBOL_NAMES:
+        assert namespace[name] == f"the student's {name}", name
+        assert name not in sym.__all__
+    assert namespace["solve"] is sym.solve
+    assert namespace["general_solution"] is sym.general_solution
+    exec("from oscillation.symbolic import t, m, omega", namespace)
+    assert namespace["t"] is t
+    assert namespace["m"] is m
+    assert namespace["t"].is_real
+    assert namespace["t"].is_positive is None
+    assert namespace["omega"] is sym.omega
+
+
 @pytest.mark.parametrize("params", [(1, 0, 4), (1, 0.5, 4), (1, 4, 4), (1, 5, 1)])
 def test_ramp_solution_is_the_numeric_response(params):
     """The exact ramp solution, lambdified, against the numeric layer (floats in)."""

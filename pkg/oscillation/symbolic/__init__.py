@@ -14,6 +14,61 @@ The package's modules, by concept (every public name is re-exported here):
 (``|H|``, ``arg H``, resonance, steady state) and ``_paper`` (the derivations
 through ``d``, :func:`general_solution`, ``delta_eps``).
 
+The symbols of every expression are importable by name (``from oscillation.symbolic
+import t, m``) but are not in ``__all__``, so that ``from oscillation.symbolic import *``
+overwrites none of a student's own variables:
+
+.. data:: t
+
+   Time. Real, *not* positive: a positive ``t`` makes ``DiracDelta(t)`` vanish.
+
+.. data:: s
+
+   The Laplace variable.
+
+.. data:: omega
+
+   The angular frequency of a harmonic force.
+
+.. data:: x
+
+   The displacement ``x(t)`` (an undefined function).
+
+.. data:: X
+
+   The Laplace transform ``X(s)`` of the displacement.
+
+.. data:: F
+
+   The Laplace transform ``F(s)`` of the force.
+
+.. data:: m
+          r
+          k
+
+   Mass, damping constant and spring constant of the general (symbolic) oscillator.
+
+.. data:: x_0
+          v_0
+
+   Initial displacement and velocity of the general solutions.
+
+.. data:: d
+
+   The discriminant ``d = r^2 - 4 m k`` that decides the damping case.
+
+.. data:: F_0
+
+   The amplitude of a harmonic force in the general formulas.
+
+.. data:: eps
+
+   The width of the rectangular pulse ``delta_eps``.
+
+.. data:: a
+
+   The start of a pulse or blow in the general formulas.
+
 Known traps this layer steers clear of:
 
 - :data:`t` is real, not positive (a positive ``t`` makes ``DiracDelta(t)`` vanish);
@@ -72,70 +127,46 @@ from ._solver import (
 )
 
 __all__ = [
-    "F_0",
-    "F",
-    "X",
-    "a",
     "amplitude_phase",
     "classify",
-    "d",
     "damping_conditions",
     "delta_eps",
     "delta_eps_area",
     "delta_eps_limit",
     "delta_eps_response",
     "delta_eps_transform",
-    "eps",
     "equation",
     "equation_in_d",
     "force_expression",
     "force_transform",
     "general_solution",
     "inverse_laplace",
-    "k",
     "lambdify_solution",
     "laplace_equation",
     "laplace_solution",
-    "m",
     "magnitude",
     "mass_from_discriminant",
-    "omega",
     "peak_amplitude",
     "phase",
-    "r",
     "resonance_frequency",
-    "s",
     "solve",
     "steady_state",
-    "t",
     "transfer_function",
-    "v_0",
-    "x",
-    "x_0",
 ]
 
 # -- the symbols used in every expression (made in _symbols) ---------------------
+# Importable by name (``from oscillation.symbolic import t, m``) but not in ``__all__``:
+# ``from oscillation.symbolic import *`` leaves a student's own t, m, r, k alone. They are
+# documented in the module's docstring (Sphinx documents ``__all__`` only).
 t = _symbols.t
-"""Time. Real, *not* positive: a positive ``t`` makes ``DiracDelta(t)`` vanish."""
 s = _symbols.s
-"""The Laplace variable."""
 omega = _symbols.omega
-"""The angular frequency of a harmonic force."""
 x = _symbols.x
-"""The displacement ``x(t)``."""
 X = _symbols.X
-"""The Laplace transform ``X(s)`` of the displacement."""
 F = _symbols.F
-"""The Laplace transform ``F(s)`` of the force."""
 m, r, k = _symbols.m, _symbols.r, _symbols.k
-"""Mass, damping constant and spring constant of the general (symbolic) oscillator."""
 x_0, v_0 = _symbols.x_0, _symbols.v_0
-"""Initial displacement and velocity of the general solutions."""
 d = _symbols.d
-"""The discriminant ``d = r^2 - 4 m k`` that decides the damping case."""
 F_0 = _symbols.F_0
-"""The amplitude of a harmonic force in the general formulas."""
 eps = _symbols.eps
-"""The width of the rectangular pulse ``delta_eps``."""
 a = _symbols.a
-"""The start of a pulse or blow in the general formulas."""
