@@ -865,12 +865,77 @@ def test_float_phase_gives_floats_close_to_the_numeric_layer():
     ids=["plain", "positive", "real"],
 )
 def test_a_students_own_t_is_the_time(theirs):
+    """The force is read in the package's t, and the result comes back in theirs."""
     system = Oscillator(1, 1, 1)
     force = sympy.sin(theirs) + theirs * sympy.exp(-theirs)
     ours = sin(t) + t * exp(-t)
-    assert system.equation(force) == system.equation(ours)
-    assert system.solve(x0=1, force=force) == system.solve(x0=1, force=ours)
-    assert checkodesol(system.equation(ours), system.solve(x0=1, force=force)) == (True, 0)
+    back = {theirs: t}
+    assert system.equation(force).xreplace(back) == system.equation(ours)
+    assert system.solve(x0=1, force=force).xreplace(back) == system.solve(x0=1, force=ours)
+    assert checkodesol(system.equation(force), system.solve(x0=1, force=force)) == (True, 0)
+
+
+@pytest.mark.parametrize(
+    "theirs",
+    [sympy.Symbol("t"), sympy.Symbol("t", positive=True), sympy.Symbol("t", real=True)],
+    ids=["plain", "positive", "real"],
+)
+def test_a_students_t_comes_back(theirs):
+    """The issue's homework: solve() and equation() answer in the student's own t, so that
+    subs(t, 1.0), float() and lambdify(t, ...) work; the values are the numeric layer's."""
+    system = Oscillator(1, Rational(1, 4), 4)
+    sol = system.solve(force=2 * sympy.sin(3 * theirs))
+    assert sol.free_symbols == {theirs}
+    assert sol.lhs == x(theirs)
+    times = [0.3, 1.0, 4.5]
+    expected = system.response(times, force=Harmonic(2, 3, kind="sin"))  # numeric closed form
+    got = [float(sol.rhs.subs(theirs, tv)) for tv in times]
+    assert got == pytest.approx(expected, rel=0, abs=1e-12)
+    f = sympy.lambdify(theirs, sol.rhs, modules="mpmath")
+    assert [float(f(mpmath.mpf(tv))) for tv in times] == pytest.approx(expected, abs=1e-12)
+    assert sym.lambdify_solution(sol)(times) == pytest.approx(expected, abs=1e-12)
+    eq = system.equation(2 * sympy.sin(3 * theirs))
+    assert eq.free_symbols == {theirs}
+    assert eq.lhs.has(sympy.Derivative(x(theirs), (theirs, 2)))
+    assert sym.force_expression(2 * sympy.sin(3 * theirs)) == 2 * sympy.sin(3 * theirs)
+    # with a force in the package's own t, nothing changes
+    assert system.solve(force=2 * sin(3 * t)).free_symbols == {t}
+
+
+@pytest.mark.parametrize(
+    "force",
+    [
+        lambda v: 3 * sympy.sin(v) + DiracDelta(v) + DiracDelta(v - 1),
+        lambda v: DiracDelta(v - 1),
+        lambda v: sympy.sin(v) * DiracDelta(v - 2, 1),
+    ],
+)
+@pytest.mark.parametrize("declared", [{"positive": True}, {"nonzero": True, "real": True}])
+def test_a_positive_t_with_a_dirac_delta_is_refused(force, declared):
+    """sympy makes DiracDelta(t) 0 for a positive t before we see it: refused, said why."""
+    theirs = sympy.Symbol("t", **declared)
+    assert DiracDelta(theirs) == 0  # the trap itself, in sympy
+    system = Oscillator(1, 1, 1)
+    for call in (system.solve, system.equation, sym.force_expression):
+        with pytest.raises(
+            ValueError, match=r"declared .*DiracDelta\(t\) is already 0.*real=True"
+        ):
+            call(force=force(theirs))
+
+
+def test_a_real_students_t_keeps_its_impulse_at_zero():
+    """With a real (not positive) t of their own the blow at 0 acts: x = e^{-t/2} ... from
+    rest is the free motion from (0, 1/m), checked by sympy's dsolve."""
+    theirs = sympy.Symbol("t", real=True)
+    system = Oscillator(1, 1, 1)
+    sol = system.solve(force=DiracDelta(theirs))
+    free = sympy.dsolve(
+        system.equation().xreplace({t: theirs}),
+        x(theirs),
+        ics={x(0): 0, x(theirs).diff(theirs).subs(theirs, 0): 1},
+    )
+    for tv in (Rational(1, 2), 3):
+        assert abs(_num(sol.rhs.subs(theirs, tv) - free.rhs.subs(theirs, tv), 0)) < 1e-30
 
 
 def test_other_symbols_are_still_refused():

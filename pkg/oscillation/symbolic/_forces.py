@@ -49,9 +49,45 @@ def _own_time(expr: Any) -> Any:
 
     ``sympy.Symbol("t")`` and ``Symbol("t", positive=True)`` are different symbols from
     the package's real ``t``; the time of a force is meant, whatever its assumptions.
+    A ``t`` for which ``DiracDelta(t)`` is already 0 (declared positive, or nonzero)
+    is refused in a force that holds a ``DiracDelta``: sympy has dropped any impulse
+    at ``t = 0`` before the force reaches us, and what remains cannot show it.
     """
-    theirs = {v: t for v in expr.free_symbols if v != t and getattr(v, "name", None) == "t"}
-    return expr.xreplace(theirs) if theirs else expr
+    theirs = _their_times(expr)
+    for v in theirs:
+        if DiracDelta(v) == 0 and expr.has(DiracDelta):
+            raise ValueError(
+                f"force {expr} is in a t declared {_declared(v)}, so DiracDelta(t) is "
+                "already 0 (an impulse at t = 0 vanished before solve() saw it): use "
+                "Symbol('t', real=True) or osc.t"
+            )
+    return expr.xreplace(dict.fromkeys(theirs, t)) if theirs else expr
+
+
+def _their_times(expr: Any) -> list[Any]:
+    """The symbols named ``t`` in ``expr`` other than :data:`t` (a student's own time)."""
+    found = getattr(expr, "free_symbols", set())
+    return sorted((v for v in found if v != t and getattr(v, "name", None) == "t"), key=str)
+
+
+def _declared(v: Any) -> str:
+    """How the symbol ``v`` was declared, as far as ``DiracDelta(v) = 0`` goes."""
+    return "positive" if v.is_positive else "negative" if v.is_negative else "nonzero"
+
+
+def their_time(force: Any) -> Any:
+    """The student's own time symbol of a force expression, or None.
+
+    It is the one symbol named ``t`` of ``force`` that is not :data:`t`; None for a
+    force in :data:`t`, a force class, a number, or a force in two different ``t``.
+    """
+    theirs = _their_times(force) if isinstance(force, sympy.Basic) else []
+    return theirs[0] if len(theirs) == 1 and not force.has(t) else None
+
+
+def in_their_time(expr: Any, theirs: Any) -> Any:
+    """``expr`` (in :data:`t`) written in the student's symbol ``theirs`` (None: as is)."""
+    return expr if theirs is None else expr.xreplace({t: theirs})
 
 
 def _harmonic_term(size: Any, w: Any, kind: str, phi: Any) -> _Term:
@@ -186,13 +222,20 @@ def force_expression(force: Any, *, exact: bool = False) -> Any:
     Parameters
     ----------
     force : Force, sympy expression of t, number or None
-        ``None`` is no force (0).
+        ``None`` is no force (0). An expression in a student's own
+        ``sympy.Symbol("t")`` comes back in that symbol.
     exact : bool
         Convert floats to rationals (by their shortest decimal form).
 
     Returns
     -------
     sympy.Expr
+
+    Raises
+    ------
+    ValueError
+        For an expression in a ``t`` declared positive (or nonzero) that holds a
+        ``DiracDelta``: ``DiracDelta(t)`` of such a ``t`` is already 0.
 
     Examples
     --------
@@ -214,12 +257,14 @@ def force_expression(force: Any, *, exact: bool = False) -> Any:
     TypeError: force must be a Force (Impulse, Pulse, Step, Ramp, Harmonic, Sampled or a sum
     of them) or a sympy expression of t, got the string 'sin(t)' (strings are never parsed)
     """
+    theirs = their_time(force)
     force = _check_force(force)
     num = to_exact_sympy if exact else to_sympy_as_typed
     if force is None:
         return Integer(0)
     if isinstance(force, sympy.Expr):
-        return sympy.nsimplify(force, rational=True) if exact and force.has(Float) else force
+        rational = exact and force.has(Float)
+        return in_their_time(sympy.nsimplify(force, rational=True) if rational else force, theirs)
     return Add(*(_term(term).expression(num) for term in force.terms))
 
 

@@ -24,6 +24,8 @@ from ._forces import (
     _term,
     force_expression,
     force_transform,
+    in_their_time,
+    their_time,
 )
 from ._plant import _parameters, _Plant, _plant, _result, _shifted
 from ._symbols import F, X, s, t, x
@@ -39,10 +41,18 @@ def equation(system: Oscillator, force: Any = None) -> Any:
     ----------
     system : Oscillator
     force : Force, sympy expression of t, or None
+        An expression in a student's own ``sympy.Symbol("t")`` gives the equation in
+        that symbol.
 
     Returns
     -------
     sympy.Eq
+
+    Raises
+    ------
+    ValueError
+        For an expression in a ``t`` declared positive (or nonzero) that holds a
+        ``DiracDelta`` (see :func:`solve`).
 
     Examples
     --------
@@ -55,7 +65,7 @@ def equation(system: Oscillator, force: Any = None) -> Any:
     (mm, rr, kk), _ = _parameters(check_system(system), exact=False)
     xt = x(t)
     lhs = mm * xt.diff(t, 2) + rr * xt.diff(t) + kk * xt
-    return Eq(lhs, force_expression(force))
+    return Eq(in_their_time(lhs, their_time(force)), force_expression(force))
 
 
 def laplace_equation(system: Oscillator | None = None, force: Any = None) -> Any:
@@ -246,6 +256,9 @@ def solve(system: Oscillator, x0: Any = 0, v0: Any = 0, force: Any = None) -> An
         ``x(0)`` and ``x'(0)`` (just before any impulse at ``t = 0``).
     force : Force (any class of ``oscillation.forcing.ELEMENTARY`` but Sampled), a sympy
         expression of t, or None
+        An expression may be in :data:`t` or in a student's own ``sympy.Symbol("t")``
+        (of any assumptions); the solution then comes back in that same symbol, so
+        that ``.subs(t, 1.0)`` and ``sympy.lambdify(t, ...)`` work with it.
 
     Returns
     -------
@@ -259,6 +272,12 @@ def solve(system: Oscillator, x0: Any = 0, v0: Any = 0, force: Any = None) -> An
         For a force that is neither a known class nor a sympy expression (strings too).
     ValueError
         For an expression with other symbols than ``t``, or without a Laplace transform.
+        For an expression in a ``t`` declared positive (or nonzero) that holds a
+        ``DiracDelta``: sympy makes ``DiracDelta(t)`` of such a ``t`` 0 as it is written,
+        so an impulse at ``t = 0`` has silently gone before ``solve`` sees the force,
+        and the rest may be wrong; use ``Symbol("t", real=True)`` or :data:`t`. (A
+        force that was only ``DiracDelta(t)`` arrives as 0, with no ``t`` left to
+        show it: that case cannot be detected.)
 
     Examples
     --------
@@ -274,14 +293,20 @@ def solve(system: Oscillator, x0: Any = 0, v0: Any = 0, force: Any = None) -> An
     Eq(x(t), t*sin(2*t))
     >>> solve(Oscillator(1, 0, 1), force=sympy.exp(-t))
     Eq(x(t), sin(t)/2 - cos(t)/2 + exp(-t)/2)
+    >>> theirs = sympy.Symbol("t")  # a student's own t: the solution is in it
+    >>> sol = solve(Oscillator(1, sympy.Rational(1, 4), 4), force=2 * sympy.sin(3 * theirs))
+    >>> round(float(sol.rhs.subs(theirs, 1.0)), 12)
+    0.457114475943
     """
     system = check_system(system)
     x0 = check_number("x0", x0)
     v0 = check_number("v0", v0)
+    theirs = their_time(force)
     force = _check_force(force)
     plant = _plant(system)
     total = plant.free(to_exact_sympy(x0), to_exact_sympy(v0), t) + _forced(plant, force)
-    return Eq(x(t), _result(total, _all_exact(system, (x0, v0), force)), evaluate=False)
+    solution = Eq(x(t), _result(total, _all_exact(system, (x0, v0), force)), evaluate=False)
+    return in_their_time(solution, theirs)
 
 
 def _forced(plant: _Plant, force: Any) -> Any:
@@ -306,7 +331,8 @@ def lambdify_solution(solution: Any) -> Any:
     ----------
     solution : sympy.Eq or sympy.Expr
         ``Eq(x(t), ...)`` from :func:`solve`, or its right side: a function of
-        :data:`t` only.
+        :data:`t` only (or of a student's own ``Symbol("t")``, as :func:`solve` gives
+        for a force in it).
 
     Returns
     -------
@@ -331,10 +357,11 @@ def lambdify_solution(solution: Any) -> Any:
     import numpy as np
 
     expr = solution.rhs if isinstance(solution, sympy.Eq) else solution
-    if expr.free_symbols - {t}:
+    time = their_time(expr) or t  # a solution in a student's own t is in that t
+    if expr.free_symbols - {time}:
         raise ValueError(f"solution must be a function of t only, got {expr}")
     expr = expr.replace(Heaviside, lambda arg, *rest: Heaviside(arg, 1))
-    fn = sympy.lambdify(t, expr, modules="numpy")
+    fn = sympy.lambdify(time, expr, modules="numpy")
 
     def evaluate(times: np.typing.ArrayLike) -> np.ndarray | np.float64:
         times = np.asarray(times, dtype=float)
