@@ -104,6 +104,11 @@ def _impulse_at(force, c):
     )
 
 
+def _mp(value) -> mpmath.mpf:
+    """A sympy number (or expression of numbers) as an mpmath number of 40 digits."""
+    return mpmath.mpf(str(sympy.N(value, 40)))
+
+
 def _num(expr, point) -> mpmath.mpf:
     return mpmath.mpf(sympy.N(expr.subs(t, point), 50))
 
@@ -561,6 +566,63 @@ def test_peak_amplitude_limits():
     peak = sym.peak_amplitude(Oscillator(1, 3, 4), 2)
     grid = np.linspace(0, 10, 100001)
     assert float(peak) == pytest.approx((2 / np.hypot(4 - grid**2, 3 * grid)).max(), rel=1e-12)
+
+
+@pytest.mark.parametrize("kind", ["cos", "sin"])
+def test_general_steady_state_of_either_kind(kind):
+    """steady_state(kind=...) is the general particular solution of m x'' + r x' + k x =
+    F_0 cos/sin(omega t): the hand formula F_0 (D cos/sin + r w sin/-cos)/(D^2 + r^2 w^2),
+    D = k - m w^2, at numbers (mpmath, 30 digits), and its residual is 0."""
+    w = sym.omega
+    xs = sym.steady_state(kind=kind)
+    wave = cos if kind == "cos" else sin
+    residual = m * xs.diff(t, 2) + r * xs.diff(t) + k * xs - sym.F_0 * wave(w * t)
+    for values in ({m: 1, r: Rational(1, 4), k: 4, w: 3}, {m: 2, r: 3, k: 1, w: Rational(1, 2)}):
+        values = {**values, sym.F_0: Rational(3, 2)}
+        with mpmath.workdps(30):
+            mm, rr, kk, ww, f0 = (_mp(values[v]) for v in (m, r, k, w, sym.F_0))
+            de = kk - mm * ww**2
+            for tv in (Rational(1, 3), 2, 7):
+                c, s_ = mpmath.cos(ww * _mp(tv)), mpmath.sin(ww * _mp(tv))
+                top = de * c + rr * ww * s_ if kind == "cos" else de * s_ - rr * ww * c
+                hand = f0 * top / (de**2 + (rr * ww) ** 2)
+                assert abs(_mp(xs.subs(values).subs(t, tv)) - hand) < mpmath.mpf(10) ** -25
+                assert abs(_mp(residual.subs(values).subs(t, tv))) < mpmath.mpf(10) ** -25
+    # with a system, the force's kind (the same kind again is accepted)
+    system, force = Oscillator(1, Rational(1, 4), 4), Harmonic(2, 2, kind="sin")
+    assert sym.steady_state(system, force, kind="sin") == sym.steady_state(system, force)
+
+
+def test_steady_state_bad_kind():
+    with pytest.raises(ValueError, match="kind must be 'cos' or 'sin', got 'tan'"):
+        sym.steady_state(kind="tan")
+    with pytest.raises(ValueError, match="kind must be the force's kind 'cos', got 'sin'"):
+        sym.steady_state(Oscillator(1, 1, 1), Harmonic(1, 1), kind="sin")
+
+
+def test_phase_prints_as_atan2_and_stays_numeric():
+    """LaTeX (MathJax) reads atan2(y, x), not atan_2; the value is mpmath's arg H(i w) by
+    float(), lambdify (numpy and mpmath); it is sympy's atan2 of the same arguments."""
+    ph, ss = sym.phase(), sym.steady_state()
+    for expr in (ph, ss, sym.steady_state(kind="sin")):
+        text = sympy.latex(expr)
+        assert r"\operatorname{atan2}\left(- \omega r, k - m \omega^{2}\right)" in text
+        assert "atan}_{2}" not in text
+    assert str(ph) == "atan2(-omega*r, k - m*omega**2)"
+    assert ph == sympy.atan2(-r * sym.omega, k - m * sym.omega**2)
+    assert sympy.atan2(-r * sym.omega, k - m * sym.omega**2) - ph == 0
+    values = {m: 1, r: Rational(1, 4), k: 4, sym.omega: 3}
+    expected = mpmath.arg(1 / mpmath.mpc(4 - 9, mpmath.mpf(1) / 4 * 3))  # -2.9927
+    assert float(ph.subs(values)) == pytest.approx(float(expected), rel=1e-15)
+    f = sympy.lambdify((m, r, k, sym.omega), ph, modules="numpy")
+    assert f(1.0, 0.25, 4.0, np.array([3.0]))[0] == pytest.approx(float(expected), rel=1e-15)
+    g = sympy.lambdify((m, r, k, sym.omega), ph, modules="mpmath")
+    with mpmath.workdps(40):
+        precise = mpmath.arg(1 / mpmath.mpc(4 - 9, mpmath.mpf(1) / 4 * 3))
+        assert abs(g(1, mpmath.mpf(1) / 4, 4, 3) - precise) < mpmath.mpf(10) ** -35
+    assert sympy.diff(ph, r).subs(values) == sympy.diff(sympy.atan2(-r * 3, 4 - 9), r).subs(
+        r, Rational(1, 4)
+    )
 
 
 @pytest.mark.slow

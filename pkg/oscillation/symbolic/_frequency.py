@@ -9,7 +9,7 @@ from __future__ import annotations
 from typing import Any
 
 import sympy
-from sympy import Eq, Integer, atan2, cos, sin, sqrt
+from sympy import Eq, Integer, cos, sin, sqrt
 
 from .._force_check import check_harmonic
 from .._numbers import check_number, is_exact, to_exact_sympy, to_sympy_as_typed
@@ -18,6 +18,35 @@ from ..model import Oscillator, check_system
 from ._forces import _all_exact
 from ._plant import _parameters, _result
 from ._symbols import F_0, omega, t
+
+
+class atan2(sympy.atan2):  # lower case: the printers find it by the name "atan2"
+    r"""sympy's ``atan2``, printed in LaTeX as ``\operatorname{atan2}(y, x)``.
+
+    sympy's own prints ``\operatorname{atan}_{2}``, read as "atan, index 2". This one is
+    sympy's function in every other way: ``float()``, ``evalf``, ``lambdify`` (numpy's
+    ``arctan2``, mpmath's ``atan2``, found by the class name), derivatives, and it equals
+    (and cancels against) ``sympy.atan2`` of the same arguments.
+
+    Examples
+    --------
+    >>> y, x = sympy.symbols("y x", real=True)
+    >>> sympy.latex(atan2(y, x))
+    '\\operatorname{atan2}\\left(y, x\\right)'
+    >>> atan2(y, x) - sympy.atan2(y, x), float(atan2(-1, -5))
+    (0, -2.944197)
+    """
+
+    __hash__ = sympy.atan2.__hash__  # the class name is the same: so is the hash
+
+    def __eq__(self, other: object) -> bool:
+        if type(other) is sympy.atan2:  # sympy's own atan2 of the same arguments
+            return self.args == other.args
+        return super().__eq__(other)
+
+    def _latex(self, printer: Any) -> str:
+        y, x = (printer._print(v) for v in self.args)
+        return rf"\operatorname{{atan2}}\left({y}, {x}\right)"
 
 
 def _resonance_square(mm: Any, rr: Any, kk: Any) -> Any:
@@ -153,8 +182,16 @@ def amplitude_phase(system: Oscillator, force: Harmonic) -> tuple[Any, Any]:
     return _result(amplitude, exact_in), _result(angle, exact_in)
 
 
-def steady_state(system: Oscillator | None = None, force: Harmonic | None = None) -> Any:
-    """The steady state ``F0 |H(i w)| cos(w t + arg H(i w))`` (``sin`` for a sine force).
+def steady_state(
+    system: Oscillator | None = None,
+    force: Harmonic | None = None,
+    *,
+    kind: str | None = None,
+) -> Any:
+    """The steady state ``F0 |H(i w)| cos(w t + phi + arg H(i w))`` (``sin`` for a sine force).
+
+    ``arg H(i w)``, in ``[-pi, 0]``, is the lag behind the force, as
+    :attr:`oscillation.SteadyState.phase`; the wave is the force's own.
 
     Parameters
     ----------
@@ -163,11 +200,20 @@ def steady_state(system: Oscillator | None = None, force: Harmonic | None = None
         ``F_0, m, r, k, omega``.
     force : Harmonic or None
         The harmonic force (required with a system).
+    kind : {"cos", "sin"} or None, keyword-only
+        The wave of the general formula: ``F_0 cos(omega t)`` (the default) or
+        ``F_0 sin(omega t)``. With a force, its own kind is used (a different one given
+        here is an error).
 
     Returns
     -------
     sympy.Expr
         The steady state as an expression of :data:`t`.
+
+    Raises
+    ------
+    ValueError
+        For a ``kind`` other than "cos" and "sin", or one that is not the force's.
 
     Examples
     --------
@@ -178,9 +224,17 @@ def steady_state(system: Oscillator | None = None, force: Harmonic | None = None
     >>> steady_state()
     F_0*cos(omega*t + atan2(-omega*r, k - m*omega**2))/sqrt(k**2 - 2*k*m*omega**2
         + m**2*omega**4 + omega**2*r**2)
+    >>> steady_state(kind="sin")  # the general formula for F_0 sin(omega t)
+    F_0*sin(omega*t + atan2(-omega*r, k - m*omega**2))/sqrt(k**2 - 2*k*m*omega**2
+        + m**2*omega**4 + omega**2*r**2)
     """
-    if system is None:
-        return F_0 * magnitude() * cos(omega * t + phase())
+    if kind is not None and kind not in ("cos", "sin"):
+        raise ValueError(f"kind must be 'cos' or 'sin', got {kind!r}")
+    if system is None and force is None:
+        return F_0 * magnitude() * (cos if kind != "sin" else sin)(omega * t + phase())
+    force = check_harmonic(force)
+    if kind is not None and kind != force.kind:
+        raise ValueError(f"kind must be the force's kind {force.kind!r}, got {kind!r}")
     amplitude, angle = amplitude_phase(system, force)
     w = to_sympy_as_typed(force.omega)
     wave = cos if force.kind == "cos" else sin
