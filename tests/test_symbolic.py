@@ -419,6 +419,64 @@ def test_general_solution_specialised_matches_dsolve(damping, values):
         assert abs(_num(sol - ref, point)) < 1e-30
 
 
+FORCED_CASES = {  # (m, r, k) of each damping case, and omega (not w0 when undamped)
+    Damping.UNDERDAMPED: ((1, Rational(1, 4), 4), 3),
+    Damping.OVERDAMPED: ((2, 7, 3), Rational(3, 2)),
+    Damping.CRITICAL: ((2, 4, 2), Rational(1, 2)),
+    Damping.UNDAMPED: ((2, 0, 3), 1),
+}
+
+
+@pytest.mark.parametrize("kind", ["cos", "sin"])
+@pytest.mark.parametrize("damping", list(FORCED_CASES), ids=[c.name for c in FORCED_CASES])
+def test_forced_general_solution_is_the_numeric_response(damping, kind):
+    """general_solution(..., force="cos"/"sin") in m, r, k, x_0, v_0, F_0, omega, with numbers
+    put in and evaluated to 30 digits, is Oscillator.response (numeric closed forms) to
+    1e-12; a Harmonic with a phase puts in its own numbers."""
+    (mv, rv, kv), wv = FORCED_CASES[damping]
+    sol = sym.general_solution(damping, force=kind)
+    assert sol.lhs == x(t)
+    assert sol.rhs.free_symbols <= {m, r, k, x_0, v_0, sym.F_0, sym.omega, t}
+    assert sol.rhs.has(sym.F_0, sym.omega)
+    values = {m: mv, r: rv, k: kv, x_0: Rational(1, 2), v_0: -1, sym.F_0: 2, sym.omega: wv}
+    system = Oscillator(mv, rv, kv)
+    times = [0.0, 0.7, 3.0, 12.5]
+    expected = system.response(times, 0.5, -1.0, Harmonic(2, wv, kind=kind))
+    got = [float(sympy.N(sol.rhs.subs(values).subs(t, tv), 30)) for tv in times]
+    assert got == pytest.approx(expected, rel=0, abs=1e-12)
+    phased = Harmonic(2, wv, kind=kind, phase=Rational(7, 10))
+    sol = sym.general_solution(damping, Rational(1, 2), -1, force=phased)
+    assert not sol.rhs.has(sym.F_0, sym.omega, x_0, v_0)
+    expected = system.response(times, 0.5, -1.0, phased)
+    got = [float(sympy.N(sol.rhs.subs({m: mv, r: rv, k: kv}).subs(t, tv), 30)) for tv in times]
+    assert got == pytest.approx(expected, rel=0, abs=1e-12)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", ["cos", "sin"])
+@pytest.mark.parametrize("damping", list(FORCED_CASES), ids=[c.name for c in FORCED_CASES])
+def test_forced_general_solution_passes_checkodesol(damping, kind):
+    """sympy's checkodesol: the forced general solution solves m x'' + r x' + k x = F_0
+    cos/sin(omega t) (r = 2 sqrt(m k) in the critical case, 0 undamped), from x_0, v_0."""
+    sol = sym.general_solution(damping, force=kind)
+    rr = {Damping.UNDAMPED: 0, Damping.CRITICAL: 2 * sqrt(m * k)}.get(damping, r)
+    wave = cos if kind == "cos" else sin
+    xt = x(t)
+    ode = Eq(m * xt.diff(t, 2) + rr * xt.diff(t) + k * xt, sym.F_0 * wave(sym.omega * t))
+    assert checkodesol(ode, sol) == (True, 0)
+    assert sympy.simplify(sol.rhs.subs(t, 0) - x_0) == 0
+    assert sympy.simplify(sol.rhs.diff(t).subs(t, 0) - v_0) == 0
+
+
+def test_forced_general_solution_bad_input():
+    with pytest.raises(TypeError, match="force must be None, 'cos', 'sin'"):
+        sym.general_solution(Damping.UNDERDAMPED, force="tan")
+    with pytest.raises(TypeError, match="force must be None, 'cos', 'sin'"):
+        sym.general_solution(Damping.UNDERDAMPED, force=Step())
+    with pytest.raises(ValueError, match="in_d=True is the free motion's form"):
+        sym.general_solution(Damping.UNDERDAMPED, force="cos", in_d=True)
+
+
 def test_classify():
     for system in SYSTEMS.values():
         assert sym.classify(system.m, system.r, system.k) is system.damping

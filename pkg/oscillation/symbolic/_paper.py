@@ -6,16 +6,18 @@ only, so they are never turned into numeric functions here.
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 import sympy
 from sympy import Add, Eq, I, Integer, Symbol, cos, exp, sin, sqrt
 
 from .._numbers import check_number, sign, to_exact_sympy
+from ..forcing import Harmonic
 from ..model import Damping, Oscillator, check_system
 from ._forces import _pulse_expression, _pulse_transform
 from ._plant import TAU, _plant, _pulse_response, _tidy
-from ._symbols import a, d, eps, k, m, r, s, t, v_0, x, x_0
+from ._symbols import F_0, a, d, eps, k, m, omega, r, s, t, v_0, x, x_0
 
 
 def mass_from_discriminant() -> Any:
@@ -90,14 +92,60 @@ def _assemble(terms: list[tuple[Any, Any, Any, Any]], tidy: Any = None) -> Any:
     return total
 
 
+def _harmonic_parts(force: Any) -> tuple[Any, Any, Any]:
+    """``(w, c, s)`` with the force ``c cos(w t) + s sin(w t)``, exact; a ValueError else.
+
+    ``"cos"`` and ``"sin"`` are ``F_0 cos(omega t)`` and ``F_0 sin(omega t)``; a
+    :class:`~oscillation.Harmonic` gives its own numbers (its phase too).
+    """
+    if isinstance(force, str) and force in ("cos", "sin"):
+        return (omega, F_0, Integer(0)) if force == "cos" else (omega, Integer(0), F_0)
+    if not isinstance(force, Harmonic):
+        raise TypeError(
+            f"force must be None, 'cos', 'sin' (F_0 cos or sin of omega t) or a Harmonic, "
+            f"got {force!r}"
+        )
+    size, w, phi = (to_exact_sympy(v) for v in (force.amplitude, force.omega, force.phase))
+    if force.kind == "cos":  # cos(wt + p) = cos p cos wt - sin p sin wt
+        return w, size * cos(phi), -size * sin(phi)
+    return w, size * sin(phi), size * cos(phi)  # sin(wt + p) = sin p cos wt + cos p sin wt
+
+
+def _particular(damping: Damping, force: Any) -> tuple[Any, Any, Any]:
+    """The steady state of a harmonic force in ``m, r, k`` and its ``x(0)``, ``x'(0)``.
+
+    ``x_s = (c (D cos + r w sin) + s (D sin - r w cos)) / (D^2 + r^2 w^2)`` with
+    ``D = k - m w^2``; for the critical case ``r = 2 sqrt(m k)`` is put in (then the
+    denominator is ``(k + m w^2)^2``), for the undamped one ``r = 0``.
+    """
+    w, c, s_ = _harmonic_parts(force)
+    rr = {Damping.UNDAMPED: Integer(0), Damping.CRITICAL: 2 * sqrt(m * k)}.get(damping, r)
+    big_d = k - m * w**2
+    denominator = sympy.factor(sympy.expand(big_d**2 + rr**2 * w**2))
+    cos_part = (c * big_d - s_ * rr * w) / denominator
+    sin_part = (c * rr * w + s_ * big_d) / denominator
+    steady = cos_part * cos(w * t) + sin_part * sin(w * t)
+    return steady, cos_part, w * sin_part
+
+
+_START = (Symbol("x_start", real=True), Symbol("v_start", real=True))
+
+
+@functools.cache
+def _free_from(damping: Damping) -> Any:
+    """The free motion of the case from the initial state :data:`_START` (derived once)."""
+    return general_solution(damping, *_START).rhs
+
+
 def general_solution(
     damping: Damping,
     x0: Any = x_0,
     v0: Any = v_0,
     *,
+    force: Any = None,
     in_d: bool = False,
 ) -> Any:
-    """The free motion of each damping case in the symbols ``m, r, k, x_0, v_0``.
+    """The motion of each damping case in the symbols ``m, r, k, x_0, v_0`` (free or forced).
 
     Derived the paper's way: ``m`` is replaced by ``(r^2 - d)/(4k)``, the sign of
     ``d`` is assumed (``d > 0`` overdamped, ``d < 0`` underdamped), the equation is
@@ -107,19 +155,39 @@ def general_solution(
 
     Each formula holds in its own case only (never evaluate one outside it).
 
+    With a harmonic ``force`` it is the complete forced solution: the steady state
+    ``x_s`` (the particular solution of :func:`steady_state`, written with ``cos`` and
+    ``sin`` of ``omega t``) plus the free motion of the case from
+    ``(x0 - x_s(0), v0 - x_s'(0))``. In the critical case ``r = 2 sqrt(m k)`` is put in
+    the steady state too; the undamped formula holds for ``omega^2 != k/m`` only (at
+    resonance there is no steady state).
+
     Parameters
     ----------
     damping : Damping
     x0, v0 : sympy expression
         Initial values; default the symbols :data:`x_0`, :data:`v_0`.
+    force : None, "cos", "sin" or Harmonic, keyword-only
+        None for the free motion; ``"cos"`` or ``"sin"`` for the force
+        ``F_0 cos(omega t)`` or ``F_0 sin(omega t)`` in the symbols :data:`F_0` and
+        :data:`omega`; a :class:`~oscillation.Harmonic` puts in its own amplitude,
+        frequency and phase (its fields are numbers: ``Harmonic(F_0, omega)`` is
+        refused by :class:`~oscillation.Harmonic` itself).
     in_d : bool
         Return the intermediate form in ``d, r, k`` instead (for the critical case,
-        the limit in ``r, k``).
+        the limit in ``r, k``); for the free motion only.
 
     Returns
     -------
     sympy.Eq
         ``Eq(x(t), ...)``.
+
+    Raises
+    ------
+    TypeError
+        For a ``damping`` that is not a Damping, or a force that is none of the above.
+    ValueError
+        For ``in_d=True`` with a force.
 
     Examples
     --------
@@ -127,9 +195,17 @@ def general_solution(
     Eq(x(t), x_0*cos(sqrt(k)*t/sqrt(m)))
     >>> general_solution(Damping.CRITICAL, v0=0, in_d=True)
     Eq(x(t), x_0*(2*k*t + r)*exp(-2*k*t/r)/r)
+    >>> general_solution(Damping.UNDAMPED, 0, 0, force="cos")  # from rest, omega != w0
+    Eq(x(t), F_0*cos(omega*t)/(k - m*omega**2) - F_0*cos(sqrt(k)*t/sqrt(m))/(k - m*omega**2))
     """
     if not isinstance(damping, Damping):
         raise TypeError(f"damping must be a Damping, got {damping!r}")
+    if force is not None:
+        if in_d:
+            raise ValueError("in_d=True is the free motion's form: give no force with it")
+        steady, xs0, vs0 = _particular(damping, force)
+        free = _free_from(damping).xreplace({_START[0]: x0 - xs0, _START[1]: v0 - vs0})
+        return Eq(x(t), free + steady)
     if damping is Damping.UNDAMPED:
         w0 = sqrt(k / m)
         return Eq(x(t), x0 * cos(w0 * t) + v0 / w0 * sin(w0 * t))
