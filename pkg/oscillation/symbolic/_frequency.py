@@ -191,7 +191,8 @@ def steady_state(
     """The steady state ``F0 |H(i w)| cos(w t + phi + arg H(i w))`` (``sin`` for a sine force).
 
     ``arg H(i w)``, in ``[-pi, 0]``, is the lag behind the force, as
-    :attr:`oscillation.SteadyState.phase`; the wave is the force's own.
+    ``SteadyState.phase`` (:class:`oscillation.response.SteadyState`); the wave is the
+    force's own.
 
     Parameters
     ----------
