@@ -104,6 +104,11 @@ def _impulse_at(force, c):
     )
 
 
+def _mp(value) -> mpmath.mpf:
+    """A sympy number (or expression of numbers) as an mpmath number of 40 digits."""
+    return mpmath.mpf(str(sympy.N(value, 40)))
+
+
 def _num(expr, point) -> mpmath.mpf:
     return mpmath.mpf(sympy.N(expr.subs(t, point), 50))
 
@@ -414,6 +419,64 @@ def test_general_solution_specialised_matches_dsolve(damping, values):
         assert abs(_num(sol - ref, point)) < 1e-30
 
 
+FORCED_CASES = {  # (m, r, k) of each damping case, and omega (not w0 when undamped)
+    Damping.UNDERDAMPED: ((1, Rational(1, 4), 4), 3),
+    Damping.OVERDAMPED: ((2, 7, 3), Rational(3, 2)),
+    Damping.CRITICAL: ((2, 4, 2), Rational(1, 2)),
+    Damping.UNDAMPED: ((2, 0, 3), 1),
+}
+
+
+@pytest.mark.parametrize("kind", ["cos", "sin"])
+@pytest.mark.parametrize("damping", list(FORCED_CASES), ids=[c.name for c in FORCED_CASES])
+def test_forced_general_solution_is_the_numeric_response(damping, kind):
+    """general_solution(..., force="cos"/"sin") in m, r, k, x_0, v_0, F_0, omega, with numbers
+    put in and evaluated to 30 digits, is Oscillator.response (numeric closed forms) to
+    1e-12; a Harmonic with a phase puts in its own numbers."""
+    (mv, rv, kv), wv = FORCED_CASES[damping]
+    sol = sym.general_solution(damping, force=kind)
+    assert sol.lhs == x(t)
+    assert sol.rhs.free_symbols <= {m, r, k, x_0, v_0, sym.F_0, sym.omega, t}
+    assert sol.rhs.has(sym.F_0, sym.omega)
+    values = {m: mv, r: rv, k: kv, x_0: Rational(1, 2), v_0: -1, sym.F_0: 2, sym.omega: wv}
+    system = Oscillator(mv, rv, kv)
+    times = [0.0, 0.7, 3.0, 12.5]
+    expected = system.response(times, 0.5, -1.0, Harmonic(2, wv, kind=kind))
+    got = [float(sympy.N(sol.rhs.subs(values).subs(t, tv), 30)) for tv in times]
+    assert got == pytest.approx(expected, rel=0, abs=1e-12)
+    phased = Harmonic(2, wv, kind=kind, phase=Rational(7, 10))
+    sol = sym.general_solution(damping, Rational(1, 2), -1, force=phased)
+    assert not sol.rhs.has(sym.F_0, sym.omega, x_0, v_0)
+    expected = system.response(times, 0.5, -1.0, phased)
+    got = [float(sympy.N(sol.rhs.subs({m: mv, r: rv, k: kv}).subs(t, tv), 30)) for tv in times]
+    assert got == pytest.approx(expected, rel=0, abs=1e-12)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", ["cos", "sin"])
+@pytest.mark.parametrize("damping", list(FORCED_CASES), ids=[c.name for c in FORCED_CASES])
+def test_forced_general_solution_passes_checkodesol(damping, kind):
+    """sympy's checkodesol: the forced general solution solves m x'' + r x' + k x = F_0
+    cos/sin(omega t) (r = 2 sqrt(m k) in the critical case, 0 undamped), from x_0, v_0."""
+    sol = sym.general_solution(damping, force=kind)
+    rr = {Damping.UNDAMPED: 0, Damping.CRITICAL: 2 * sqrt(m * k)}.get(damping, r)
+    wave = cos if kind == "cos" else sin
+    xt = x(t)
+    ode = Eq(m * xt.diff(t, 2) + rr * xt.diff(t) + k * xt, sym.F_0 * wave(sym.omega * t))
+    assert checkodesol(ode, sol) == (True, 0)
+    assert sympy.simplify(sol.rhs.subs(t, 0) - x_0) == 0
+    assert sympy.simplify(sol.rhs.diff(t).subs(t, 0) - v_0) == 0
+
+
+def test_forced_general_solution_bad_input():
+    with pytest.raises(TypeError, match="force must be None, 'cos', 'sin'"):
+        sym.general_solution(Damping.UNDERDAMPED, force="tan")
+    with pytest.raises(TypeError, match="force must be None, 'cos', 'sin'"):
+        sym.general_solution(Damping.UNDERDAMPED, force=Step())
+    with pytest.raises(ValueError, match="in_d=True is the free motion's form"):
+        sym.general_solution(Damping.UNDERDAMPED, force="cos", in_d=True)
+
+
 def test_classify():
     for system in SYSTEMS.values():
         assert sym.classify(system.m, system.r, system.k) is system.damping
@@ -561,6 +624,63 @@ def test_peak_amplitude_limits():
     peak = sym.peak_amplitude(Oscillator(1, 3, 4), 2)
     grid = np.linspace(0, 10, 100001)
     assert float(peak) == pytest.approx((2 / np.hypot(4 - grid**2, 3 * grid)).max(), rel=1e-12)
+
+
+@pytest.mark.parametrize("kind", ["cos", "sin"])
+def test_general_steady_state_of_either_kind(kind):
+    """steady_state(kind=...) is the general particular solution of m x'' + r x' + k x =
+    F_0 cos/sin(omega t): the hand formula F_0 (D cos/sin + r w sin/-cos)/(D^2 + r^2 w^2),
+    D = k - m w^2, at numbers (mpmath, 30 digits), and its residual is 0."""
+    w = sym.omega
+    xs = sym.steady_state(kind=kind)
+    wave = cos if kind == "cos" else sin
+    residual = m * xs.diff(t, 2) + r * xs.diff(t) + k * xs - sym.F_0 * wave(w * t)
+    for values in ({m: 1, r: Rational(1, 4), k: 4, w: 3}, {m: 2, r: 3, k: 1, w: Rational(1, 2)}):
+        values = {**values, sym.F_0: Rational(3, 2)}
+        with mpmath.workdps(30):
+            mm, rr, kk, ww, f0 = (_mp(values[v]) for v in (m, r, k, w, sym.F_0))
+            de = kk - mm * ww**2
+            for tv in (Rational(1, 3), 2, 7):
+                c, s_ = mpmath.cos(ww * _mp(tv)), mpmath.sin(ww * _mp(tv))
+                top = de * c + rr * ww * s_ if kind == "cos" else de * s_ - rr * ww * c
+                hand = f0 * top / (de**2 + (rr * ww) ** 2)
+                assert abs(_mp(xs.subs(values).subs(t, tv)) - hand) < mpmath.mpf(10) ** -25
+                assert abs(_mp(residual.subs(values).subs(t, tv))) < mpmath.mpf(10) ** -25
+    # with a system, the force's kind (the same kind again is accepted)
+    system, force = Oscillator(1, Rational(1, 4), 4), Harmonic(2, 2, kind="sin")
+    assert sym.steady_state(system, force, kind="sin") == sym.steady_state(system, force)
+
+
+def test_steady_state_bad_kind():
+    with pytest.raises(ValueError, match="kind must be 'cos' or 'sin', got 'tan'"):
+        sym.steady_state(kind="tan")
+    with pytest.raises(ValueError, match="kind must be the force's kind 'cos', got 'sin'"):
+        sym.steady_state(Oscillator(1, 1, 1), Harmonic(1, 1), kind="sin")
+
+
+def test_phase_prints_as_atan2_and_stays_numeric():
+    """LaTeX (MathJax) reads atan2(y, x), not atan_2; the value is mpmath's arg H(i w) by
+    float(), lambdify (numpy and mpmath); it is sympy's atan2 of the same arguments."""
+    ph, ss = sym.phase(), sym.steady_state()
+    for expr in (ph, ss, sym.steady_state(kind="sin")):
+        text = sympy.latex(expr)
+        assert r"\operatorname{atan2}\left(- \omega r, k - m \omega^{2}\right)" in text
+        assert "atan}_{2}" not in text
+    assert str(ph) == "atan2(-omega*r, k - m*omega**2)"
+    assert ph == sympy.atan2(-r * sym.omega, k - m * sym.omega**2)
+    assert sympy.atan2(-r * sym.omega, k - m * sym.omega**2) - ph == 0
+    values = {m: 1, r: Rational(1, 4), k: 4, sym.omega: 3}
+    expected = mpmath.arg(1 / mpmath.mpc(4 - 9, mpmath.mpf(1) / 4 * 3))  # -2.9927
+    assert float(ph.subs(values)) == pytest.approx(float(expected), rel=1e-15)
+    f = sympy.lambdify((m, r, k, sym.omega), ph, modules="numpy")
+    assert f(1.0, 0.25, 4.0, np.array([3.0]))[0] == pytest.approx(float(expected), rel=1e-15)
+    g = sympy.lambdify((m, r, k, sym.omega), ph, modules="mpmath")
+    with mpmath.workdps(40):
+        precise = mpmath.arg(1 / mpmath.mpc(4 - 9, mpmath.mpf(1) / 4 * 3))
+        assert abs(g(1, mpmath.mpf(1) / 4, 4, 3) - precise) < mpmath.mpf(10) ** -35
+    assert sympy.diff(ph, r).subs(values) == sympy.diff(sympy.atan2(-r * 3, 4 - 9), r).subs(
+        r, Rational(1, 4)
+    )
 
 
 @pytest.mark.slow
@@ -865,12 +985,77 @@ def test_float_phase_gives_floats_close_to_the_numeric_layer():
     ids=["plain", "positive", "real"],
 )
 def test_a_students_own_t_is_the_time(theirs):
+    """The force is read in the package's t, and the result comes back in theirs."""
     system = Oscillator(1, 1, 1)
     force = sympy.sin(theirs) + theirs * sympy.exp(-theirs)
     ours = sin(t) + t * exp(-t)
-    assert system.equation(force) == system.equation(ours)
-    assert system.solve(x0=1, force=force) == system.solve(x0=1, force=ours)
-    assert checkodesol(system.equation(ours), system.solve(x0=1, force=force)) == (True, 0)
+    back = {theirs: t}
+    assert system.equation(force).xreplace(back) == system.equation(ours)
+    assert system.solve(x0=1, force=force).xreplace(back) == system.solve(x0=1, force=ours)
+    assert checkodesol(system.equation(force), system.solve(x0=1, force=force)) == (True, 0)
+
+
+@pytest.mark.parametrize(
+    "theirs",
+    [sympy.Symbol("t"), sympy.Symbol("t", positive=True), sympy.Symbol("t", real=True)],
+    ids=["plain", "positive", "real"],
+)
+def test_a_students_t_comes_back(theirs):
+    """The issue's homework: solve() and equation() answer in the student's own t, so that
+    subs(t, 1.0), float() and lambdify(t, ...) work; the values are the numeric layer's."""
+    system = Oscillator(1, Rational(1, 4), 4)
+    sol = system.solve(force=2 * sympy.sin(3 * theirs))
+    assert sol.free_symbols == {theirs}
+    assert sol.lhs == x(theirs)
+    times = [0.3, 1.0, 4.5]
+    expected = system.response(times, force=Harmonic(2, 3, kind="sin"))  # numeric closed form
+    got = [float(sol.rhs.subs(theirs, tv)) for tv in times]
+    assert got == pytest.approx(expected, rel=0, abs=1e-12)
+    f = sympy.lambdify(theirs, sol.rhs, modules="mpmath")
+    assert [float(f(mpmath.mpf(tv))) for tv in times] == pytest.approx(expected, abs=1e-12)
+    assert sym.lambdify_solution(sol)(times) == pytest.approx(expected, abs=1e-12)
+    eq = system.equation(2 * sympy.sin(3 * theirs))
+    assert eq.free_symbols == {theirs}
+    assert eq.lhs.has(sympy.Derivative(x(theirs), (theirs, 2)))
+    assert sym.force_expression(2 * sympy.sin(3 * theirs)) == 2 * sympy.sin(3 * theirs)
+    # with a force in the package's own t, nothing changes
+    assert system.solve(force=2 * sin(3 * t)).free_symbols == {t}
+
+
+@pytest.mark.parametrize(
+    "force",
+    [
+        lambda v: 3 * sympy.sin(v) + DiracDelta(v) + DiracDelta(v - 1),
+        lambda v: DiracDelta(v - 1),
+        lambda v: sympy.sin(v) * DiracDelta(v - 2, 1),
+    ],
+)
+@pytest.mark.parametrize("declared", [{"positive": True}, {"nonzero": True, "real": True}])
+def test_a_positive_t_with_a_dirac_delta_is_refused(force, declared):
+    """sympy makes DiracDelta(t) 0 for a positive t before we see it: refused, said why."""
+    theirs = sympy.Symbol("t", **declared)
+    assert DiracDelta(theirs) == 0  # the trap itself, in sympy
+    system = Oscillator(1, 1, 1)
+    for call in (system.solve, system.equation, sym.force_expression):
+        with pytest.raises(
+            ValueError, match=r"declared .*DiracDelta\(t\) is already 0.*real=True"
+        ):
+            call(force=force(theirs))
+
+
+def test_a_real_students_t_keeps_its_impulse_at_zero():
+    """With a real (not positive) t of their own the blow at 0 acts: x = e^{-t/2} ... from
+    rest is the free motion from (0, 1/m), checked by sympy's dsolve."""
+    theirs = sympy.Symbol("t", real=True)
+    system = Oscillator(1, 1, 1)
+    sol = system.solve(force=DiracDelta(theirs))
+    free = sympy.dsolve(
+        system.equation().xreplace({t: theirs}),
+        x(theirs),
+        ics={x(0): 0, x(theirs).diff(theirs).subs(theirs, 0): 1},
+    )
+    for tv in (Rational(1, 2), 3):
+        assert abs(_num(sol.rhs.subs(theirs, tv) - free.rhs.subs(theirs, tv), 0)) < 1e-30
 
 
 def test_other_symbols_are_still_refused():
@@ -889,6 +1074,43 @@ def test_star_import_binds_no_symbols():
     assert osc.t is t
     assert osc.s is s
     assert osc.omega is sym.omega
+
+
+SYMBOL_NAMES = [
+    "t",
+    "s",
+    "omega",
+    "x",
+    "X",
+    "F",
+    "m",
+    "r",
+    "k",
+    "x_0",
+    "v_0",
+    "d",
+    "F_0",
+    "eps",
+    "a",
+]
+
+
+def test_symbolic_star_import_leaves_a_students_variables_alone():
+    """``from oscillation.symbolic import *`` binds the functions, not t, m, r, k, ...;
+    the symbols stay importable by name."""
+    namespace: dict = {name: f"the student's {name}" for name in SYMBOL_NAMES}
+    exec("from oscillation.symbolic import *", namespace)
+    for name in SYMBOL_NAMES:
+        assert namespace[name] == f"the student's {name}", name
+        assert name not in sym.__all__
+    assert namespace["solve"] is sym.solve
+    assert namespace["general_solution"] is sym.general_solution
+    exec("from oscillation.symbolic import t, m, omega", namespace)
+    assert namespace["t"] is t
+    assert namespace["m"] is m
+    assert namespace["t"].is_real
+    assert namespace["t"].is_positive is None
+    assert namespace["omega"] is sym.omega
 
 
 @pytest.mark.parametrize("params", [(1, 0, 4), (1, 0.5, 4), (1, 4, 4), (1, 5, 1)])

@@ -107,7 +107,8 @@ def _slow_amplitude(system: Oscillator, force: Harmonic, t: np.ndarray) -> np.nd
         secular = f0 * t / (2 * m * w0) * np.exp(1j * (phi - math.pi / 2))
         return secular + 1j * f0 * math.sin(phi) / (2 * m * w0**2)
     steady = system.steady_state(force)
-    big_x = steady.amplitude * np.exp(1j * steady.phase)  # x_ss = Re(X e^{iωt})
+    theta = float(force.phase) - (math.pi / 2 if force.kind == "sin" else 0.0)
+    big_x = steady.amplitude * np.exp(1j * (steady.phase + theta))  # x_ss = Re(X e^{iωt})
     a, wd = r / (2 * m), system.damped_frequency
     c = -big_x.real  # the transient starts at -x_ss(0) with velocity -x_ss'(0)
     b = c - 1j * (w * big_x.imag + a * c) / wd

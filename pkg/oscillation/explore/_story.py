@@ -325,16 +325,11 @@ def readout(
             lines.append("no steady state: undamped and driven at ω₀, x grows like t sin(ωt)")
         else:
             name = "A = F₀ |H(iω)|" if force.kind == "cos" else "A"
-            lines.append(f"steady state: {name} = {_g(ss.amplitude)} m, φ = {_phase(ss, force)}")
+            phase = f"arg H(iω) = {_g(ss.phase)} rad"
+            lines.append(f"steady state: {name} = {_g(ss.amplitude)} m, φ = {phase}")
     if story.kind == "pulse" and pulse_error is not None:
         lines.append(
             f"pulse of width ε = {_g(values['width'])} s against the blow "
             f"{_g(story.strength)} δ(t − {_g(story.at)}): max |x_ε − x_δ| = {_g(pulse_error)} m"
         )
     return lines
-
-
-def _phase(ss: Any, force: Harmonic) -> str:
-    if force.kind == "cos":
-        return f"arg H(iω) = {_g(ss.phase)} rad"
-    return f"arg H(iω) − π/2 = {_g(ss.phase)} rad"

@@ -235,10 +235,10 @@ def plot_steady_state(
     ax.plot(tt, ss(tt), linewidth=2.4, label="steady-state response", **line_style(0))
     # Mark the lag: from a crest of the input to the next crest of the response.
     # The input is F0 cos(w t + theta) with theta = phase (minus pi/2 for a sine), the
-    # response lags it by arg H(i w) = ss.phase - theta.
+    # response lags it by arg H(i w) = ss.phase.
     w = float(force.omega)
     theta = float(force.phase) - (0.0 if force.kind == "cos" else math.pi / 2)
-    arg_h = float(ss.phase) - theta
+    arg_h = float(ss.phase)
     period = 2 * math.pi / w
     crest = (-theta / w) + period * math.ceil((tt[0] + theta / w) / period)
     lag = -arg_h / w
