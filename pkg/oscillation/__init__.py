@@ -23,7 +23,7 @@ from . import forcing as _forcing
 from .forcing import *  # noqa: F403  (the force classes: forcing.__all__)
 from .model import Damping, NearCriticalWarning, Oscillator
 
-__version__ = "0.2.0"
+__version__ = "0.4.0"
 
 __all__ = ["Damping", "NearCriticalWarning", "Oscillator", *_forcing.__all__]
 # t, s and omega (the sympy symbols) are attributes, not in __all__: ``from oscillation

@@ -7,7 +7,7 @@ with scipy's ``solve_ivp``, DOP853, ``rtol=1e-10``).
 How the numbers are kept:
 
 - The free motion ``X phi0 + V phi1``, the step response ``Psi / m`` and the ramp
-  response ``Psi2 / m`` are the stable basis functions of :mod:`oscillation._kernel`
+  response ``Psi2 / m`` are the stable basis functions of ``_kernel``
   (the case decided by the exact sign of ``d = r^2 - 4 m k`` only).
 - A pulse is never two subtracted steps: after the pulse the motion is free motion
   from the state it left, ``(strength/(width m)) (Psi(width), phi1(width))``. The

@@ -1,7 +1,7 @@
 """Exact responses to piecewise-linear forces: :class:`~oscillation.Sampled`, sums of steps.
 
-numpy only; :func:`oscillation.response.response` calls :func:`piecewise` and
-:func:`sampled_pieces`. A piecewise-linear force
+numpy only; :func:`oscillation.response.response` calls ``piecewise`` and
+``sampled_pieces``. A piecewise-linear force
 is given by knots ``T_0 < T_1 < ... < T_{n-1}`` and, on each piece
 ``[T_j, T_{j+1})``, ``f(T_j + tau) = f_j + s_j tau`` (the last piece lasts for ever:
 ``f = s = 0`` after a sampled force, the total height after a sum of steps). From rest
@@ -13,7 +13,7 @@ at ``T_0``, the state ``(X_j, V_j)`` at each knot is carried to the next exactly
 with ``h = T_{j+1} - T_j``, and between knots the same formulas with ``tau`` for ``h``
 give ``x(t)``, ``x'(t)`` from the piece's start state. ``phi0``, ``phi1``, ``Psi``
 (the step response times ``m``) and ``Psi2`` (its integral, the ramp response times
-``m``) are the stable basis functions of :mod:`oscillation._kernel`.
+``m``) are the stable basis functions of ``_kernel``.
 
 That form is the accurate one on short pieces (narrow pulses). On a long piece (``h
 rate > 1``, :func:`settling_rate`: ``w0``, or the slow root ``|s1|`` when overdamped) a

@@ -61,7 +61,7 @@ def animation_figure(
 ) -> Figure:
     """A figure for an animation: ``figsize`` above a blank band for the video's controls.
 
-    The figure is :func:`controls_band` taller than ``figsize``; its constrained layout
+    The figure is ``controls_band`` taller than ``figsize``; its constrained layout
     places every Axes, label and title in the ``figsize`` part above the band, so no
     label is clipped at the frame's edge or covered by the player's controls. The
     :class:`~oscillation.animation.Animation` runs the layout once and then fixes it.

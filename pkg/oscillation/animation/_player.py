@@ -556,7 +556,7 @@ class Animation:
             Playback rate (default :attr:`fps`).
         progress : bool, optional
             Show a progress bar (tqdm, on standard error). By default it is shown for
-            more than :data:`PROGRESS_FRAMES` frames when standard error is a terminal.
+            more than ``PROGRESS_FRAMES`` (20) frames when standard error is a terminal.
 
         Returns
         -------

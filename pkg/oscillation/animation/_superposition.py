@@ -140,7 +140,7 @@ def blows(
     count : int
         The number of blows, one per frame.
     span, t_max
-        As for :func:`plot_blows`.
+        As for :func:`oscillation.plots.plot_blows`.
     %(animation_keywords)s
 
     Returns
