@@ -16,7 +16,7 @@ give ``x(t)``, ``x'(t)`` from the piece's start state. ``phi0``, ``phi1``, ``Psi
 ``m``) are the stable basis functions of ``_kernel``.
 
 That form is the accurate one on short pieces (narrow pulses). On a long piece (``h
-rate > 1``, :func:`settling_rate`: ``w0``, or the slow root ``|s1|`` when overdamped) a
+rate > 1``, ``settling_rate``: ``w0``, or the slow root ``|s1|`` when overdamped) a
 slowly varying force leaves the system next to its quasi-static state, where the terms
 above (``w0 X ~ f/(m w0)``) cancel to a small ``x'`` and their phase errors
 (``w0 tau`` large) would be amplified. There the particular solution is exact and
