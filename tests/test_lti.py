@@ -89,6 +89,7 @@ def test_state_space_has_the_states_x_and_v(params):
     by_hand = _physical_ss(m, r, k)
     for name in "ABCD":
         assert np.array_equal(getattr(ss, name), getattr(by_hand, name)), name
+    assert (ss.input_labels, ss.output_labels, ss.state_labels) == (["f"], ["x"], ["x", "v"])
     t = np.linspace(0, 10, 201)
     initial = control.initial_response(ss, t, X0=[1.5, -0.5])  # python-control's own solver
     assert np.allclose(initial.outputs, system.response(t, x0=1.5, v0=-0.5), atol=1e-8)

@@ -23,7 +23,8 @@ def to_control(system: Oscillator, form: str = "tf") -> Any:
         ``"tf"``: the transfer function ``1 / (m s^2 + r s + k)``; ``"ss"``: the state-space
         model with the states a student writes, ``(x, v)``: ``A = [[0, 1], [-k/m, -r/m]]``,
         ``B = [[0], [1/m]]``, ``C = [[1, 0]]``, ``D = [[0]]`` (``control.ss`` of the
-        transfer function would give a canonical form with other states).
+        transfer function would give a canonical form with other states); the input is
+        named ``f``, the output ``x`` and the states ``x`` and ``v``.
 
     Returns
     -------
@@ -54,7 +55,7 @@ def to_control(system: Oscillator, form: str = "tf") -> Any:
     import control
 
     if form == "ss":
-        return control.StateSpace(
-            [[0.0, 1.0], [-k / m, -r / m]], [[0.0], [1.0 / m]], [[1.0, 0.0]], [[0.0]]
-        )
+        a, b = [[0.0, 1.0], [-k / m, -r / m]], [[0.0], [1.0 / m]]
+        names = {"inputs": ["f"], "outputs": ["x"], "states": ["x", "v"]}
+        return control.StateSpace(a, b, [[1.0, 0.0]], [[0.0]], **names)
     return control.TransferFunction([1.0], [m, r, k])
