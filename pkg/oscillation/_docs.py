@@ -140,6 +140,25 @@ Returns
 -------
 Axes
     ``ax``, or the new axes, with the curves drawn.""",
+    # -- the explorers' builders (``%(t_default)s``: the story's time span) -----------
+    "explorer_x0_v0": """\
+x0, v0 : float
+    The starting initial state.""",
+    "explorer_t": """\
+t : float or (0, T), optional
+    The time span (default %(t_default)s).""",
+    "explorer_ranges": """\
+ranges : dict of str to (min, max), optional
+    Slider ranges to use instead of those chosen from the starting values.""",
+    "explorer_grid": """\
+num : int
+    Points on the time grid.
+debounce : float
+    Seconds between updates while a slider is dragged.
+
+Returns
+-------
+Explorer""",
     # -- the animations' classes: their handles, given by keyword ------------------
     "animation_handles": """\
 Its constructor is :class:`Animation`'s, the handles below given by keyword.

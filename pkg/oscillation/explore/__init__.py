@@ -40,6 +40,7 @@ import math
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
+from .._docs import fill
 from ..forcing import Force, Harmonic, Impulse, Pulse
 from ..model import Oscillator
 from ._story import Story, forced_story, free_story, general_story, pulse_story
@@ -82,6 +83,7 @@ def _make(story: Story, ranges: Mapping[str, Any] | None, num: int, debounce: fl
     return _widget_module().Explorer(story, num=num, debounce=debounce)
 
 
+@fill(t_default="about three natural periods, rounded")
 def free(
     system: Oscillator | None = None,
     *,
@@ -99,21 +101,11 @@ def free(
     system : Oscillator, optional
         The starting oscillator (default ``Oscillator(1, 0.2, 1)``, the book's
         underdamped example).
-    x0, v0 : float
-        The starting initial state.
-    t : float or (0, T), optional
-        The time span (default about three natural periods, rounded).
-    ranges : dict of str to (min, max), optional
-        Slider ranges to use instead of those chosen from the starting values
-        (by default ``r`` runs from 0 to 1.25 times critical damping or more).
-    num : int
-        Points on the time grid.
-    debounce : float
-        Seconds between updates while a slider is dragged.
-
-    Returns
-    -------
-    Explorer
+    %(explorer_x0_v0)s
+    %(explorer_t)s
+    %(explorer_ranges)s
+        By default ``r`` runs from 0 to 1.25 times critical damping or more.
+    %(explorer_grid)s
 
     Examples
     --------
@@ -126,6 +118,7 @@ def free(
     return _make(free_story(system, x0, v0, t), ranges, num, debounce)
 
 
+@fill(t_default="``5 at`` rounded up, 15 when ``at == 0``")
 def pulse(
     system: Oscillator | None = None,
     *,
@@ -150,20 +143,10 @@ def pulse(
         The starting oscillator (default ``Oscillator(1, 3, 1)``, the book's chapter 4).
     strength, width, at : float
         The pulse's area, starting width and start (the paper's ``5 δ_ε(t − π)``).
-    x0, v0 : float
-        The starting initial state.
-    t : float or (0, T), optional
-        The time span (default ``5 at`` rounded up, 15 when ``at == 0``).
-    ranges : dict of str to (min, max), optional
-        Slider ranges to use instead of those chosen from the starting values.
-    num : int
-        Points on the time grid.
-    debounce : float
-        Seconds between updates while a slider is dragged.
-
-    Returns
-    -------
-    Explorer
+    %(explorer_x0_v0)s
+    %(explorer_t)s
+    %(explorer_ranges)s
+    %(explorer_grid)s
 
     Examples
     --------
@@ -178,6 +161,7 @@ def pulse(
     return _make(story, ranges, num, debounce)
 
 
+@fill(t_default="five decay times ``5 / a``, between 6 and 30 periods")
 def forced(
     system: Oscillator | None = None,
     *,
@@ -197,20 +181,10 @@ def forced(
         The starting oscillator (default ``Oscillator(1, 0.25, 4)``, the book's chapter 5).
     force : Harmonic, optional
         The starting force (default ``Harmonic(amplitude=2, omega=2)``).
-    x0, v0 : float
-        The starting initial state.
-    t : float or (0, T), optional
-        The time span (default five decay times ``5 / a``, between 6 and 30 periods).
-    ranges : dict of str to (min, max), optional
-        Slider ranges to use instead of those chosen from the starting values.
-    num : int
-        Points on the time grid.
-    debounce : float
-        Seconds between updates while a slider is dragged.
-
-    Returns
-    -------
-    Explorer
+    %(explorer_x0_v0)s
+    %(explorer_t)s
+    %(explorer_ranges)s
+    %(explorer_grid)s
 
     Examples
     --------
