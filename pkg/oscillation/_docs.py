@@ -122,6 +122,24 @@ t_max : float, optional
     "sympy_force": """\
 force : Force or sympy expression, optional
     The driving force (N): a force class, a sum of them, or a sympy expression in ``t``.""",
+    "delta_eps_at_width": """\
+at : number or sympy expression
+    The start ``a`` of the pulse (default the symbol :data:`a`).
+width : number or sympy expression
+    Its width ``eps > 0`` (default the symbol :data:`eps`).""",
+    "symbolic_system": """\
+system : Oscillator or None
+    The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.""",
+    "symbolic_mrk": """\
+m, r, k : number or sympy expression, optional
+    Replace the system's mass, damping or spring constant.""",
+    "symbolic_w": """\
+w : number or sympy expression
+    The angular frequency; default the symbol :data:`omega`.""",
+    "delta_eps_parameters": """\
+Parameters
+----------
+%(delta_eps_at_width)s""",
     # -- the pictures --------------------------------------------------------------
     "systems": """\
 systems : Oscillator or sequence of Oscillator

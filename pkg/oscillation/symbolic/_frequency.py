@@ -11,6 +11,7 @@ from typing import Any
 import sympy
 from sympy import Eq, Integer, cos, sin, sqrt
 
+from .._docs import fill
 from .._force_check import check_harmonic
 from .._numbers import check_number, is_exact, to_exact_sympy, to_sympy_as_typed
 from ..forcing import Harmonic
@@ -59,6 +60,7 @@ def _resonance_square(mm: Any, rr: Any, kk: Any) -> Any:
     return square
 
 
+@fill()
 def magnitude(
     system: Oscillator | None = None,
     *,
@@ -74,12 +76,9 @@ def magnitude(
 
     Parameters
     ----------
-    system : Oscillator or None
-        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
-    m, r, k : number or sympy expression, optional
-        Replace the system's mass, damping or spring constant.
-    w : number or sympy expression
-        The angular frequency; default the symbol :data:`omega`.
+    %(symbolic_system)s
+    %(symbolic_mrk)s
+    %(symbolic_w)s
 
     Returns
     -------
@@ -95,6 +94,7 @@ def magnitude(
     return 1 / sqrt(sympy.expand((kk - mm * w**2) ** 2 + rr**2 * w**2))
 
 
+@fill()
 def phase(
     system: Oscillator | None = None,
     *,
@@ -111,12 +111,9 @@ def phase(
 
     Parameters
     ----------
-    system : Oscillator or None
-        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
-    m, r, k : number or sympy expression, optional
-        Replace the system's mass, damping or spring constant.
-    w : number or sympy expression
-        The angular frequency; default the symbol :data:`omega`.
+    %(symbolic_system)s
+    %(symbolic_mrk)s
+    %(symbolic_w)s
 
     Returns
     -------
@@ -143,13 +140,13 @@ def phase(
     return atan2(-rr * w, kk - mm * w**2)
 
 
+@fill()
 def amplitude_phase(system: Oscillator, force: Harmonic) -> tuple[Any, Any]:
     """The steady-state amplitude ``F0 |H(i w)|`` and phase ``arg H(i w)`` of a harmonic force.
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
+    %(system)s
     force : Harmonic
         The force ``F0 cos(w t)`` (or ``F0 sin(w t)``).
 
@@ -245,6 +242,7 @@ def steady_state(
     return amplitude * wave(w * t + angle + shift)
 
 
+@fill()
 def resonance_frequency(
     system: Oscillator | None = None, *, m: Any = None, r: Any = None, k: Any = None
 ) -> Any:
@@ -256,10 +254,8 @@ def resonance_frequency(
 
     Parameters
     ----------
-    system : Oscillator or None
-        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
-    m, r, k : number or sympy expression, optional
-        Replace the system's mass, damping or spring constant.
+    %(symbolic_system)s
+    %(symbolic_mrk)s
 
     Returns
     -------
@@ -285,6 +281,7 @@ def resonance_frequency(
     return _result(sqrt(square), exact_in)
 
 
+@fill()
 def peak_amplitude(
     system: Oscillator | None = None,
     F0: Any = F_0,
@@ -301,12 +298,10 @@ def peak_amplitude(
 
     Parameters
     ----------
-    system : Oscillator or None
-        The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.
+    %(symbolic_system)s
     F0 : number or sympy expression
         The force amplitude (its sign does not matter); default the symbol :data:`F_0`.
-    m, r, k : number or sympy expression, optional
-        Replace the system's mass, damping or spring constant.
+    %(symbolic_mrk)s
 
     Returns
     -------

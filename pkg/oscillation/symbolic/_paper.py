@@ -12,6 +12,7 @@ from typing import Any
 import sympy
 from sympy import Add, Eq, I, Integer, Symbol, cos, exp, sin, sqrt
 
+from .._docs import fill
 from .._numbers import check_number, sign, to_exact_sympy
 from ..forcing import Harmonic
 from ..model import Damping, Oscillator, check_system
@@ -308,17 +309,18 @@ def _pulse_value(name: str, value: Any, **rule: bool) -> Any:
     return to_exact_sympy(check_number(name, value, **rule))
 
 
+def _pulse_span(at: Any, width: Any) -> tuple[Any, Any]:
+    """The start ``at >= 0`` and the width ``> 0`` of a pulse, each checked by ``_pulse_value``."""
+    return _pulse_value("at", at, nonnegative=True), _pulse_value("width", width, positive=True)
+
+
+@fill()
 def delta_eps(at: Any = a, width: Any = eps) -> Any:
     """The rectangular pulse ``delta_eps(t - a) = (u(t - a) - u(t - a - eps)) / eps``.
 
     The same expression as :func:`force_expression` gives for ``Pulse(at, width)``.
 
-    Parameters
-    ----------
-    at : number or sympy expression
-        The start ``a`` of the pulse (default the symbol :data:`a`).
-    width : number or sympy expression
-        Its width ``eps > 0`` (default the symbol :data:`eps`).
+    %(delta_eps_parameters)s
 
     Returns
     -------
@@ -332,19 +334,14 @@ def delta_eps(at: Any = a, width: Any = eps) -> Any:
     >>> delta_eps()
     (Heaviside(-a + t) - Heaviside(-a - epsilon + t))/epsilon
     """
-    at = _pulse_value("at", at, nonnegative=True)
-    return _pulse_expression(at, _pulse_value("width", width, positive=True), Integer(1))
+    return _pulse_expression(*_pulse_span(at, width), Integer(1))
 
 
+@fill()
 def delta_eps_area(at: Any = a, width: Any = eps) -> Any:
     """The area of :func:`delta_eps`: 1 for every ``a`` and ``eps``.
 
-    Parameters
-    ----------
-    at : number or sympy expression
-        The start ``a`` of the pulse (default the symbol :data:`a`).
-    width : number or sympy expression
-        Its width ``eps > 0`` (default the symbol :data:`eps`).
+    %(delta_eps_parameters)s
 
     Returns
     -------
@@ -356,23 +353,18 @@ def delta_eps_area(at: Any = a, width: Any = eps) -> Any:
     >>> delta_eps_area()
     1
     """
-    at = _pulse_value("at", at, nonnegative=True)
-    width = _pulse_value("width", width, positive=True)
+    at, width = _pulse_span(at, width)
     pulse = sympy.Piecewise((1 / width, (t >= at) & (t < at + width)), (0, True))
     return sympy.simplify(sympy.integrate(pulse, (t, at, at + width)))
 
 
+@fill()
 def delta_eps_transform(at: Any = a, width: Any = eps) -> Any:
     """The Laplace transform of :func:`delta_eps`: ``e^{-a s} (1 - e^{-eps s}) / (eps s)``.
 
     The same expression as :func:`force_transform` gives for ``Pulse(at, width)``.
 
-    Parameters
-    ----------
-    at : number or sympy expression
-        The start ``a`` of the pulse (default the symbol :data:`a`).
-    width : number or sympy expression
-        Its width ``eps > 0`` (default the symbol :data:`eps`).
+    %(delta_eps_parameters)s
 
     Returns
     -------
@@ -384,10 +376,10 @@ def delta_eps_transform(at: Any = a, width: Any = eps) -> Any:
     >>> delta_eps_transform()
     (1 - exp(-epsilon*s))*exp(-a*s)/(epsilon*s)
     """
-    at = _pulse_value("at", at, nonnegative=True)
-    return _pulse_transform(at, _pulse_value("width", width, positive=True), Integer(1))
+    return _pulse_transform(*_pulse_span(at, width), Integer(1))
 
 
+@fill()
 def delta_eps_response(
     system: Oscillator, at: Any = a, width: Any = eps, strength: Any = 1
 ) -> Any:
@@ -398,12 +390,8 @@ def delta_eps_response(
 
     Parameters
     ----------
-    system : Oscillator
-        The oscillator.
-    at : number or sympy expression
-        The start ``a`` of the pulse (default the symbol :data:`a`).
-    width : number or sympy expression
-        Its width ``eps > 0`` (default the symbol :data:`eps`).
+    %(system)s
+    %(delta_eps_at_width)s
     strength : number or sympy expression
         The pulse's area.
 
@@ -419,8 +407,7 @@ def delta_eps_response(
     -(1/2 - cos(t - 2)/2)*Heaviside(t - 2) - cos(t)/2 + 1/2
     """
     plant = _plant(check_system(system))
-    at = _pulse_value("at", at, nonnegative=True)
-    width = _pulse_value("width", width, positive=True)
+    at, width = _pulse_span(at, width)
     return _pulse_response(plant, at, width, _pulse_value("strength", strength))
 
 
