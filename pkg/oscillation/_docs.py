@@ -186,6 +186,15 @@ Attributes
     "curves_t": """\
 t : ndarray
     The time grid of the curves.""",
+    # -- the animations' methods: the frame they take, the animation of their examples --
+    "frame_index": """\
+i : int
+    The frame's index (negative counts from the end).""",
+    "animation_example": """\
+Examples
+--------
+>>> from oscillation import Oscillator, animation
+>>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)""",
     # -- the animations (``%(fps_key)s``: the builder's entry of the defaults table) --
     "animation_keywords": """\
 fps : float, optional

@@ -40,6 +40,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
+from .._docs import fill
 from .._optional import require
 from ._defaults import frame_rate
 
@@ -205,13 +206,11 @@ class Animation:
 
     # -- basic facts ------------------------------------------------------------------
     @property
+    @fill()
     def frame_count(self) -> int:
         """The number of frames.
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> anim.frame_count
         2
         """
@@ -221,13 +220,11 @@ class Animation:
         return self.frame_count
 
     @property
+    @fill()
     def size(self) -> tuple[int, int]:
         """``(width, height)`` of a frame in pixels.
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> anim.size  # 6.4 x 4 inches at 20 dpi, and the band for the video's controls
         (128, 124)
         """
@@ -239,18 +236,15 @@ class Animation:
         return f"<Animation: {self.frame_count} frames, {w}x{h} px, {self.fps:g} fps>"
 
     # -- rendering ------------------------------------------------------------------------
+    @fill()
     def set_frame(self, i: int) -> None:
         """Put the moving artists in the state of frame ``i`` (nothing is drawn).
 
         Parameters
         ----------
-        i : int
-            The frame's index (negative counts from the end).
+        %(frame_index)s
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> anim.set_frame(1)
         >>> anim.moving[2].get_text()
         'r = 1.00 N s/m'
@@ -275,18 +269,15 @@ class Animation:
             self.figure.draw_artist(artist)
         return canvas.buffer_rgba()
 
+    @fill()
     def frame(self, i: int) -> np.ndarray:
         """Frame ``i`` as an ``(height, width, 3)`` uint8 RGB array, rendered by blitting.
 
         Parameters
         ----------
-        i : int
-            The frame's index (negative counts from the end).
+        %(frame_index)s
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> anim.frame(-1).shape, anim.frame(0).dtype  # 80 px and the 44 px controls band
         ((124, 128, 3), dtype('uint8'))
         """
@@ -294,13 +285,11 @@ class Animation:
             return self._frames[i]
         return np.asarray(self._blit(i))[..., :3].copy()
 
+    @fill()
     def iter_frames(self) -> Iterator[np.ndarray]:
         """Every frame in order (RGB arrays), rendered by blitting.
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> sum(1 for _ in anim.iter_frames())
         2
         """
@@ -308,13 +297,11 @@ class Animation:
             yield self.frame(i)
 
     @property
+    @fill()
     def frames(self) -> list[np.ndarray]:
         """All frames as RGB arrays (rendered once, then kept).
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> len(anim.frames), anim.frames[0] is anim.frame(0)
         (2, True)
         """
@@ -323,13 +310,11 @@ class Animation:
         return self._frames
 
     @contextlib.contextmanager
+    @fill()
     def full_redraw(self) -> Iterator[None]:
         """Within this context the moving artists are ordinary: a full draw shows them.
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> with anim.full_redraw():
         ...     anim.moving[0].get_animated()
         False
@@ -344,18 +329,15 @@ class Animation:
             for artist in self.moving:
                 artist.set_animated(True)
 
+    @fill()
     def redraw_frame(self, i: int) -> np.ndarray:
         """Frame ``i`` rendered by matplotlib's full redraw (slow; for comparisons).
 
         Parameters
         ----------
-        i : int
-            The frame's index (negative counts from the end).
+        %(frame_index)s
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> bool(np.array_equal(anim.redraw_frame(0), anim.frame(0)))
         True
         """
@@ -366,16 +348,14 @@ class Animation:
         self._background = None  # the canvas now holds the moving artists
         return out
 
+    @fill()
     def to_funcanimation(self) -> FuncAnimation:
         """The same animation as a matplotlib ``FuncAnimation`` that redraws everything.
 
         Save or render it inside :meth:`full_redraw` (otherwise the moving artists,
         being animated, are left out of each full draw).
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> with anim.full_redraw():
         ...     html = anim.to_funcanimation().to_jshtml()
         >>> html.count("data:image/png;base64,")
@@ -445,6 +425,7 @@ class Animation:
         if code != 0:
             raise RuntimeError(f"ffmpeg failed: {err.strip()}")
 
+    @fill()
     def to_mp4(self, fps: float | None = None) -> bytes:
         """The animation as H.264 MP4 bytes (``VIDEO_OPTIONS``; needs ffmpeg).
 
@@ -453,10 +434,7 @@ class Animation:
         fps : float, optional
             Frames per second (default: the animation's own).
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> find_ffmpeg() is None or anim.to_mp4()[4:8] == b"ftyp"
         True
         """
@@ -465,15 +443,13 @@ class Animation:
             self._encode(path, VIDEO_OPTIONS, fps or self.fps)
             return path.read_bytes()
 
+    @fill()
     def to_html5_video(self) -> str:
         """A ``<video controls>`` element with the MP4 embedded as base64.
 
         Raises ``ValueError`` when the video exceeds ``animation.embed_limit`` (MB).
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> find_ffmpeg() is None or anim.to_html5_video().startswith("<video controls")
         True
         """
@@ -496,6 +472,7 @@ class Animation:
             f"{label}\n</video>"
         )
 
+    @fill()
     def to_jshtml(self) -> str:
         """matplotlib's frame-by-frame HTML player (``FuncAnimation.to_jshtml``).
 
@@ -503,10 +480,7 @@ class Animation:
         frames need, and the result is checked to hold every frame: matplotlib would
         otherwise drop the frames past the limit with only a log message.
 
-        Examples
-        --------
-        >>> from oscillation import Oscillator, animation
-        >>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)
+        %(animation_example)s
         >>> anim.to_jshtml().count("data:image/png;base64,")
         2
         """
