@@ -95,10 +95,24 @@ max_step : float, keyword-only
 breakpoints : array_like, keyword-only
     For a callable force only: times (``>= 0``) where it jumps or starts a burst;
     the integration restarts at each, so that no step straddles one.""",
+    # -- the damping ratio identified (identify.py) ------------------------------------
+    "zeta_returns": """\
+Returns
+-------
+float
+    ``zeta`` in ``[0, 1)``.""",
     # -- the energy on a grid (energy.py) --------------------------------------------
     "energy_t": """\
 t : array_like
     Times, 1-D, sorted (non-decreasing) and starting at 0 (s).""",
+    "energy_raises": """\
+Raises
+------
+TypeError
+    When ``system`` is not an :class:`~oscillation.Oscillator`.
+ValueError
+    When ``t`` is not 1-D, not finite, not sorted, or does not start at 0 (the
+    message names ``t`` and the offending value).""",
     # -- the step response (stepinfo.py, the step plot) ------------------------------
     "step_levels": """\
 amplitude : number

@@ -223,13 +223,7 @@ def energies(
     dict of ndarray
         Keys ``"kinetic"``, ``"potential"``, ``"dissipated"``, ``"work"``.
 
-    Raises
-    ------
-    TypeError
-        When ``system`` is not an :class:`~oscillation.Oscillator`.
-    ValueError
-        When ``t`` is not 1-D, not finite, not sorted, or does not start at 0 (the
-        message names ``t`` and the offending value).
+    %(energy_raises)s
 
     Examples
     --------
@@ -338,13 +332,7 @@ def energy(
     Energy
         The arrays on ``t`` and the initial energy.
 
-    Raises
-    ------
-    TypeError
-        When ``system`` is not an :class:`~oscillation.Oscillator`.
-    ValueError
-        When ``t`` is not 1-D, not finite, not sorted, or does not start at 0 (the
-        message names ``t`` and the offending value).
+    %(energy_raises)s
 
     Examples
     --------

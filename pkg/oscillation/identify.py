@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ._docs import fill
 from ._numbers import as_array, check_count, check_number, unpack_pair
 
 if TYPE_CHECKING:
@@ -351,6 +352,7 @@ def decrement_estimate(
     return DecrementEstimate(delta, zeta, wd, w0, stderr, peaks)
 
 
+@fill()
 def damping_ratio_from_decrement(delta: Number) -> float:
     """The damping ratio ``zeta = delta / sqrt(4 pi^2 + delta^2)`` of a logarithmic decrement.
 
@@ -363,10 +365,7 @@ def damping_ratio_from_decrement(delta: Number) -> float:
     delta : number
         The logarithmic decrement ``ln(x_n / x_{n+1})`` of successive peaks, ``>= 0``.
 
-    Returns
-    -------
-    float
-        ``zeta`` in ``[0, 1)``.
+    %(zeta_returns)s
 
     Raises
     ------
@@ -388,6 +387,7 @@ def damping_ratio_from_decrement(delta: Number) -> float:
     return d / math.hypot(2.0 * math.pi, d)
 
 
+@fill()
 def damping_ratio_from_peaks(x1: Number, x2: Number, periods: int = 1) -> float:
     """The damping ratio from two peaks ``periods`` damped periods apart.
 
@@ -401,10 +401,7 @@ def damping_ratio_from_peaks(x1: Number, x2: Number, periods: int = 1) -> float:
     periods : int
         How many damped periods separate them, ``>= 1``.
 
-    Returns
-    -------
-    float
-        ``zeta`` in ``[0, 1)``.
+    %(zeta_returns)s
 
     Raises
     ------
