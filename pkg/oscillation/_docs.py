@@ -57,6 +57,11 @@ force : Force, optional
     "omega": """\
 omega : float or array_like
     Angular frequencies ``w >= 0`` (rad/s), any shape.""",
+    "system_omega_parameters": """\
+Parameters
+----------
+%(system)s
+%(omega)s""",
     "harmonic_force": """\
 force : Harmonic
     The periodic force, ``F0 cos(w t + phi)`` or ``F0 sin(w t + phi)``.""",

@@ -46,10 +46,7 @@ def frequency_response(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Magnitude and phase of ``H(i w) = 1 / (k - m w^2 + i r w)``.
 
-    Parameters
-    ----------
-    %(system)s
-    %(omega)s
+    %(system_omega_parameters)s
 
     Returns
     -------
@@ -268,10 +265,7 @@ def transmissibility(
     spring and dashpot pass to a fixed base to a harmonic force on the mass.
     ``|T| = 1`` at ``w = sqrt(2) w0`` for every damping, ``|T| < 1`` above it.
 
-    Parameters
-    ----------
-    %(system)s
-    %(omega)s
+    %(system_omega_parameters)s
 
     Returns
     -------
