@@ -172,6 +172,17 @@ num : int
     "ax": """\
 ax : Axes, optional
     Where to draw (default: new axes on a new figure).""",
+    "ax_num_returns": """\
+%(ax)s
+num : int
+    %(num_points)s
+
+%(returns_axes)s""",
+    "ax_num_omega_returns": """\
+%(ax)s
+%(num_omega)s
+
+%(returns_axes)s""",
     "returns_axes": """\
 Returns
 -------

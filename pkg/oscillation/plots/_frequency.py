@@ -189,10 +189,7 @@ def plot_amplitude(
     omega : (low, high) or array_like, optional
         The frequency span (rad/s), or the frequencies themselves (default ``(1, 3)``
         for damping constants, else ``(0, 3 w0)``, or :func:`bode_range` on a log axis).
-    %(ax)s
-    %(num_omega)s
-
-    %(returns_axes)s
+    %(ax_num_omega_returns)s
 
     Examples
     --------
@@ -237,10 +234,7 @@ def plot_phase(
         Mass and spring constant for damping constants (default 1 and 4).
     omega : (low, high) or array_like, optional
         The frequency span (rad/s) or the frequencies, as for :func:`plot_amplitude`.
-    %(ax)s
-    %(num_omega)s
-
-    %(returns_axes)s
+    %(ax_num_omega_returns)s
 
     Examples
     --------
@@ -407,10 +401,7 @@ def plot_transmissibility(
         The frequency span or the frequencies (rad/s); default :func:`bode_range`.
     dB : bool
         ``20 log10 |T|`` on a linear axis instead of ``|T|`` on a log axis.
-    %(ax)s
-    %(num_omega)s
-
-    %(returns_axes)s
+    %(ax_num_omega_returns)s
 
     Examples
     --------

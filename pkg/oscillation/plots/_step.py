@@ -34,7 +34,7 @@ __all__ = [
 ]
 
 
-@fill()
+@fill(num_points="Points on the curve.")
 def plot_step_info(
     system: Oscillator,
     amplitude: Any = 1,
@@ -63,11 +63,7 @@ def plot_step_info(
     t : (start, stop), optional
         The time span; default from 0 to 1.3 times the settling time (ten damped
         periods for an undamped system).
-    %(ax)s
-    num : int
-        Points on the curve.
-
-    %(returns_axes)s
+    %(ax_num_returns)s
 
     Examples
     --------

@@ -147,7 +147,7 @@ def secular_growth(system: Oscillator, amplitude: float, t: np.ndarray) -> np.nd
     return abs(float(amplitude)) * t / (2 * m * system.natural_frequency)
 
 
-@fill()
+@fill(num_points="Points per curve.")
 def plot_beats(
     system: Oscillator,
     force: Harmonic,
@@ -168,11 +168,7 @@ def plot_beats(
     %(t_span)s
     secular : bool
         Also draw ``±F0 t/(2 m ω0)``, the envelope of the undamped resonance (dotted).
-    %(ax)s
-    num : int
-        Points per curve.
-
-    %(returns_axes)s
+    %(ax_num_returns)s
 
     Examples
     --------

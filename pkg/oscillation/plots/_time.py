@@ -43,7 +43,7 @@ __all__ = [
 ]
 
 
-@fill()
+@fill(num_points="Points per curve when ``t`` is a span.")
 def plot_displacement(
     systems: Oscillator | Sequence[Oscillator],
     *,
@@ -69,11 +69,7 @@ def plot_displacement(
         One per curve (default ``"r = ..."``).
     label_at : float, optional
         Also write each label next to its curve at this time (as the paper does).
-    %(ax)s
-    num : int
-        Points per curve when ``t`` is a span.
-
-    %(returns_axes)s
+    %(ax_num_returns)s
 
     Examples
     --------
@@ -146,7 +142,7 @@ def plot_comparison(
     return plot_displacement(systems, x0=x0, t=t, labels=labels, ax=ax)
 
 
-@fill()
+@fill(num_points="Points on the curve.")
 def plot_forced_response(
     system: Oscillator,
     force: Force,
@@ -169,11 +165,7 @@ def plot_forced_response(
     %(x0_v0)s
     steady : bool
         Also draw the steady-state response (dashed).
-    %(ax)s
-    num : int
-        Points on the curve.
-
-    %(returns_axes)s
+    %(ax_num_returns)s
 
     Examples
     --------
@@ -197,7 +189,7 @@ def plot_forced_response(
     return ax
 
 
-@fill()
+@fill(num_points="Points per curve.")
 def plot_steady_state(
     system: Oscillator,
     force: Harmonic,
@@ -214,11 +206,7 @@ def plot_steady_state(
     force : Harmonic
         The periodic input.
     %(t_span)s
-    %(ax)s
-    num : int
-        Points per curve.
-
-    %(returns_axes)s
+    %(ax_num_returns)s
 
     Examples
     --------
@@ -263,7 +251,7 @@ def plot_steady_state(
     return ax
 
 
-@fill()
+@fill(num_points="Points on the grid.")
 def plot_energy(
     system: Oscillator,
     *,
@@ -286,11 +274,7 @@ def plot_energy(
     %(force)s
     t : (start, stop)
         The time span (starting at 0).
-    %(ax)s
-    num : int
-        Points on the grid.
-
-    %(returns_axes)s
+    %(ax_num_returns)s
 
     Examples
     --------
@@ -320,7 +304,7 @@ def plot_energy(
     return ax
 
 
-@fill()
+@fill(num_points="Points per trajectory.")
 def plot_phase_portrait(
     systems: Oscillator | Sequence[Oscillator],
     *,
@@ -343,11 +327,7 @@ def plot_phase_portrait(
     %(t_span)s
     labels : sequence of str, optional
         One per trajectory (default ``"r = ..."``).
-    %(ax)s
-    num : int
-        Points per trajectory.
-
-    %(returns_axes)s
+    %(ax_num_returns)s
 
     Examples
     --------
