@@ -44,6 +44,10 @@ __all__ = ["SHARED", "fill", "substitute"]
 
 #: The shared entries, each a numpydoc entry (or several) written at indentation 0.
 SHARED: dict[str, str] = {
+    # -- the checks of the parameters (_numbers.py) --------------------------------------
+    "check_name": """\
+name : str
+    The parameter's name, for the messages.""",
     # -- the oscillator and its motion ---------------------------------------------
     "system": """\
 system : Oscillator

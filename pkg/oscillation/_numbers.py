@@ -392,6 +392,7 @@ def exact_float(value: Fraction | Any) -> float:
     return float(sympy.N(value, 30))
 
 
+@fill()
 def check_float(name: str, value: object, **conditions: bool) -> float:
     """A checked number as a float, read as every parameter is (:func:`exact`): as typed.
 
@@ -400,8 +401,7 @@ def check_float(name: str, value: object, **conditions: bool) -> float:
 
     Parameters
     ----------
-    name : str
-        The parameter's name, for the messages.
+    %(check_name)s
     value : number
         What the user gave.
     **conditions : bool
@@ -509,13 +509,13 @@ def is_real_number(value: object) -> bool:
     )
 
 
+@fill()
 def check_samples(name: str, value: Any) -> np.ndarray:
     """``value`` as a read-only 1-d float64 copy with finite entries, or a clear error.
 
     Parameters
     ----------
-    name : str
-        The parameter's name, for the messages.
+    %(check_name)s
     value : array_like
         What the user gave.
 
