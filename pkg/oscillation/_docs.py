@@ -44,6 +44,10 @@ __all__ = ["SHARED", "fill", "substitute"]
 
 #: The shared entries, each a numpydoc entry (or several) written at indentation 0.
 SHARED: dict[str, str] = {
+    # -- the checks of the parameters (_numbers.py) --------------------------------------
+    "check_name": """\
+name : str
+    The parameter's name, for the messages.""",
     # -- the oscillator and its motion ---------------------------------------------
     "system": """\
 system : Oscillator
@@ -57,6 +61,11 @@ force : Force, optional
     "omega": """\
 omega : float or array_like
     Angular frequencies ``w >= 0`` (rad/s), any shape.""",
+    "system_omega_parameters": """\
+Parameters
+----------
+%(system)s
+%(omega)s""",
     "harmonic_force": """\
 force : Harmonic
     The periodic force, ``F0 cos(w t + phi)`` or ``F0 sin(w t + phi)``.""",
@@ -95,10 +104,24 @@ max_step : float, keyword-only
 breakpoints : array_like, keyword-only
     For a callable force only: times (``>= 0``) where it jumps or starts a burst;
     the integration restarts at each, so that no step straddles one.""",
+    # -- the damping ratio identified (identify.py) ------------------------------------
+    "zeta_returns": """\
+Returns
+-------
+float
+    ``zeta`` in ``[0, 1)``.""",
     # -- the energy on a grid (energy.py) --------------------------------------------
     "energy_t": """\
 t : array_like
     Times, 1-D, sorted (non-decreasing) and starting at 0 (s).""",
+    "energy_raises": """\
+Raises
+------
+TypeError
+    When ``system`` is not an :class:`~oscillation.Oscillator`.
+ValueError
+    When ``t`` is not 1-D, not finite, not sorted, or does not start at 0 (the
+    message names ``t`` and the offending value).""",
     # -- the step response (stepinfo.py, the step plot) ------------------------------
     "step_levels": """\
 amplitude : number
@@ -122,6 +145,24 @@ t_max : float, optional
     "sympy_force": """\
 force : Force or sympy expression, optional
     The driving force (N): a force class, a sum of them, or a sympy expression in ``t``.""",
+    "delta_eps_at_width": """\
+at : number or sympy expression
+    The start ``a`` of the pulse (default the symbol :data:`a`).
+width : number or sympy expression
+    Its width ``eps > 0`` (default the symbol :data:`eps`).""",
+    "symbolic_system": """\
+system : Oscillator or None
+    The oscillator; without one, the symbols :data:`m`, :data:`r`, :data:`k`.""",
+    "symbolic_mrk": """\
+m, r, k : number or sympy expression, optional
+    Replace the system's mass, damping or spring constant.""",
+    "symbolic_w": """\
+w : number or sympy expression
+    The angular frequency; default the symbol :data:`omega`.""",
+    "delta_eps_parameters": """\
+Parameters
+----------
+%(delta_eps_at_width)s""",
     # -- the pictures --------------------------------------------------------------
     "systems": """\
 systems : Oscillator or sequence of Oscillator
@@ -135,11 +176,41 @@ num : int
     "ax": """\
 ax : Axes, optional
     Where to draw (default: new axes on a new figure).""",
+    "ax_num_returns": """\
+%(ax)s
+num : int
+    %(num_points)s
+
+%(returns_axes)s""",
+    "ax_num_omega_returns": """\
+%(ax)s
+%(num_omega)s
+
+%(returns_axes)s""",
     "returns_axes": """\
 Returns
 -------
 Axes
     ``ax``, or the new axes, with the curves drawn.""",
+    # -- the explorers' builders (``%(t_default)s``: the story's time span) -----------
+    "explorer_x0_v0": """\
+x0, v0 : float
+    The starting initial state.""",
+    "explorer_t": """\
+t : float or (0, T), optional
+    The time span (default %(t_default)s).""",
+    "explorer_ranges": """\
+ranges : dict of str to (min, max), optional
+    Slider ranges to use instead of those chosen from the starting values.""",
+    "explorer_grid": """\
+num : int
+    Points on the time grid.
+debounce : float
+    Seconds between updates while a slider is dragged.
+
+Returns
+-------
+Explorer""",
     # -- the animations' classes: their handles, given by keyword ------------------
     "animation_handles": """\
 Its constructor is :class:`Animation`'s, the handles below given by keyword.
@@ -149,6 +220,15 @@ Attributes
     "curves_t": """\
 t : ndarray
     The time grid of the curves.""",
+    # -- the animations' methods: the frame they take, the animation of their examples --
+    "frame_index": """\
+i : int
+    The frame's index (negative counts from the end).""",
+    "animation_example": """\
+Examples
+--------
+>>> from oscillation import Oscillator, animation
+>>> anim = animation.resonance_sweep(Oscillator(1, 0.5, 4), [0.5, 1.0], dpi=20)""",
     # -- the animations (``%(fps_key)s``: the builder's entry of the defaults table) --
     "animation_keywords": """\
 fps : float, optional
