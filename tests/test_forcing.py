@@ -116,10 +116,10 @@ def test_unknown_term_is_raised_by_each_dispatch_itself():
     """Past check_force too (a dispatch's default case), the term is named, not guessed."""
     from oscillation import symbolic  # noqa: F401  (loads the layer)
     from oscillation.response import _closed_form
-    from oscillation.symbolic._forces import _term
+    from oscillation.symbolic._forces import term_of
 
     with pytest.raises(TypeError, match="got the term Wind"):
-        _term(Wind())
+        term_of(Wind())
     with pytest.raises(TypeError, match="got the term Wind"):
         _closed_form(Oscillator(1, 1, 1), np.zeros(1), 0.0, 0.0, Wind(), "x")
 

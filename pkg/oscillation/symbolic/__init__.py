@@ -9,7 +9,7 @@ given as a sympy expression of :data:`t` goes through ``laplace_transform`` and
 
 The package's modules, by concept (every public name is re-exported here):
 ``_symbols`` (:data:`t`, :data:`s`, ...), ``_forces`` (:func:`force_expression`,
-:func:`force_transform`), ``_plant`` (the closed forms of ``1/(m s^2 + r s + k)``),
+:func:`force_transform`), ``make_plant`` (the closed forms of ``1/(m s^2 + r s + k)``),
 ``_solver`` (the equation, the Laplace route, :func:`solve`), ``_frequency``
 (``|H|``, ``arg H``, resonance, steady state) and ``_paper`` (the derivations
 through ``d``, :func:`general_solution`, ``delta_eps``).

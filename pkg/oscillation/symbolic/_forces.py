@@ -1,6 +1,6 @@
 """Forces in the symbolic layer: the check, the expression ``f(t)`` and the transform ``F(s)``.
 
-:func:`_term` is the layer's one dispatch over the force classes: for each
+:func:`term_of` is the layer's one dispatch over the force classes: for each
 elementary force it gives its numbers, its expression, its Laplace transform and
 its response from rest, so that a new force class is one new case there.
 """
@@ -18,11 +18,11 @@ from .._force_check import check_force, unknown_term
 from .._numbers import check_number, is_exact, to_exact_sympy, to_sympy_as_typed
 from ..forcing import Force, Harmonic, Impulse, Pulse, Ramp, Sampled, Step
 from ..model import Oscillator
-from ._plant import TAU, _has_float, _Plant, _pulse_response, _shifted
+from ._plant import TAU, Plant, has_float, pulse_response, shifted_by
 from ._symbols import s, t
 
 
-def _check_force(force: Any) -> Any:
+def check_force_or_expression(force: Any) -> Any:
     """``force`` if it is None, a known force or a sympy expression of ``t``; else raise.
 
     A plain number is a constant force (a sympy number of its kind).
@@ -113,7 +113,7 @@ def _harmonic_term(size: Any, w: Any, kind: str, phi: Any) -> _Term:
         c_part, s_part = parts()
         return (c_part * s + s_part * ex(w)) / (s**2 + ex(w) ** 2)
 
-    def response(plant: _Plant) -> Any:
+    def response(plant: Plant) -> Any:
         c_part, s_part = parts()
         return plant.harmonic(c_part, ex(w), "cos") + plant.harmonic(s_part, ex(w), "sin")
 
@@ -126,17 +126,17 @@ def _harmonic_term(size: Any, w: Any, kind: str, phi: Any) -> _Term:
 
 
 # -- the rectangular pulse, shared by the force classes and the paper's delta_eps ------
-def _pulse_expression(at: Any, width: Any, strength: Any) -> Any:
+def pulse_expression(at: Any, width: Any, strength: Any) -> Any:
     """``strength * (u(t - at) - u(t - at - width)) / width`` from sympy values."""
     return strength / width * (Heaviside(t - at) - Heaviside(t - at - width))
 
 
-def _pulse_transform(at: Any, width: Any, strength: Any) -> Any:
-    """The Laplace transform of :func:`_pulse_expression`."""
+def pulse_transform(at: Any, width: Any, strength: Any) -> Any:
+    """The Laplace transform of :func:`pulse_expression`."""
     return strength * exp(-at * s) * (1 - exp(-width * s)) / (width * s)
 
 
-def _ramp_response(plant: _Plant, tau: Any, slope: Any) -> Any:
+def _ramp_response(plant: Plant, tau: Any, slope: Any) -> Any:
     """The response from rest to ``slope * tau``: quasi-static part plus free motion.
 
     ``slope (tau - r/k) / k`` solves the equation; the free motion from
@@ -157,11 +157,11 @@ class _Term:
     """``f(t)``, its numbers converted by the function given (exact or as typed)."""
     transform: Callable[[], Any]
     """``F(s)``, exact."""
-    response: Callable[[_Plant], Any]
+    response: Callable[[Plant], Any]
     """The response from rest of the plant given, exact, for ``t >= 0``."""
 
 
-def _term(term: Force) -> _Term:
+def term_of(term: Force) -> _Term:
     """The :class:`_Term` of an elementary force; a TypeError for an unknown class."""
     ex = to_exact_sympy
     match term:
@@ -170,28 +170,28 @@ def _term(term: Force) -> _Term:
                 (at, size),
                 lambda num: num(size) * DiracDelta(t - num(at)),
                 lambda: ex(size) * exp(-ex(at) * s),
-                lambda plant: _shifted(plant.inverse(0, ex(size), TAU), TAU, ex(at)),
+                lambda plant: shifted_by(plant.inverse(0, ex(size), TAU), TAU, ex(at)),
             )
         case Pulse(at=at, width=width, strength=size):
             return _Term(
                 (at, width, size),
-                lambda num: _pulse_expression(num(at), num(width), num(size)),
-                lambda: _pulse_transform(ex(at), ex(width), ex(size)),
-                lambda plant: _pulse_response(plant, ex(at), ex(width), ex(size)),
+                lambda num: pulse_expression(num(at), num(width), num(size)),
+                lambda: pulse_transform(ex(at), ex(width), ex(size)),
+                lambda plant: pulse_response(plant, ex(at), ex(width), ex(size)),
             )
         case Step(at=at, amplitude=size):
             return _Term(
                 (at, size),
                 lambda num: num(size) * Heaviside(t - num(at)),
                 lambda: ex(size) * exp(-ex(at) * s) / s,
-                lambda plant: _shifted(plant.step(TAU, ex(size)), TAU, ex(at)),
+                lambda plant: shifted_by(plant.step(TAU, ex(size)), TAU, ex(at)),
             )
         case Ramp(at=at, slope=size):
             return _Term(
                 (at, size),
                 lambda num: num(size) * (t - num(at)) * Heaviside(t - num(at)),
                 lambda: ex(size) * exp(-ex(at) * s) / s**2,
-                lambda plant: _shifted(_ramp_response(plant, TAU, ex(size)), TAU, ex(at)),
+                lambda plant: shifted_by(_ramp_response(plant, TAU, ex(size)), TAU, ex(at)),
             )
         case Harmonic(amplitude=size, omega=w, kind=kind, phase=phi):
             return _harmonic_term(size, w, kind, phi)
@@ -204,13 +204,13 @@ def _term(term: Force) -> _Term:
             raise unknown_term(term)
 
 
-def _all_exact(system: Oscillator, values: tuple[Any, ...], force: Any) -> bool:
+def all_exact(system: Oscillator, values: tuple[Any, ...], force: Any) -> bool:
     """Whether the system, ``values`` and the force hold no float (then results are exact)."""
     nums = (system.m, system.r, system.k, *values)
     if isinstance(force, Force):
         for term in force.terms:
-            nums += _term(term).numbers
-    elif _has_float(force):
+            nums += term_of(term).numbers
+    elif has_float(force):
         return False
     return all(is_exact(v) for v in nums)
 
@@ -258,17 +258,17 @@ def force_expression(force: Any, *, exact: bool = False) -> Any:
     of them) or a sympy expression of t, got the string 'sin(t)' (strings are never parsed)
     """
     theirs = their_time(force)
-    force = _check_force(force)
+    force = check_force_or_expression(force)
     num = to_exact_sympy if exact else to_sympy_as_typed
     if force is None:
         return Integer(0)
     if isinstance(force, sympy.Expr):
         rational = exact and force.has(Float)
         return in_their_time(sympy.nsimplify(force, rational=True) if rational else force, theirs)
-    return Add(*(_term(term).expression(num) for term in force.terms))
+    return Add(*(term_of(term).expression(num) for term in force.terms))
 
 
-def _laplace_of_expression(expr: Any) -> Any:
+def laplace_of_expression(expr: Any) -> Any:
     transform = sympy.laplace_transform(expr, t, s, noconds=True)
     if transform.has(sympy.LaplaceTransform) or transform.has(sympy.Integral):
         raise ValueError(f"force {expr} has no Laplace transform that sympy can compute")
@@ -305,9 +305,9 @@ def force_transform(force: Any) -> Any:
     >>> force_transform(t * sympy.exp(-t))
     (s + 1)**(-2)
     """
-    force = _check_force(force)
+    force = check_force_or_expression(force)
     if force is None:
         return Integer(0)
     if isinstance(force, sympy.Expr):
-        return _laplace_of_expression(force_expression(force, exact=True))
-    return Add(*(_term(term).transform() for term in force.terms))
+        return laplace_of_expression(force_expression(force, exact=True))
+    return Add(*(term_of(term).transform() for term in force.terms))

@@ -16,8 +16,8 @@ from .._force_check import check_harmonic
 from .._numbers import check_number, is_exact, to_exact_sympy, to_sympy_as_typed
 from ..forcing import Harmonic
 from ..model import Oscillator, check_system
-from ._forces import _all_exact
-from ._plant import _parameters, _result
+from ._forces import all_exact
+from ._plant import as_result, plant_parameters
 from ._symbols import F_0, omega, t
 
 
@@ -90,7 +90,7 @@ def magnitude(
     >>> magnitude(m=1, r=sympy.Symbol("r", positive=True), k=4)
     1/sqrt(omega**4 + omega**2*r**2 - 8*omega**2 + 16)
     """
-    (mm, rr, kk), _ = _parameters(system, (m, r, k), exact=False)
+    (mm, rr, kk), _ = plant_parameters(system, (m, r, k), exact=False)
     return 1 / sqrt(sympy.expand((kk - mm * w**2) ** 2 + rr**2 * w**2))
 
 
@@ -132,7 +132,7 @@ def phase(
     >>> phase(m=1, r=0, k=4, w=2)
     -pi/2
     """
-    (mm, rr, kk), _ = _parameters(system, (m, r, k), exact=False)
+    (mm, rr, kk), _ = plant_parameters(system, (m, r, k), exact=False)
     if rr == 0:  # H is real: 0 below the natural frequency, -pi above, -pi/2 at it
         return sympy.Piecewise(
             (0, mm * w**2 < kk), (-sympy.pi / 2, Eq(mm * w**2, kk)), (-sympy.pi, True)
@@ -169,14 +169,14 @@ def amplitude_phase(system: Oscillator, force: Harmonic) -> tuple[Any, Any]:
     """
     system = check_system(system)
     force = check_harmonic(force)
-    (mm, rr, kk), _ = _parameters(system, exact=True)
+    (mm, rr, kk), _ = plant_parameters(system, exact=True)
     amp, w = to_exact_sympy(force.amplitude), to_exact_sympy(force.omega)
     if rr == 0 and kk == mm * w**2:
         raise ValueError(f"no steady state at undamped resonance (omega = {force.omega})")
     amplitude = sympy.radsimp(amp * magnitude(m=mm, r=rr, k=kk, w=w))
     angle = phase(m=mm, r=rr, k=kk, w=w)
-    exact_in = _all_exact(system, (), force)
-    return _result(amplitude, exact_in), _result(angle, exact_in)
+    exact_in = all_exact(system, (), force)
+    return as_result(amplitude, exact_in), as_result(angle, exact_in)
 
 
 def steady_state(
@@ -237,7 +237,7 @@ def steady_state(
     w = to_sympy_as_typed(force.omega)
     wave = cos if force.kind == "cos" else sin
     shift = 0 if force.phase == 0 else to_sympy_as_typed(force.phase)  # the force's phase
-    if shift != 0 and not _all_exact(system, (), force):  # floats give floats
+    if shift != 0 and not all_exact(system, (), force):  # floats give floats
         shift = sympy.Float(float(shift))
     return amplitude * wave(w * t + angle + shift)
 
@@ -274,11 +274,11 @@ def resonance_frequency(
     >>> resonance_frequency(m=1, r=0.25, k=4)
     1.99217218131365
     """
-    (mm, rr, kk), exact_in = _parameters(system, (m, r, k), exact=True)
+    (mm, rr, kk), exact_in = plant_parameters(system, (m, r, k), exact=True)
     square = _resonance_square(mm, rr, kk)
     if square is None:
         return None
-    return _result(sqrt(square), exact_in)
+    return as_result(sqrt(square), exact_in)
 
 
 @fill()
@@ -320,7 +320,7 @@ def peak_amplitude(
     >>> peak_amplitude(m=1, r=0, k=4, F0=2), peak_amplitude(m=1, r=0, k=4, F0=0)
     (oo, 0)
     """
-    (mm, rr, kk), exact_in = _parameters(system, (m, r, k), exact=True)
+    (mm, rr, kk), exact_in = plant_parameters(system, (m, r, k), exact=True)
     if not isinstance(F0, sympy.Basic):
         check_number("F0", F0)
     exact_in = exact_in and is_exact(F0)
@@ -332,6 +332,6 @@ def peak_amplitude(
             sympy.oo if size.is_positive else sympy.Piecewise((0, Eq(size, 0)), (sympy.oo, True))
         )
     if _resonance_square(mm, rr, kk) is None:
-        return _result(size / kk, exact_in)
+        return as_result(size / kk, exact_in)
     peak = 2 * mm * size / (rr * sqrt(4 * mm * kk - rr**2))
-    return _result(sympy.radsimp(peak) if peak.is_number else peak, exact_in)
+    return as_result(sympy.radsimp(peak) if peak.is_number else peak, exact_in)

@@ -16,8 +16,8 @@ from .._docs import fill
 from .._numbers import check_number, sign, to_exact_sympy
 from ..forcing import Harmonic
 from ..model import Damping, Oscillator, check_system
-from ._forces import _pulse_expression, _pulse_transform
-from ._plant import TAU, _plant, _pulse_response, _tidy
+from ._forces import pulse_expression, pulse_transform
+from ._plant import TAU, make_plant, pulse_response, tidied
 from ._symbols import F_0, a, d, eps, k, m, omega, r, s, t, v_0, x, x_0
 
 
@@ -334,7 +334,7 @@ def delta_eps(at: Any = a, width: Any = eps) -> Any:
     >>> delta_eps()
     (Heaviside(-a + t) - Heaviside(-a - epsilon + t))/epsilon
     """
-    return _pulse_expression(*_pulse_span(at, width), Integer(1))
+    return pulse_expression(*_pulse_span(at, width), Integer(1))
 
 
 @fill()
@@ -376,7 +376,7 @@ def delta_eps_transform(at: Any = a, width: Any = eps) -> Any:
     >>> delta_eps_transform()
     (1 - exp(-epsilon*s))*exp(-a*s)/(epsilon*s)
     """
-    return _pulse_transform(*_pulse_span(at, width), Integer(1))
+    return pulse_transform(*_pulse_span(at, width), Integer(1))
 
 
 @fill()
@@ -406,9 +406,9 @@ def delta_eps_response(
     >>> delta_eps_response(Oscillator(1, 0, 1), 0, 2)
     -(1/2 - cos(t - 2)/2)*Heaviside(t - 2) - cos(t)/2 + 1/2
     """
-    plant = _plant(check_system(system))
+    plant = make_plant(check_system(system))
     at, width = _pulse_span(at, width)
-    return _pulse_response(plant, at, width, _pulse_value("strength", strength))
+    return pulse_response(plant, at, width, _pulse_value("strength", strength))
 
 
 def delta_eps_limit(system: Oscillator, at: Any = a, strength: Any = 1) -> Any:
@@ -439,7 +439,7 @@ def delta_eps_limit(system: Oscillator, at: Any = a, strength: Any = 1) -> Any:
     >>> delta_eps_limit(Oscillator(1, 0, 1), 0)
     sin(t)
     """
-    plant = _plant(check_system(system))
+    plant = make_plant(check_system(system))
     at = _pulse_value("at", at, nonnegative=True)
     strength = _pulse_value("strength", strength)
     step = plant.step(TAU)
@@ -455,4 +455,4 @@ def _collect_terms(expr: Any) -> Any:
     for term in Add.make_args(sympy.expand(expr, power_exp=False)):
         coeff, rest = term.as_independent(t, as_Add=False)
         groups[rest] = groups.get(rest, Integer(0)) + coeff
-    return Add(*(_tidy(c) * rest for rest, c in groups.items()))
+    return Add(*(tidied(c) * rest for rest, c in groups.items()))

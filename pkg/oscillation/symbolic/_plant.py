@@ -1,8 +1,8 @@
 """Shared pieces of the symbolic layer: parameters, result form, and the plant.
 
 The plant ``1/(m s^2 + r s + k)`` is inverted through one closed form per damping
-case (:class:`_Plant`); responses to forces switched on at ``a > 0`` are shifted
-with ``Heaviside(t - a)`` (:func:`_shifted`).
+case (:class:`Plant`); responses to forces switched on at ``a > 0`` are shifted
+with ``Heaviside(t - a)`` (:func:`shifted_by`).
 """
 
 from __future__ import annotations
@@ -17,10 +17,10 @@ from ..model import Damping, Oscillator, check_system
 from ._symbols import k, m, r, t
 
 TAU = Symbol("tau", real=True)
-"""The time since a force was switched on, in the shapes that :func:`_shifted` moves."""
+"""The time since a force was switched on, in the shapes that :func:`shifted_by` moves."""
 
 
-def _parameters(
+def plant_parameters(
     system: Oscillator | None,
     overrides: tuple[Any, Any, Any] = (None, None, None),
     *,
@@ -55,7 +55,7 @@ def _parameters(
     return (chosen[0], chosen[1], chosen[2]), exact_in
 
 
-def _result(value: Any, exact_in: bool) -> Any:
+def as_result(value: Any, exact_in: bool) -> Any:
     """``value``, or with every number a 15-digit Float when an input was a float.
 
     "Floats give floats": integer powers stay integers.
@@ -65,11 +65,11 @@ def _result(value: Any, exact_in: bool) -> Any:
     return sympy.nfloat(value, n=15)
 
 
-def _has_float(expr: Any) -> bool:
+def has_float(expr: Any) -> bool:
     return isinstance(expr, sympy.Basic) and expr.has(Float)
 
 
-def _tidy(c: Any) -> Any:
+def tidied(c: Any) -> Any:
     """A coefficient in a plain form: radicals out of denominators, then expanded."""
     if c.is_Rational or not c.has(sympy.Pow):
         return c
@@ -77,7 +77,7 @@ def _tidy(c: Any) -> Any:
 
 
 # -- the plant 1/(m s^2 + r s + k) ---------------------------------------------------
-class _Plant:
+class Plant:
     """Inverse transforms of ``(a1 s + a0) / (m s^2 + r s + k)``, one closed form per case."""
 
     def __init__(
@@ -100,23 +100,23 @@ class _Plant:
         mm = self.m
         if self.damping is Damping.UNDAMPED:
             w0 = self.w0
-            return _tidy(a1 / mm) * cos(w0 * tau) + _tidy(a0 / (mm * w0)) * sin(w0 * tau)
+            return tidied(a1 / mm) * cos(w0 * tau) + tidied(a0 / (mm * w0)) * sin(w0 * tau)
         if self.damping is Damping.UNDERDAMPED:
             decay = exp(-self.alpha * tau)
-            c1 = _tidy(a1 / mm)
-            c2 = _tidy((a0 - a1 * self.alpha) / (mm * self.beta))
+            c1 = tidied(a1 / mm)
+            c2 = tidied((a0 - a1 * self.alpha) / (mm * self.beta))
             return c1 * decay * cos(self.beta * tau) + c2 * decay * sin(self.beta * tau)
         if self.damping is Damping.CRITICAL:
             decay = exp(-self.alpha * tau)
-            return _tidy(a1 / mm) * decay + _tidy((a0 - a1 * self.alpha) / mm) * tau * decay
+            return tidied(a1 / mm) * decay + tidied((a0 - a1 * self.alpha) / mm) * tau * decay
         if self.hyperbolic:  # e^{-a t} (A cosh(g t) + B sinh(g t)/g): no cancellation
             decay, gamma = exp(-self.alpha * tau), self.gamma
-            c1 = _tidy(a1 / mm)
-            c2 = _tidy((a0 - a1 * self.alpha) / (mm * gamma))
+            c1 = tidied(a1 / mm)
+            c2 = tidied((a0 - a1 * self.alpha) / (mm * gamma))
             return c1 * decay * cosh(gamma * tau) + c2 * decay * sinh(gamma * tau)
         s1, s2 = self.s1, self.s2
-        c1 = _tidy((a1 * s1 + a0) / (mm * (s1 - s2)))
-        c2 = _tidy(-(a1 * s2 + a0) / (mm * (s1 - s2)))
+        c1 = tidied((a1 * s1 + a0) / (mm * (s1 - s2)))
+        c2 = tidied(-(a1 * s2 + a0) / (mm * (s1 - s2)))
         return c1 * exp(s1 * tau) + c2 * exp(s2 * tau)
 
     def free(self, x0: Any, v0: Any, tau: Any) -> Any:
@@ -135,21 +135,21 @@ class _Plant:
         denom = delta**2 + (rr * w) ** 2
         if denom == 0:  # undamped resonance: the t sin(w t) growth
             if kind == "cos":
-                forced = _tidy(amplitude / (2 * mm * w)) * t * sin(w * t)
+                forced = tidied(amplitude / (2 * mm * w)) * t * sin(w * t)
             else:
-                c = _tidy(amplitude / (2 * mm * w**2))
-                forced = c * sin(w * t) - _tidy(c * w) * t * cos(w * t)
+                c = tidied(amplitude / (2 * mm * w**2))
+                forced = c * sin(w * t) - tidied(c * w) * t * cos(w * t)
             return forced
         if kind == "cos":
             cc, cs = amplitude * delta / denom, amplitude * rr * w / denom
         else:
             cc, cs = -amplitude * rr * w / denom, amplitude * delta / denom
-        cc, cs = _tidy(cc), _tidy(cs)
+        cc, cs = tidied(cc), tidied(cs)
         steady = cc * cos(w * t) + cs * sin(w * t)
         return steady + self.free(-cc, -cs * w, t)
 
 
-def _shifted(expr_of_tau: Any, tau: Symbol, at: Any) -> Any:
+def shifted_by(expr_of_tau: Any, tau: Symbol, at: Any) -> Any:
     """``expr(t - at) u(t - at)``; for ``at = 0`` just ``expr(t)`` (t >= 0)."""
     if at == 0:
         return expr_of_tau.subs(tau, t)
@@ -164,19 +164,19 @@ the initial state, would cancel in 15-digit floats.
 """
 
 
-def _plant(system: Oscillator) -> _Plant:
+def make_plant(system: Oscillator) -> Plant:
     system = check_system(system)
-    (mm, rr, kk), exact_in = _parameters(system, exact=True)
+    (mm, rr, kk), exact_in = plant_parameters(system, exact=True)
     values = system.exact
     hyperbolic = (
         not exact_in
         and system.damping is Damping.OVERDAMPED
         and values.discriminant < NEAR_CRITICAL * values.r**2
     )
-    return _Plant(mm, rr, kk, system.damping, hyperbolic=hyperbolic)
+    return Plant(mm, rr, kk, system.damping, hyperbolic=hyperbolic)
 
 
-def _pulse_response(plant: _Plant, at: Any, width: Any, strength: Any) -> Any:
-    """The response from rest to :func:`_pulse_expression`: two shifted step responses."""
+def pulse_response(plant: Plant, at: Any, width: Any, strength: Any) -> Any:
+    """The response from rest to :func:`pulse_expression`: two shifted step responses."""
     shape = plant.step(TAU, strength / width)
-    return _shifted(shape, TAU, at) - _shifted(shape, TAU, at + width)
+    return shifted_by(shape, TAU, at) - shifted_by(shape, TAU, at + width)

@@ -18,16 +18,16 @@ from sympy import Add, Eq, Heaviside, Integer, Symbol, exp
 from .._numbers import check_number, to_exact_sympy, to_sympy_as_typed
 from ..model import Oscillator, check_system
 from ._forces import (
-    _all_exact,
-    _check_force,
-    _laplace_of_expression,
-    _term,
+    all_exact,
+    check_force_or_expression,
     force_expression,
     force_transform,
     in_their_time,
+    laplace_of_expression,
+    term_of,
     their_time,
 )
-from ._plant import _parameters, _Plant, _plant, _result, _shifted
+from ._plant import Plant, as_result, make_plant, plant_parameters, shifted_by
 from ._symbols import F, X, s, t, x
 
 if TYPE_CHECKING:
@@ -62,7 +62,7 @@ def equation(system: Oscillator, force: Any = None) -> Any:
     >>> equation(Oscillator(1, 0.25, 4))
     Eq(4*x(t) + 0.25*Derivative(x(t), t) + Derivative(x(t), (t, 2)), 0)
     """
-    (mm, rr, kk), _ = _parameters(check_system(system), exact=False)
+    (mm, rr, kk), _ = plant_parameters(check_system(system), exact=False)
     xt = x(t)
     lhs = mm * xt.diff(t, 2) + rr * xt.diff(t) + kk * xt
     return Eq(in_their_time(lhs, their_time(force)), force_expression(force))
@@ -93,7 +93,7 @@ def laplace_equation(system: Oscillator | None = None, force: Any = None) -> Any
     Eq(k*X(s) + m*s**2*X(s) - m*s*x(0) - m*Subs(Derivative(x(t), t), t, 0)
        + r*s*X(s) - r*x(0), F(s))
     """
-    (mm, rr, kk), _ = _parameters(system, exact=False)
+    (mm, rr, kk), _ = plant_parameters(system, exact=False)
     xs, x00 = X(s), x(0)
     v00 = sympy.Subs(x(t).diff(t), t, 0)
     lhs = sympy.expand(mm * (s**2 * xs - s * x00 - v00) + rr * (s * xs - x00) + kk * xs)
@@ -172,7 +172,7 @@ def transfer_function(system: Oscillator | None = None) -> Any:
     >>> transfer_function()
     1/(k + m*s**2 + r*s)
     """
-    (mm, rr, kk), _ = _parameters(system, exact=False)
+    (mm, rr, kk), _ = plant_parameters(system, exact=False)
     return 1 / (mm * s**2 + rr * s + kk)
 
 
@@ -234,7 +234,7 @@ def inverse_laplace(transform: Any) -> Any:
         if part.has(sympy.InverseLaplaceTransform):
             raise ValueError(f"cannot invert {rational} (the transform of a force?)")
         part = part.subs(Heaviside(tau), 1)
-        total += _shifted(part, tau, shift)
+        total += shifted_by(part, tau, shift)
     return total
 
 
@@ -302,22 +302,22 @@ def solve(system: Oscillator, x0: Any = 0, v0: Any = 0, force: Any = None) -> An
     x0 = check_number("x0", x0)
     v0 = check_number("v0", v0)
     theirs = their_time(force)
-    force = _check_force(force)
-    plant = _plant(system)
+    force = check_force_or_expression(force)
+    plant = make_plant(system)
     total = plant.free(to_exact_sympy(x0), to_exact_sympy(v0), t) + _forced(plant, force)
-    solution = Eq(x(t), _result(total, _all_exact(system, (x0, v0), force)), evaluate=False)
+    solution = Eq(x(t), as_result(total, all_exact(system, (x0, v0), force)), evaluate=False)
     return in_their_time(solution, theirs)
 
 
-def _forced(plant: _Plant, force: Any) -> Any:
+def _forced(plant: Plant, force: Any) -> Any:
     """The response to ``force`` from rest (t >= 0)."""
     if force is None:
         return Integer(0)
     if isinstance(force, sympy.Expr):
         expr = force_expression(force, exact=True)
-        transform = _laplace_of_expression(expr)
+        transform = laplace_of_expression(expr)
         return inverse_laplace(transform / (plant.m * s**2 + plant.r * s + plant.k))
-    return Add(*(_term(term).response(plant) for term in force.terms))
+    return Add(*(term_of(term).response(plant) for term in force.terms))
 
 
 def lambdify_solution(solution: Any) -> Any:
