@@ -271,3 +271,40 @@ def test_the_facades_lazy_imports_are_read():
         ("oscillation.response", True),
         ("oscillation.lti", True),
     }
+
+
+def private_imports(source: str, name: str, is_package: bool, modules: set[str]) -> list[str]:
+    """``from .module import _name`` of another module's private name (a module is fine)."""
+    package = name if is_package else name.rpartition(".")[0]
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if not isinstance(node, ast.ImportFrom):
+            continue
+        base = "." * node.level + (node.module or "") if node.level else node.module or ""
+        target = importlib.util.resolve_name(base, package) if node.level else base
+        if not target.startswith("oscillation"):
+            continue
+        for alias in node.names:
+            private = alias.name.startswith("_") and alias.name != "__version__"
+            if private and f"{target}.{alias.name}" not in modules:
+                found.append(f"{name} imports {alias.name} from {target}")
+    return found
+
+
+def test_no_module_imports_another_modules_private_names():
+    """Private modules share names without an underscore (``_kernel.psi``), never ``_psi``."""
+    modules = set(MODULE_FILES)
+    found = [
+        problem
+        for name, (path, is_package) in MODULE_FILES.items()
+        for problem in private_imports(path.read_text(encoding="utf-8"), name, is_package, modules)
+    ]
+    assert found == []
+
+
+def test_the_private_name_check_sees_one():
+    modules = {"oscillation._kernel", "oscillation.plots._style", "oscillation.plots"}
+    source = "from ._kernel import _psi, psi\nfrom .plots import _style\nfrom . import _kernel"
+    assert private_imports(source, "oscillation.response", False, modules) == [
+        "oscillation.response imports _psi from oscillation._kernel"
+    ]
