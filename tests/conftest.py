@@ -74,3 +74,32 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
             item.add_marker(pytest.mark.xdist_group("book"))
         elif _has_slow_doctests(item):
             item.add_marker(pytest.mark.slow)
+
+
+# -- two mass-spring animations that the animation and player tests share -------------
+@pytest.fixture(scope="module")
+def forced():
+    """Fig. 19's system driven by ``2 sin 2t``: 12 small frames, with its system and force."""
+    from _plot_helpers import DPI
+
+    import oscillation as osc
+
+    system = osc.Oscillator(1, 0.25, 4)
+    force = osc.Harmonic(2, 2, kind="sin")
+    anim = osc.animation.mass_spring(system, force=force, duration=20, frames=12, dpi=DPI)
+    return anim, system, force
+
+
+@pytest.fixture(scope="module")
+def blow():
+    """The paper's hammer blow ``5 δ(t − π)`` on ``m = 1, r = 3, k = 1``: 15 small frames."""
+    import math
+
+    from _plot_helpers import DPI
+
+    import oscillation as osc
+
+    system = osc.Oscillator(1, 3, 1)
+    force = osc.Impulse(5, at=math.pi)
+    anim = osc.animation.mass_spring(system, force=force, duration=14, frames=15, dpi=DPI)
+    return anim, system, force

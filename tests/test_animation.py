@@ -9,6 +9,7 @@ import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from _plot_helpers import DPI
 
 import oscillation as osc
 from oscillation.animation import (
@@ -27,22 +28,6 @@ from oscillation.animation import (
     resonance_sweep,
 )
 from oscillation.plots._format import describe_force
-
-DPI = 40  # small frames keep these tests fast
-
-
-@pytest.fixture(scope="module")
-def forced():
-    system = osc.Oscillator(1, 0.25, 4)
-    force = osc.Harmonic(2, 2, kind="sin")
-    return mass_spring(system, force=force, duration=20, frames=12, dpi=DPI), system, force
-
-
-@pytest.fixture(scope="module")
-def blow():
-    system = osc.Oscillator(1, 3, 1)
-    force = osc.Impulse(5, at=math.pi)
-    return mass_spring(system, force=force, duration=14, frames=15, dpi=DPI), system, force
 
 
 def test_frame_times_and_count(forced):

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import base64
-import math
 import re
 
 import matplotlib as mpl
 import numpy as np
 import pytest
+from _plot_helpers import DPI
 from PIL import Image
 
 import oscillation as osc
@@ -24,22 +24,6 @@ from oscillation.animation import (
 )
 from oscillation.animation._player import PROGRESS_FRAMES, _progress
 from oscillation.plots import new_figure
-
-DPI = 40  # small frames keep these tests fast
-
-
-@pytest.fixture(scope="module")
-def forced():
-    system = osc.Oscillator(1, 0.25, 4)
-    force = osc.Harmonic(2, 2, kind="sin")
-    return mass_spring(system, force=force, duration=20, frames=12, dpi=DPI), system, force
-
-
-@pytest.fixture(scope="module")
-def blow():
-    system = osc.Oscillator(1, 3, 1)
-    force = osc.Impulse(5, at=math.pi)
-    return mass_spring(system, force=force, duration=14, frames=15, dpi=DPI), system, force
 
 
 def _dot_animation(n=3, **options):
