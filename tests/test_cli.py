@@ -54,7 +54,9 @@ def test_all_twenty_figures_in_one_command(tmp_path, capsys):
     )
     with Image.open(out / "fig02.gif") as im:
         assert im.n_frames == 3
-    assert "20/20" in capsys.readouterr().err  # the progress bar
+    out_lines = capsys.readouterr().out.splitlines()
+    assert len(out_lines) == 20  # one line a file, and no bar: standard error is no terminal
+    assert all(line.startswith("wrote ") and line.endswith("B)") for line in out_lines)
 
 
 @pytest.mark.slow
@@ -187,7 +189,7 @@ def test_plot_kinds_draw_the_system(tmp_path, monkeypatch):
     monkeypatch.setattr(
         matplotlib.figure.Figure, "savefig", lambda fig, *a, **k: drawn.append(fig.axes)
     )
-    base = ["--m", "2", "--r", "1", "--k", "8", "--out", str(tmp_path / "x.png")]
+    base = ["--m", "2", "--r", "1", "--k", "8", "--quiet", "--out", str(tmp_path / "x.png")]
     forces = ["--x0", "1", "--impulse", "1", "2", "--step", "3", "1", "--pulse", "5", "1/2", "1",
               "--harmonic", "1", "2", "--sin"]  # fmt: skip
     for kind in ("displacement", "bode", "amplitude", "phase"):
@@ -261,7 +263,7 @@ def test_pulse_height_and_ramp_options_build_those_forces(monkeypatch, tmp_path)
         matplotlib.figure.Figure, "savefig", lambda fig, *a, **k: drawn.append(fig.axes)
     )
     argv = ["plot", "--m", "1", "--r", "1/2", "--k", "4", "--pulse-height", "1", "1/2", "6",
-            "--ramp", "3", "1/4", "--out", str(tmp_path / "x.png")]  # fmt: skip
+            "--ramp", "3", "1/4", "--quiet", "--out", str(tmp_path / "x.png")]  # fmt: skip
     assert main(argv) == 0
     t, x = drawn[0][0].get_lines()[0].get_data()
 
@@ -273,3 +275,231 @@ def test_pulse_height_and_ramp_options_build_those_forces(monkeypatch, tmp_path)
     assert np.max(np.abs(x - sol.y[0])) < 1e-7
     bad = ["plot", "--m", "1", "--k", "1", "--pulse-height", "0", "0", "1", "--out", "x.png"]
     assert main(bad) == 2
+
+
+def _drawn(monkeypatch):
+    """The figures that ``savefig`` is asked to write (nothing is written)."""
+    import matplotlib.figure
+
+    drawn = []
+    monkeypatch.setattr(
+        matplotlib.figure.Figure, "savefig", lambda fig, *a, **k: drawn.append((fig, k))
+    )
+    return drawn
+
+
+def test_svg_keeps_its_text_as_text(tmp_path):
+    out = tmp_path / "slide.svg"
+    argv = ["plot", "--m", "1", "--r", "1/2", "--k", "1", "--title", "Damped spring", "--quiet",
+            "--out", str(out)]  # fmt: skip
+    assert main(argv) == 0
+    svg = out.read_text(encoding="utf-8")
+    assert "<text" in svg
+    assert "Damped spring" in svg  # the title's words, as words
+    import matplotlib as mpl
+
+    assert mpl.rcParams["svg.fonttype"] == "path"  # set around the save only
+
+
+def _fonts(pdf):
+    """The font types of a PDF: pdffonts' column, else the /Subtype of each /Font."""
+    import re
+    import shutil
+
+    if shutil.which("pdffonts"):
+        lines = subprocess.run(["pdffonts", str(pdf)], capture_output=True, text=True,
+                               check=True).stdout.splitlines()[2:]  # fmt: skip
+        return " ".join(lines)
+    data = pdf.read_bytes()
+    return " ".join(m.decode() for m in re.findall(rb"/Subtype\s*/(Type3|TrueType|Type0)", data))
+
+
+def test_pdf_embeds_truetype_not_type3(tmp_path):
+    out = tmp_path / "handout.pdf"
+    assert main(["plot", "phase", "--m", "1", "--r", "1", "--k", "4", "--quiet",
+                 "--out", str(out)]) == 0  # fmt: skip
+    fonts = _fonts(out)
+    assert "TrueType" in fonts
+    assert "Type 3" not in fonts
+    assert "Type3" not in fonts
+
+
+@pytest.mark.parametrize("kind", ["displacement", "bode", "amplitude", "phase"])
+def test_several_systems_on_one_plot(kind, monkeypatch, capsys):
+    drawn = _drawn(monkeypatch)
+    argv = ["plot", kind, "--m", "1", "--r", "0.5", "2", "7", "--k", "1", "--x0", "2",
+            "--out", "m.png", "--quiet"]  # fmt: skip
+    assert main(argv) == 0
+    ax = drawn[0][0].axes[0]
+    labels = [line.get_label() for line in ax.get_lines()[:3]]
+    assert labels == ["r = 0.5", "r = 2", "r = 7"]
+    assert "r = 0.5, 2, 7" in ax.get_title()
+    assert "m = 1" in ax.get_title()
+
+
+def test_lists_broadcast_and_lengths_must_agree(monkeypatch, capsys):
+    drawn = _drawn(monkeypatch)
+    assert main(["plot", "--m", "1", "2", "--r", "1", "--k", "3", "4", "--quiet",
+                 "--out", "m.png"]) == 0  # fmt: skip
+    lines = drawn[0][0].axes[0].get_lines()
+    assert [line.get_label() for line in lines[:2]] == [
+        "m = 1, r = 1, k = 3",
+        "m = 2, r = 1, k = 4",
+    ]
+    assert main(["plot", "--m", "1", "2", "--r", "1", "2", "3", "--k", "1", "--out", "m.png"]) == 2
+    err = capsys.readouterr().err
+    assert "the same number of values, got --m 2, --r 3" in err
+    assert main(["plot", "step", "--m", "1", "--r", "1", "2", "--k", "1", "--out", "m.png"]) == 2
+    assert "plot step draws one system" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["plot", "--m", "1", "--r", "0.5", "--r", "2", "--k", "1", "--out", "m.png"],
+         "--r given twice; give several values after one --r"),
+        (["plot", "--m", "1", "--k", "1", "--out", "a.png", "--out", "b.png"],
+         "--out given twice"),
+        (["animate", "--m", "1", "--m", "2", "--k", "1", "--out", "a.gif"], "--m given twice"),
+        (["plot", "--mass", "1", "--k", "1", "--out", "m.png"],
+         "unrecognized option --mass; did you mean --m?"),
+        (["plot", "--m", "1", "--k", "1", "--durration", "3", "--out", "m.png"],
+         "unrecognized option --durration; did you mean --duration?"),
+        (["figures", "out", "--formt", "svg"],
+         "unrecognized option --formt; did you mean --format?"),
+        (["plot", "--m", "1", "--k", "1", "--style", "dak", "--out", "m.png"],
+         "did you mean dark?"),
+        (["plot", "--m", "1", "--k", "1", "--size", "16by9", "--out", "m.png"], "argument --size"),
+    ],
+)  # fmt: skip
+def test_repeated_and_misspelled_options_are_named(argv, message, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert message in err
+    assert "Traceback" not in err
+
+
+def test_negative_numbers_and_abbreviations_are_no_misspellings(monkeypatch):
+    _drawn(monkeypatch)
+    assert main(["plot", "--m", "1", "--k", "1", "--x0", "-2", "--v0=-1/2", "--dur", "5",
+                 "--quiet", "--out", "m.png"]) == 0  # fmt: skip
+
+
+def test_slide_options(monkeypatch):
+    drawn = _drawn(monkeypatch)
+    base = ["--m", "1", "--r", "1/2", "--k", "4", "--quiet", "--out", "m.png"]
+    assert main(["plot", *base, "--style", "slides", "--transparent"]) == 0
+    fig, kwargs = drawn.pop()
+    assert tuple(fig.get_size_inches()) == pytest.approx((10, 5.625))
+    assert kwargs["transparent"] is True
+    assert fig.axes[0].title.get_fontsize() >= 18
+    assert main(["plot", *base, "--size", "8x3", "--font-size", "7", "--title", "T"]) == 0
+    fig, _ = drawn.pop()
+    assert tuple(fig.get_size_inches()) == pytest.approx((8, 3))
+    assert fig.axes[0].get_title() == "T"
+    assert fig.axes[0].title.get_fontsize() < 10
+    assert main(["plot", *base, "--style", "handout"]) == 0
+    from matplotlib.colors import to_rgb
+
+    for line in drawn.pop()[0].axes[0].get_lines():
+        r, g, b = to_rgb(line.get_color())
+        assert r == pytest.approx(g) == pytest.approx(b)  # grey: black-and-white print
+    assert main(["plot", *base, "--style", "dark", "--size", "16:9"]) == 0
+    fig, _ = drawn.pop()
+    width, height = fig.get_size_inches()
+    assert height == pytest.approx(width * 9 / 16)
+    assert to_rgb(fig.get_facecolor()) == (0, 0, 0)
+
+
+def test_bode_in_hertz_step_info_and_operating_point(monkeypatch):
+    drawn = _drawn(monkeypatch)
+    base = ["--m", "1", "--r", "1/2", "--k", "4", "--quiet", "--out", "m.png"]
+    assert main(["plot", "bode", *base, "--hz"]) == 0
+    assert "Hz" in drawn.pop()[0].axes[1].get_xlabel()
+    assert main(["plot", "step", *base, "--step", "0", "2"]) == 0
+    ax = drawn.pop()[0].axes[0]
+    legend = " ".join(t.get_text() for t in ax.get_legend().get_texts()).lower()
+    assert "overshoot" in legend
+    assert "settled" in legend
+    for kind in ("amplitude", "phase"):
+        assert main(["plot", kind, *base, "--harmonic", "2", "1.5"]) == 0
+        ax = drawn.pop()[0].axes[0]
+        dots = [line for line in ax.get_lines() if line.get_marker() == "o"]
+        assert len(dots) == 1
+        (w,), (y,) = dots[0].get_data()
+        h = 1 / (4 - 1.5**2 + 0.75j)  # H(i w) at w = 1.5
+        magnitude, phase = abs(h), np.angle(h)
+        assert w == 1.5
+        assert y == pytest.approx(2 * magnitude if kind == "amplitude" else phase)
+
+
+def test_figures_report_each_file_and_no_bar_into_a_log(tmp_path, capsys):
+    argv = ["figures", str(tmp_path), "--only", "3", "--dpi", "20"]
+    assert main(argv) == 0
+    captured = capsys.readouterr()
+    assert captured.err == ""  # standard error is no terminal: no bar
+    assert captured.out.startswith(f"wrote {tmp_path / 'fig03.png'} (")
+    assert main(argv) == 0
+    assert capsys.readouterr().out.startswith(f"replaced {tmp_path / 'fig03.png'} (")
+    assert main([*argv, "--quiet"]) == 0
+    assert capsys.readouterr().out == ""
+
+
+@pytest.mark.slow
+def test_figures_quiet_on_a_terminal_shows_no_bar(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    argv = ["figures", str(tmp_path), "--only", "2", "--frames", "25", "--dpi", "20",
+            "--video-format", "gif"]  # fmt: skip
+    assert main([*argv, "--quiet"]) == 0
+    assert capsys.readouterr() == ("", "")
+    assert main(argv) == 0
+    assert "/25 [" in capsys.readouterr().err  # the animation's bar, on a terminal
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["figures", "{file}/out", "--only", "3"],
+        ["figures", "{file}", "--only", "3"],
+        ["figures", "/proc", "--only", "3", "--format", "svg"],
+        ["figures", "/proc", "--only", "12", "--frames", "2", "--format", "png"],
+        ["plot", "--m", "1", "--k", "1", "--out", "{file}/x.pdf"],
+        ["animate", "--m", "1", "--k", "1", "--frames", "2", "--out", "{file}/x.gif"],
+    ],
+)
+def test_file_system_errors_are_usage_errors(argv, tmp_path, capsys):
+    afile = tmp_path / "afile"
+    afile.write_text("not a folder")
+    argv = [a.replace("{file}", str(afile)) for a in argv]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "usage:" in err
+    assert "Traceback" not in err
+    assert str(afile) in err or "/proc" in err
+
+
+@pytest.mark.slow
+def test_an_unwritable_folder_for_a_video_is_a_usage_error(tmp_path, capsys):
+    from oscillation.animation import find_ffmpeg
+
+    if find_ffmpeg() is None:
+        pytest.skip("no ffmpeg")
+    assert main(["figures", "/proc", "--only", "2", "--frames", "2", "--dpi", "20"]) == 2
+    err = capsys.readouterr().err
+    assert "cannot be written: /proc/fig02.mp4" in err
+    assert "Traceback" not in err
+
+
+def test_a_read_only_folder_is_a_usage_error(tmp_path, capsys):
+    import os
+
+    if os.geteuid() == 0:
+        pytest.skip("running as root, where chmod 0o500 does not stop writes")
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    folder.chmod(0o500)
+    try:
+        assert main(["figures", str(folder), "--only", "3"]) == 2
+        assert "no permission" in capsys.readouterr().err
+    finally:
+        folder.chmod(0o700)

@@ -37,6 +37,7 @@ MODULES = {
     "oscillation.forcing": PARAMETERS,
     "oscillation.figures": APPLICATIONS,
     "oscillation.cli": APPLICATIONS,
+    "oscillation._cli_options": APPLICATIONS,
     "oscillation.__main__": APPLICATIONS,
     # the package: it may import anything (it is not checked), and only an application
     # may import from it (``from . import __version__``); a lower layer imports the module

@@ -1,23 +1,28 @@
-"""``python -m oscillation``: export the paper's figures, or animate any mass-spring system.
+"""``python -m oscillation``: export the paper's figures, or animate and plot any system.
 
 Three commands (and ``--version``)::
 
-    python -m oscillation figures OUTDIR [--format mp4|gif|webp|png] [--only 3,11]
+    python -m oscillation figures OUTDIR [--format svg] [--video-format gif] [--only 3,11]
     python -m oscillation animate --m 1 --r 0.2 --k 1 --x0 2 --out motion.mp4
-    python -m oscillation plot bode --m 1 --r 0.2 --k 1 --out bode.svg
+    python -m oscillation plot bode --m 1 --r 0.5 2 7 --k 1 --style slides --out bode.svg
 
-``figures`` writes each static figure as ``figNN.png`` and each animation in the
-chosen format (``png`` gives a sheet of four frames, as the printed paper shows
-them), with a progress bar. ``animate`` renders one system (with a progress bar on a
-terminal), ``plot`` draws its displacement, Bode plot, amplitude or phase to PNG, SVG
-or PDF (by the suffix of ``--out``). Both take the forces ``--impulse AT STRENGTH``,
+``figures`` writes each static figure as ``figNN.png`` (``.svg`` or ``.pdf``) and each
+animation in its format (``png`` gives a sheet of four frames, as the printed paper shows
+them). ``animate`` renders one system, ``plot`` draws the displacement, step response,
+Bode plot, amplitude or phase of one system or several (``--r 0.5 2 7``: one curve
+each) to PNG, SVG or PDF (by the suffix of ``--out``; SVG keeps its text as ``<text>``,
+PDF embeds TrueType fonts). Both take the forces ``--impulse AT STRENGTH``,
 ``--step AT AMPLITUDE``, ``--pulse AT WIDTH STRENGTH`` (or ``--pulse-height AT WIDTH
 HEIGHT``), ``--ramp AT SLOPE`` and ``--harmonic F0 OMEGA``
-(``--sin`` for a sine), added together. Numbers on the command line are read as
+(``--sin`` for a sine), added together, and the slide options ``--style`` (a matplotlib
+style, or ``slides``, ``handout``, ``dark``) and ``--font-size``; ``plot`` also ``--size``,
+``--transparent`` and ``--title``. Numbers on the command line are read as
 numbers only: integers, decimals or fractions such as ``1/5`` (never evaluated as
-code). Bad input, including impossible physics such as ``--m 0``, an ``--out`` that
-cannot be written, or an absurd ``--dpi`` or ``--frames``, ends with a usage message
-naming the option and exit status 2.
+code). Progress bars appear on a terminal only (never with ``--quiet``); each file
+written is reported in one line with its size (``replaced`` when it existed). Bad input,
+including impossible physics such as ``--m 0``, an option given twice or misspelled, a
+file or folder that cannot be written, or an absurd ``--dpi`` or ``--frames``, ends with
+a one-line usage message naming the option and exit status 2.
 
 Examples
 --------
@@ -35,7 +40,19 @@ import sys
 from collections.abc import Sequence
 from fractions import Fraction
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
+
+from ._cli_options import (
+    STYLE_PRESETS,
+    Parser,
+    check_options,
+    figure_size,
+    parse_size,
+    report,
+    style_context,
+    to_gray,
+    writing,
+)
 
 if TYPE_CHECKING:
     from .forcing import Force
@@ -46,7 +63,8 @@ __all__ = ["build_parser", "main", "parse_figure_list", "parse_number"]
 _INT = re.compile(r"[+-]?\d+")
 _FLOAT = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
 FORMATS = ("mp4", "gif", "webp", "png")
-KINDS = ("displacement", "bode", "amplitude", "phase")
+STATIC_FORMATS = ("png", "svg", "pdf")
+KINDS = ("displacement", "step", "bode", "amplitude", "phase")
 MAX_DPI = 2000
 MAX_FRAMES = 10_000
 
@@ -197,11 +215,19 @@ _FORCE_OPTIONS = (
 )
 
 
-def _system_arguments(parser: argparse.ArgumentParser) -> None:
-    """The oscillator, its initial state and the forces, shared by ``animate`` and ``plot``."""
-    parser.add_argument("--m", type=parse_number, required=True, help="mass (kg), > 0")
-    parser.add_argument("--r", type=parse_number, default=0, help="damping constant, >= 0")
-    parser.add_argument("--k", type=parse_number, required=True, help="spring constant, > 0")
+def _system_arguments(parser: argparse.ArgumentParser, several: bool = False) -> None:
+    """The oscillator, its initial state and the forces, shared by ``animate`` and ``plot``.
+
+    With ``several``, ``--m``, ``--r`` and ``--k`` take lists (one system per value).
+    """
+    nargs = "+" if several else None
+    each = " (several values: one system each)" if several else ""
+    parser.add_argument("--m", type=parse_number, required=True, nargs=nargs,
+                        help=f"mass (kg), > 0{each}")  # fmt: skip
+    parser.add_argument("--r", type=parse_number, default=0, nargs=nargs,
+                        help=f"damping constant, >= 0{each}")  # fmt: skip
+    parser.add_argument("--k", type=parse_number, required=True, nargs=nargs,
+                        help=f"spring constant, > 0{each}")  # fmt: skip
     parser.add_argument("--x0", type=parse_number, default=0, help="initial displacement")
     parser.add_argument("--v0", type=parse_number, default=0, help="initial velocity")
     for flag, metavar, text in _FORCE_OPTIONS:
@@ -217,38 +243,41 @@ def _dpi_option(parser: argparse.ArgumentParser, default: float) -> None:
                         help=f"resolution (default {default})")  # fmt: skip
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of ``python -m oscillation``.
+def _slide_options(parser: argparse.ArgumentParser, *, size: bool, title: bool) -> None:
+    """``--style`` and ``--font-size`` (every subcommand), ``--size`` and ``--title``."""
+    presets = ", ".join(STYLE_PRESETS)
+    parser.add_argument(
+        "--style", metavar="NAME",
+        help=f"a matplotlib style name or style file, or a preset: {presets} (16:9 with "
+        "large type; black-and-white print; dark background)",
+    )  # fmt: skip
+    parser.add_argument("--font-size", type=_positive, metavar="N", help="font size (pt)")
+    if size:
+        parser.add_argument("--size", type=parse_size, metavar="W:H|WxH",
+                            help="aspect ratio such as 16:9, or inches such as 8x4.5")  # fmt: skip
+        parser.add_argument("--transparent", action="store_true",
+                            help="transparent background")  # fmt: skip
+    if title:
+        parser.add_argument("--title", metavar="TEXT", help="the title (default: the system)")
 
-    Returns
-    -------
-    argparse.ArgumentParser
-        With ``--version`` and the subcommands ``figures``, ``animate`` and ``plot``;
-        each parsed namespace carries ``command`` and ``subparser`` (the subcommand's
-        parser, for its usage errors).
 
-    Examples
-    --------
-    >>> args = build_parser().parse_args(["figures", "out", "--only", "3,11"])
-    >>> args.only, args.format
-    ([3, 11], 'mp4')
-    """
-    parser = argparse.ArgumentParser(
-        prog="python -m oscillation",
-        description="Figures and animations of free and forced harmonic oscillations.",
-    )
-    from . import __version__
-    from .animation import defaults
-
-    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-
-    fig = sub.add_parser("figures", help="write the paper's twenty figures to a folder")
+def _figures_parser(sub: Any, defaults: dict[str, Any]) -> argparse.ArgumentParser:
+    fig = sub.add_parser(
+        "figures", help="write the paper's twenty figures to a folder",
+        description="Write the paper's figures: the static ones as PNG, SVG or PDF (with "
+        "editable text), the animations as MP4, GIF, WebP or a PNG sheet of four frames.",
+    )  # fmt: skip
     fig.add_argument("outdir", type=Path, help="output folder (created if missing)")
     fig.add_argument(
-        "--format", choices=FORMATS, default="mp4",
-        help="format of the animations (static figures are always PNG; png writes a "
-        "sheet of four frames); default mp4",
+        "--format", choices=(*STATIC_FORMATS, *FORMATS[:3]),
+        help="png, svg or pdf sets the static figures' format, mp4, gif or webp the "
+        "animations' (png also writes each animation as a sheet of four frames)",
+    )  # fmt: skip
+    fig.add_argument("--static-format", choices=STATIC_FORMATS,
+                     help="format of the static figures (default png)")  # fmt: skip
+    fig.add_argument(
+        "--video-format", choices=FORMATS,
+        help="format of the animations (png: a sheet of four frames); default mp4",
     )  # fmt: skip
     fig.add_argument("--only", type=parse_figure_list, help="figure numbers, e.g. 3,11 or 1-5")
     fig.add_argument(
@@ -257,9 +286,14 @@ def build_parser() -> argparse.ArgumentParser:
         "ones, the paper's count for the others)",
     )  # fmt: skip
     _dpi_option(fig, defaults["dpi"])
-    fig.add_argument("--quiet", action="store_true", help="no progress bar")
-    fig.set_defaults(subparser=fig)
+    _slide_options(fig, size=False, title=False)
+    fig.add_argument("--transparent", action="store_true",
+                     help="transparent background of the static figures")  # fmt: skip
+    fig.add_argument("--quiet", action="store_true", help="no progress bar, no report")
+    return fig
 
+
+def _animate_parser(sub: Any, defaults: dict[str, Any]) -> argparse.ArgumentParser:
     ani = sub.add_parser("animate", help="animate one mass-spring system")
     _system_arguments(ani)
     ani.add_argument("--duration", type=_positive, default=14, help="seconds simulated")
@@ -273,24 +307,70 @@ def build_parser() -> argparse.ArgumentParser:
     )  # fmt: skip
     _dpi_option(ani, defaults["dpi"])
     ani.add_argument("--energy", action="store_true", help="add the energy bar")
-    ani.add_argument("--quiet", action="store_true", help="no progress bar")
+    _slide_options(ani, size=False, title=True)
+    ani.add_argument("--quiet", action="store_true", help="no progress bar, no report")
     ani.add_argument("--out", type=Path, required=True, help="output file: .mp4, .gif or .webp")
-    ani.set_defaults(subparser=ani)
+    return ani
 
-    plot = sub.add_parser("plot", help="plot one mass-spring system to PNG, SVG or PDF")
+
+def _plot_parser(sub: Any) -> argparse.ArgumentParser:
+    plot = sub.add_parser(
+        "plot", help="plot mass-spring systems to PNG, SVG or PDF",
+        description="Plot one system, or several (--r 0.5 2 7: one curve each), to PNG, SVG "
+        "or PDF (by the suffix of --out; SVG and PDF keep their text editable).",
+    )  # fmt: skip
     plot.add_argument(
         "kind", nargs="?", choices=KINDS, default="displacement",
-        help="what to plot (default displacement)",
+        help="what to plot (default displacement; step: the step response from rest, "
+        "with its rise, peak, overshoot and settling marked)",
     )  # fmt: skip
-    _system_arguments(plot)
-    plot.add_argument("--duration", type=_positive, default=20, help="seconds plotted")
+    _system_arguments(plot, several=True)
+    plot.add_argument("--duration", type=_positive, help="seconds plotted (default 20)")
     plot.add_argument(
         "--omega", type=parse_number, nargs=2, metavar=("LOW", "HIGH"),
         help="frequency span (rad/s) of bode, amplitude and phase",
     )  # fmt: skip
+    plot.add_argument("--hz", action="store_true", help="bode: frequency axis in hertz")
     plot.add_argument("--dpi", type=_dpi, default=100, help="resolution of a PNG")
+    _slide_options(plot, size=True, title=True)
+    plot.add_argument("--quiet", action="store_true", help="no report of the file written")
     plot.add_argument("--out", type=Path, required=True, help="output file: .png, .svg or .pdf")
-    plot.set_defaults(subparser=plot)
+    return plot
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``python -m oscillation``.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        With ``--version`` and the subcommands ``figures``, ``animate`` and ``plot``
+        (its ``commands``, by name); each parsed namespace carries ``command`` and
+        ``subparser`` (the subcommand's parser, for its usage errors).
+
+    Examples
+    --------
+    >>> args = build_parser().parse_args(["figures", "out", "--only", "3,11"])
+    >>> args.only, args.format, args.video_format
+    ([3, 11], None, None)
+    """
+    parser = Parser(
+        prog="python -m oscillation",
+        description="Figures and animations of free and forced harmonic oscillations.",
+    )
+    from . import __version__
+    from .animation import defaults
+
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    commands = {
+        "figures": _figures_parser(sub, defaults),
+        "animate": _animate_parser(sub, defaults),
+        "plot": _plot_parser(sub),
+    }
+    for command in commands.values():
+        command.set_defaults(subparser=command)
+    parser.commands = commands  # type: ignore[attr-defined]
     return parser
 
 
@@ -313,6 +393,29 @@ def _contact_sheet(anim: object, path: Path) -> None:
     Image.fromarray(sheet).save(path)
 
 
+def _figure_formats(args: argparse.Namespace) -> tuple[str, str]:
+    """The static figures' format and the animations', from the three format options."""
+    given = args.format
+    static = args.static_format or (given if given in STATIC_FORMATS else "png")
+    video = args.video_format or (given if given in FORMATS else "mp4")
+    return static, video
+
+
+def _on_terminal(quiet: bool) -> bool:
+    """Whether to show a progress bar: not ``--quiet``, and standard error a terminal."""
+    return not quiet and sys.stderr is not None and sys.stderr.isatty()
+
+
+def _check_folder(folder: Path, parser: argparse.ArgumentParser) -> None:
+    """Create ``folder`` if missing; a usage error when it cannot be written."""
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        parser.error(f"cannot create {folder}: {exc.strerror or exc}")
+    if not os.access(folder, os.W_OK):
+        parser.error(f"cannot write into {folder} (no permission)")
+
+
 def _figures(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     from ._optional import require
 
@@ -321,57 +424,82 @@ def _figures(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     from .animation import find_ffmpeg
     from .figures import FIGURES, figure
 
-    if args.format == "mp4" and find_ffmpeg() is None:
-        parser.error("no ffmpeg found for --format mp4: use --format gif, webp or png")
-    try:
-        args.outdir.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        parser.error(f"cannot create {args.outdir}: {exc.strerror}")
+    static, video = _figure_formats(args)
     numbers = args.only or sorted(FIGURES)
-    bar = tqdm(numbers, desc="figures", unit="fig", disable=args.quiet, file=sys.stderr)
-    for n in bar:
-        bar.set_postfix_str(f"Fig. {n}")
-        obj = figure(n, frames=args.frames, dpi=args.dpi)
-        if not FIGURES[n].animated:
-            obj.savefig(args.outdir / f"fig{n:02d}.png")
-        elif args.format == "png":
-            _contact_sheet(obj, args.outdir / f"fig{n:02d}.png")
-        else:
-            obj.save(args.outdir / f"fig{n:02d}.{args.format}")
+    if video == "mp4" and find_ffmpeg() is None and any(FIGURES[n].animated for n in numbers):
+        parser.error("no ffmpeg found for mp4: use --video-format gif, webp or png")
+    _check_folder(args.outdir, parser)
+    show = _on_terminal(args.quiet)
+    with style_context(args, parser):
+        bar = tqdm(numbers, desc="figures", unit="fig", disable=not show, file=sys.stderr)
+        for n in bar:
+            bar.set_postfix_str(f"Fig. {n}")
+            obj = figure(n, frames=args.frames, dpi=args.dpi)
+            animated = FIGURES[n].animated
+            path = args.outdir / f"fig{n:02d}.{video if animated else static}"
+            existed = path.exists()
+            with writing(path, parser):
+                if not animated:
+                    obj.savefig(path, transparent=args.transparent)
+                elif video == "png":
+                    _contact_sheet(obj, path)
+                else:
+                    obj.save(path, progress=show)
+            report(path, existed, args.quiet)
     return 0
 
 
-def _system_and_force(
-    args: argparse.Namespace, parser: argparse.ArgumentParser
-) -> tuple[Oscillator, Force | None]:
-    """The Oscillator and the sum of the forces given (None for none); a usage error else."""
+def _values(args: argparse.Namespace, parser: argparse.ArgumentParser) -> list[tuple]:
+    """``(m, r, k)`` of each system: lists of one value broadcast, others of one length."""
+    lists = [v if isinstance(v, list) else [v] for v in (args.m, args.r, args.k)]
+    lengths = sorted({len(v) for v in lists if len(v) > 1})
+    if len(lengths) > 1:
+        counts = ", ".join(
+            f"--{n} {len(v)}" for n, v in zip("mrk", lists, strict=True) if len(v) > 1
+        )
+        parser.error(
+            f"--m, --r and --k take one value each or the same number of values, got {counts}"
+        )
+    n = lengths[0] if lengths else 1
+    return list(zip(*(v * n if len(v) == 1 else v for v in lists), strict=True))
+
+
+def _force(args: argparse.Namespace) -> Force | None:
+    """The sum of the forces given (None for none)."""
     from .forcing import Harmonic, Impulse, Pulse, Ramp, Step
+
+    terms: list[Force] = []
+    if args.impulse is not None:
+        terms.append(Impulse(args.impulse[1], at=args.impulse[0]))
+    if args.step is not None:
+        terms.append(Step(args.step[1], at=args.step[0]))
+    if args.pulse is not None:
+        at, width, strength = args.pulse
+        terms.append(Pulse(strength, width=width, at=at))
+    if args.pulse_height is not None:
+        at, width, height = args.pulse_height
+        terms.append(Pulse(height=height, width=width, at=at))
+    if args.ramp is not None:
+        terms.append(Ramp(args.ramp[1], at=args.ramp[0]))
+    if args.harmonic is not None:
+        kind = "sin" if args.sin else "cos"
+        terms.append(Harmonic(args.harmonic[0], args.harmonic[1], kind=kind))
+    return terms[0] if len(terms) == 1 else (sum(terms[1:], terms[0]) if terms else None)
+
+
+def _systems_and_force(
+    args: argparse.Namespace, parser: argparse.ArgumentParser
+) -> tuple[list[Oscillator], Force | None]:
+    """The Oscillators and the sum of the forces given (None for none); a usage error else."""
     from .model import Oscillator
 
     if args.sin and args.harmonic is None:
         parser.error("--sin needs --harmonic F0 OMEGA")
+    values = _values(args, parser)
     try:
-        system = Oscillator(args.m, args.r, args.k)
-        terms: list[Force] = []
-        if args.impulse is not None:
-            terms.append(Impulse(args.impulse[1], at=args.impulse[0]))
-        if args.step is not None:
-            terms.append(Step(args.step[1], at=args.step[0]))
-        if args.pulse is not None:
-            at, width, strength = args.pulse
-            terms.append(Pulse(strength, width=width, at=at))
-        if args.pulse_height is not None:
-            at, width, height = args.pulse_height
-            terms.append(Pulse(height=height, width=width, at=at))
-        if args.ramp is not None:
-            terms.append(Ramp(args.ramp[1], at=args.ramp[0]))
-        if args.harmonic is not None:
-            kind = "sin" if args.sin else "cos"
-            terms.append(Harmonic(args.harmonic[0], args.harmonic[1], kind=kind))
+        return [Oscillator(*v) for v in values], _force(args)
     except (ValueError, TypeError) as exc:
         parser.error(str(exc))
-    force = terms[0] if len(terms) == 1 else (sum(terms[1:], terms[0]) if terms else None)
-    return system, force
 
 
 def _check_out(path: Path, suffixes: Sequence[str], parser: argparse.ArgumentParser) -> str:
@@ -395,53 +523,107 @@ def _animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     suffix = _check_out(args.out, (".mp4", ".gif", ".webp"), parser)
     if suffix == ".mp4" and find_ffmpeg() is None:
         parser.error("no ffmpeg found to write .mp4: use a .gif or .webp file")
-    system, force = _system_and_force(args, parser)
-    anim = mass_spring(
-        system, x0=args.x0, v0=args.v0, force=force, duration=float(args.duration),
-        frames=args.frames, fps=float(args.fps), dpi=args.dpi, energy=args.energy,
-    )  # fmt: skip
-    show = not args.quiet and sys.stderr is not None and sys.stderr.isatty()
-    try:
-        anim.save(args.out, progress=show)
-    except OSError as exc:
-        parser.error(f"--out cannot be written: {args.out}: {exc.strerror or exc}")
-    print(f"wrote {args.out} ({anim.frame_count} frames)")
+    (system,), force = _systems_and_force(args, parser)
+    existed = args.out.exists()
+    with style_context(args, parser):
+        anim = mass_spring(
+            system, x0=args.x0, v0=args.v0, force=force, duration=float(args.duration),
+            frames=args.frames, fps=float(args.fps), dpi=args.dpi, energy=args.energy,
+            title=args.title,
+        )  # fmt: skip
+        with writing(args.out, parser, "--out "):
+            anim.save(args.out, progress=_on_terminal(args.quiet))
+    report(args.out, existed, args.quiet, f"{anim.frame_count} frames, ")
     return 0
 
 
-def _plot(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
-    import matplotlib.pyplot as plt
-
-    from . import plots
+def _title(systems: list[Oscillator], args: argparse.Namespace, force: Force | None) -> str:
+    """The systems (each parameter once, or its values), and for x(t) the start and force."""
     from .plots._format import describe_force, system_text
 
-    _check_out(args.out, (".png", ".svg", ".pdf"), parser)
-    system, force = _system_and_force(args, parser)
-    omega = None if args.omega is None else (float(args.omega[0]), float(args.omega[1]))
-    try:
-        if args.kind == "bode":
-            ax = plots.plot_bode(system, omega)[0]
-        elif args.kind == "amplitude":
-            amplitude = 1 if args.harmonic is None else args.harmonic[0]
-            ax = plots.plot_amplitude(system, amplitude=amplitude, omega=omega)
-        elif args.kind == "phase":
-            ax = plots.plot_phase(system, omega=omega)
-        else:
-            span = (0.0, float(args.duration))
-            ax = plots.plot_displacement(system, x0=args.x0, v0=args.v0, force=force, t=span)
-    except ValueError as exc:
-        parser.error(str(exc))
-    title = system_text(system)
+    if len(systems) == 1:
+        title = system_text(systems[0])
+    else:
+        parts = []
+        for name, values in zip(
+            "mrk", zip(*(s.floats for s in systems), strict=True), strict=True
+        ):
+            given = list(dict.fromkeys(f"{v:g}" for v in values))
+            parts.append(f"{name} = {', '.join(given)}")
+        title = ", ".join(parts)
     if args.kind == "displacement":
         title += f", x(0) = {args.x0}, v(0) = {args.v0}, f(t) = {describe_force(force)}"
-    ax.set_title(title, wrap=True)
-    try:
-        ax.figure.savefig(args.out, dpi=args.dpi)
-    except OSError as exc:
-        parser.error(f"--out cannot be written: {args.out}: {exc.strerror or exc}")
-    finally:
-        plt.close(ax.figure)
-    print(f"wrote {args.out}")
+    return title
+
+
+def _labels(systems: list[Oscillator]) -> list[str] | None:
+    """The curves' labels: all three parameters when ``m`` or ``k`` differ, else ``r = ...``."""
+    from .plots._format import system_text
+
+    same = all(s.floats[0::2] == systems[0].floats[0::2] for s in systems)
+    return None if same else [system_text(s) for s in systems]
+
+
+def _operating_point(ax: Any, systems: list[Oscillator], args: argparse.Namespace) -> None:
+    """The dot on each curve at the driving frequency of ``--harmonic F0 OMEGA``."""
+    import numpy as np
+
+    f0, omega = (float(v) for v in args.harmonic)
+    for system, line in zip(systems, ax.get_lines()[: len(systems)], strict=True):
+        magnitude, phase = system.frequency_response(np.array([omega]))
+        y = f0 * magnitude[0] if args.kind == "amplitude" else phase[0]
+        ax.plot([omega], [y], marker="o", markersize=7, color=line.get_color(), zorder=3)
+
+
+def _draw(fig: Any, systems: list[Oscillator], force: Force | None, args: argparse.Namespace):
+    """Draw ``args.kind`` of the systems on ``fig``; returns the Axes that takes the title."""
+    from . import plots
+
+    omega = None if args.omega is None else (float(args.omega[0]), float(args.omega[1]))
+    if args.kind == "bode":
+        axes = fig.subplots(2, 1, sharex=True)
+        return plots.plot_bode(systems, omega, Hz=args.hz, ax=axes)[0]
+    ax = fig.add_subplot()
+    if args.kind in ("amplitude", "phase"):
+        if args.kind == "amplitude":
+            amplitude = 1 if args.harmonic is None else args.harmonic[0]
+            plots.plot_amplitude(systems, amplitude=amplitude, omega=omega, ax=ax)
+        else:
+            plots.plot_phase(systems, omega=omega, ax=ax)
+        if args.harmonic is not None:
+            _operating_point(ax, systems, args)
+    elif args.kind == "step":
+        amplitude = 1 if args.step is None else args.step[1]
+        span = None if args.duration is None else (0.0, float(args.duration))
+        plots.plot_step_info(systems[0], amplitude, t=span, ax=ax)
+    else:
+        span = (0.0, 20.0 if args.duration is None else float(args.duration))
+        plots.plot_displacement(systems, x0=args.x0, v0=args.v0, force=force, t=span,
+                                labels=_labels(systems), ax=ax)  # fmt: skip
+    return ax
+
+
+def _plot(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    from .plots import new_figure
+
+    _check_out(args.out, (".png", ".svg", ".pdf"), parser)
+    systems, force = _systems_and_force(args, parser)
+    if args.kind == "step" and len(systems) > 1:
+        parser.error("plot step draws one system: give one value to each of --m, --r, --k")
+    existed = args.out.exists()
+    with style_context(args, parser):
+        fig = new_figure(figure_size(args.size), args.dpi)
+        fig.set_layout_engine("constrained")
+        try:
+            ax = _draw(fig, systems, force, args)
+        except ValueError as exc:
+            parser.error(str(exc))
+        ax.set_title(args.title or _title(systems, args, force), wrap=True)
+        if args.style == "handout":
+            to_gray(fig)
+        with writing(args.out, parser, "--out "):
+            fig.savefig(args.out, dpi=args.dpi, transparent=args.transparent)
+    report(args.out, existed, args.quiet)
     return 0
 
 
@@ -467,7 +649,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     (2, True)
     """
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     try:
+        for i, token in enumerate(argv):
+            if token in parser.commands:  # type: ignore[attr-defined]
+                check_options(parser.commands[token], argv[i + 1 :])  # type: ignore[attr-defined]
+                break
         args = parser.parse_args(argv)
         run = {"figures": _figures, "animate": _animate, "plot": _plot}[args.command]
         return run(args, args.subparser)
