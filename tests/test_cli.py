@@ -311,7 +311,8 @@ def _fonts(pdf):
                                check=True).stdout.splitlines()[2:]  # fmt: skip
         return " ".join(lines)
     data = pdf.read_bytes()
-    return " ".join(m.decode() for m in re.findall(rb"/Subtype\s*/(Type3|TrueType|Type0)", data))
+    found = re.findall(rb"/Subtype\s*/(Type3|TrueType|CIDFontType2)", data)
+    return " ".join("TrueType" if m == b"CIDFontType2" else m.decode() for m in found)
 
 
 def test_pdf_embeds_truetype_not_type3(tmp_path):
@@ -503,3 +504,23 @@ def test_a_read_only_folder_is_a_usage_error(tmp_path, capsys):
         assert "no permission" in capsys.readouterr().err
     finally:
         folder.chmod(0o700)
+
+
+def test_the_readme_commands_parse():
+    """The README's command-line section: every command parses, with a slide and a handout."""
+    import re
+    import shlex
+    from pathlib import Path
+
+    readme = (Path(__file__).parents[1] / "README.md").read_text(encoding="utf-8")
+    section = readme.split("## On the command line", 1)[1].split("\n## ", 1)[0]
+    block = re.search(r"```sh\n(.*?)```", section, flags=re.S)[1]
+    commands = [line.split("  #")[0] for line in block.splitlines() if line.startswith("python")]
+    for command in commands[1:]:  # after --version
+        args = build_parser().parse_args(shlex.split(command)[3:])
+        assert args.command in ("figures", "animate", "plot")
+    styles = [
+        build_parser().parse_args(shlex.split(c)[3:]).__dict__.get("style") for c in commands[1:]
+    ]
+    assert "slides" in styles
+    assert "handout" in styles

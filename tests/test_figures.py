@@ -304,3 +304,30 @@ def test_static_figures_keep_their_text_inside_at_any_font_size(size, tmp_path):
             assert tight.x1 <= box.x1 + 0.5, n
             assert tight.y1 <= box.y1 + 0.5, n
             assert fig.axes[0].title.get_fontsize() == pytest.approx(1.1 * size)
+
+
+def test_a_static_figure_saved_as_svg_or_pdf_keeps_editable_text(tmp_path):
+    """``PaperFigure.savefig``: SVG text as ``<text>``, PDF fonts TrueType (never Type 3)."""
+    import matplotlib as mpl
+
+    fig = figure(15, dpi=40)
+    fig.savefig(tmp_path / "fig15.svg")
+    svg = (tmp_path / "fig15.svg").read_text(encoding="utf-8")
+    assert "<text" in svg
+    assert "Fig. 15." in svg
+    fig.savefig(tmp_path / "fig15.pdf")
+    pdf = (tmp_path / "fig15.pdf").read_bytes()
+    assert re.search(rb"/Subtype\s*/(TrueType|CIDFontType2)", pdf)  # TrueType, or its CID form
+    assert not re.search(rb"/Subtype\s*/Type3", pdf)
+    assert mpl.rcParams["svg.fonttype"] == "path"  # set around the save, not globally
+    assert mpl.rcParams["pdf.fonttype"] == 3
+
+
+@pytest.mark.parametrize("fmt", ["svg", "pdf", "png"])
+def test_figures_command_writes_static_figures_in_each_format(fmt, tmp_path, capsys):
+    from oscillation.cli import main
+
+    assert main(["figures", str(tmp_path), "--only", "3", "--format", fmt, "--dpi", "30"]) == 0
+    head = (tmp_path / f"fig03.{fmt}").read_bytes()[:300]
+    assert {"svg": b"<svg", "pdf": b"%PDF", "png": b"\x89PNG"}[fmt] in head
+    assert f"fig03.{fmt} (" in capsys.readouterr().out

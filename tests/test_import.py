@@ -62,7 +62,7 @@ def test_heavy_packages_load_on_first_use():
 # statement, also those inside functions, which is how heavy packages load on use).
 PARAMETERS = {"model", "_facade", "forcing", "_numbers", "_optional", "_near_critical", "_docs"}
 #: The pictures are the two picture packages and the applications on top of them.
-PICTURES = {"plots", "animation", "figures", "cli", "explore"}
+PICTURES = {"plots", "animation", "figures", "cli", "_cli_options", "explore"}
 PACKAGE = Path(__file__).resolve().parents[1] / "pkg" / "oscillation"
 #: Every other module or package at the top of the folder is numeric (found, not listed).
 NUMERIC = {

@@ -49,8 +49,6 @@ STYLE_PRESETS: dict[str, tuple[str, dict[str, Any]]] = {
     "dark": ("dark_background", {}),
 }
 
-#: What keeps the text of an SVG or PDF editable: ``<text>`` and embedded TrueType.
-EDITABLE_TEXT = {"svg.fonttype": "none", "pdf.fonttype": 42, "ps.fonttype": 42}
 
 _SIZE = re.compile(r"\s*(\d+\.?\d*|\.\d+)\s*([x:])\s*(\d+\.?\d*|\.\d+)\s*")
 
@@ -174,6 +172,8 @@ def style_context(args: argparse.Namespace, parser: argparse.ArgumentParser) -> 
         close = difflib.get_close_matches(base, choices, n=1)
         hint = f"; did you mean {close[0]}?" if close else ""
         parser.error(f"--style: no matplotlib style or style file {base!r}{hint}")
+    from .figures import EDITABLE_TEXT
+
     settings = {**extra, **EDITABLE_TEXT}
     if getattr(args, "font_size", None) is not None:
         settings["font.size"] = float(args.font_size)

@@ -43,6 +43,7 @@ from .plots import new_figure, text_size
 
 __all__ = [
     "ANIMATED",
+    "EDITABLE_TEXT",
     "FIGURES",
     "PAPER_R",
     "STATIC",
@@ -54,6 +55,10 @@ __all__ = [
     "figure_info",
 ]
 
+
+#: The settings that keep a saved figure's text editable: ``<text>`` in an SVG, embedded
+#: TrueType (not Type 3) fonts in a PDF or PostScript file.
+EDITABLE_TEXT = {"svg.fonttype": "none", "pdf.fonttype": 42, "ps.fonttype": 42}
 
 #: The paper's damping constants in Figs. 15 and 17 (N s/m), with m = 1, k = 4; the grey
 #: curves behind the sweeps of Figs. 16 and 18.
@@ -294,6 +299,19 @@ class PaperFigure(Figure):
 
     caption: str = ""
     number: int = 0
+
+    def savefig(self, *args: Any, **kwargs: Any) -> None:
+        """``Figure.savefig``, its text kept editable in SVG and PDF (:data:`EDITABLE_TEXT`).
+
+        Parameters
+        ----------
+        *args, **kwargs
+            Those of ``matplotlib.figure.Figure.savefig``.
+        """
+        import matplotlib as mpl
+
+        with mpl.rc_context(EDITABLE_TEXT):
+            super().savefig(*args, **kwargs)
 
     def _repr_png_(self) -> bytes:
         buf = io.BytesIO()
