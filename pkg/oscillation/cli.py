@@ -274,10 +274,11 @@ def _figures_parser(sub: Any, defaults: dict[str, Any]) -> argparse.ArgumentPars
         "animations' (png also writes each animation as a sheet of four frames)",
     )  # fmt: skip
     fig.add_argument("--static-format", choices=STATIC_FORMATS,
-                     help="format of the static figures (default png)")  # fmt: skip
+                     help="format of the static figures, over --format (default png)")  # fmt: skip
     fig.add_argument(
         "--video-format", choices=FORMATS,
-        help="format of the animations (png: a sheet of four frames); default mp4",
+        help="format of the animations, over --format (png: a sheet of four frames); "
+        "default mp4",
     )  # fmt: skip
     fig.add_argument("--only", type=parse_figure_list, help="figure numbers, e.g. 3,11 or 1-5")
     fig.add_argument(
