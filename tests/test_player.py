@@ -158,10 +158,51 @@ def test_save_formats(tmp_path, blow):
     for path in (gif, webp):
         with Image.open(path) as im:
             assert im.n_frames == anim.frame_count
-            assert im.size == anim.size
+            assert im.size == anim.picture_size  # the picture, without the controls band
     assert mp4.read_bytes()[4:8] == b"ftyp"
     with pytest.raises(ValueError, match="unsupported"):
         anim.save(tmp_path / "a.avi")
+
+
+def _mp4_size(data: bytes) -> tuple[int, int]:
+    """Width and height of an MP4's video track (its ``tkhd`` box, 16.16 fixed point)."""
+    at = data.index(b"tkhd") + 4 + 76  # past the type: version, flags, ..., the matrix
+    return int.from_bytes(data[at : at + 2], "big"), int.from_bytes(data[at + 4 : at + 6], "big")
+
+
+def test_files_hold_the_picture_and_the_embedded_video_keeps_the_band(tmp_path):
+    anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=2, dpi=50)
+    w, h = anim.size
+    band = round(44 / 50 * 50)  # 44 CSS px: 0.88 inch at 50 dpi
+    assert anim.band == band
+    assert anim.picture_size == (w, h - band)
+    assert h - band == round(defaults["figsize"][1] * 50)
+    with Image.open(anim.save(tmp_path / "slide.gif")) as im:
+        assert im.size == anim.picture_size
+        diff = np.abs(np.asarray(im.convert("RGB"), float) - anim.frame(0)[: h - band])
+        assert diff.mean() < 2  # the picture's rows (a GIF's palette changes a few pixels)
+    assert _mp4_size(anim.save(tmp_path / "slide.mp4").read_bytes()) == (w, h - band)
+    html = anim.to_html5_video()
+    assert f'height="{h}"' in html
+    embedded = base64.b64decode(re.search(r"base64,([A-Za-z0-9+/=]+)", html).group(1))
+    assert _mp4_size(embedded) == (w, h)  # the band under the picture for the controls
+    assert not np.any(anim.frame(0)[h - band :] < 250)  # and it is blank
+
+
+def test_a_16_9_picture_for_slides():
+    from oscillation.animation._frame import picture_size
+
+    defaults["aspect"] = "16:9"
+    try:
+        anim = mass_spring(osc.Oscillator(1, 0.2, 1), x0=2, frames=2, dpi=50)
+        w, h = anim.picture_size
+        assert h / w == pytest.approx(9 / 16, abs=0.01)
+        assert picture_size((8.0, 5.0), "4:3") == (8.0, 6.0)
+    finally:
+        reset_defaults()
+    assert picture_size() == defaults["figsize"]
+    with pytest.raises(ValueError, match="aspect"):
+        picture_size(aspect="wide")
 
 
 def test_missing_ffmpeg_is_a_clear_error(monkeypatch, tmp_path):

@@ -35,6 +35,9 @@ _FACTORY: dict[str, Any] = {
     # Width and height (inches) of the picture above the band for the video's controls;
     # the builders with more panels make it taller.
     "figsize": (6.4, 4.0),
+    # The shape of every animation's picture: None keeps each builder's height; "16:9"
+    # (for slides) makes the picture 9/16 of its width, whatever the builder asks.
+    "aspect": None,
 }
 
 #: The animations' defaults, read by every builder when a keyword is ``None``.
@@ -43,7 +46,8 @@ _FACTORY: dict[str, Any] = {
 #: bare :class:`~oscillation.animation.Animation`), ``"pulse.fps"``
 #: (:func:`~oscillation.animation.pulse_convergence`), ``"sweep.fps"`` (the sweeps,
 #: :func:`~oscillation.animation.blows` and :func:`~oscillation.animation.beats_sweep`,
-#: which show one curve per frame), ``"frames"``, ``"dpi"`` and ``"figsize"``.
+#: which show one curve per frame), ``"frames"``, ``"dpi"``, ``"figsize"`` and
+#: ``"aspect"`` (``None``, or ``"16:9"`` for slides: every picture 9/16 of its width).
 defaults: dict[str, Any] = dict(_FACTORY)
 
 

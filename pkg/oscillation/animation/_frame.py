@@ -17,7 +17,13 @@ from ._defaults import defaults
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["CONTROLS_BAND_PX", "VIDEO_DPI", "animation_figure", "controls_band"]
+__all__ = [
+    "CONTROLS_BAND_PX",
+    "VIDEO_DPI",
+    "animation_figure",
+    "controls_band",
+    "picture_size",
+]
 
 
 #: The height (CSS pixels) of the controls a browser draws over the bottom of a
@@ -54,12 +60,47 @@ def controls_band(dpi: float) -> float:
     return CONTROLS_BAND_PX / min(dpi, VIDEO_DPI)
 
 
+def picture_size(
+    figsize: tuple[float, float] | None = None, aspect: str | None = None
+) -> tuple[float, float]:
+    """Width and height (inches) of an animation's picture: ``figsize``, shaped by ``aspect``.
+
+    Parameters
+    ----------
+    figsize : (float, float), optional
+        Width and height (default ``defaults["figsize"]``).
+    aspect : str, optional
+        ``"W:H"`` (``"16:9"`` for slides): the height becomes ``H/W`` of the width
+        (default ``defaults["aspect"]``; ``None`` keeps ``figsize``).
+
+    Examples
+    --------
+    >>> picture_size((6.4, 5.0)), picture_size((6.4, 5.0), "16:9")
+    ((6.4, 5.0), (6.4, 3.6))
+    """
+    width, height = (float(v) for v in (defaults["figsize"] if figsize is None else figsize))
+    aspect = defaults.get("aspect") if aspect is None else aspect
+    if aspect is None:
+        return width, height
+    try:
+        w, h = (float(v) for v in str(aspect).split(":"))
+        if not (w > 0 and h > 0 and math.isfinite(w / h)):
+            raise ValueError
+    except ValueError:
+        raise ValueError(f"aspect must be 'W:H' such as '16:9', got {aspect!r}") from None
+    return width, round(width * h / w, 6)
+
+
 def animation_figure(
     figsize: tuple[float, float] | None = None,
     dpi: float | None = None,
     figure_class: type[Figure] | None = None,
+    aspect: str | None = None,
 ) -> Figure:
     """A figure for an animation: ``figsize`` above a blank band for the video's controls.
+
+    The band is for the book's embedded video only: :meth:`Animation.save` writes the
+    picture without it (:attr:`Animation.band` is its height in pixels).
 
     The figure is ``controls_band`` taller than ``figsize``; its constrained layout
     places every Axes, label and title in the ``figsize`` part above the band, so no
@@ -75,6 +116,8 @@ def animation_figure(
         Dots per inch (default ``defaults["dpi"]``).
     figure_class : type, optional
         A subclass of ``matplotlib.figure.Figure``.
+    aspect : str, optional
+        ``"16:9"`` for slides (default ``defaults["aspect"]``), see :func:`picture_size`.
 
     Examples
     --------
@@ -86,7 +129,7 @@ def animation_figure(
     """
     dpi = defaults["dpi"] if dpi is None else dpi
     band = controls_band(dpi)
-    width, height = (float(v) for v in (defaults["figsize"] if figsize is None else figsize))
+    width, height = picture_size(figsize, aspect)
     fig = new_figure((width, height + band), dpi, figure_class)
     low = band / (height + band)
     fig.set_layout_engine("constrained", rect=(0.0, low, 1.0, 1.0 - low))

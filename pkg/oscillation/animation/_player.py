@@ -104,7 +104,8 @@ class Animation:
     ----------
     figure : matplotlib.figure.Figure
         The figure, with an Agg canvas (e.g. :func:`oscillation.animation.animation_figure`,
-        which keeps a blank band at the bottom for the video's controls). A layout
+        which keeps a blank band at the bottom for the video's controls: ``band``, its
+        height in pixels, which the book's video keeps and files leave out). A layout
         engine, if it has one, is run once here, in the state of frame 0, and then
         removed, so that every frame has the same layout.
     update : callable
@@ -176,7 +177,7 @@ class Animation:
         self._frames: list[np.ndarray] | None = None
         self._html: str | None = None
         update(0)
-        _fix_layout(figure, self.moving)
+        self.band = _fix_layout(figure, self.moving)
         for artist in self.moving:
             artist.set_animated(True)
             artist.set_in_layout(False)
@@ -230,6 +231,25 @@ class Animation:
         """
         w, h = self.figure.canvas.get_width_height()
         return int(w), int(h)
+
+    @property
+    @fill()
+    def picture_size(self) -> tuple[int, int]:
+        """``(width, height)`` in pixels of a saved file's frame: the picture, no band.
+
+        The blank band for the browser's controls (:attr:`band` pixels at the bottom)
+        belongs to the book's embedded video only.
+
+        %(animation_example)s
+        >>> anim.picture_size, anim.band
+        ((128, 80), 44)
+        """
+        w, h = self.size
+        return w, h - self.band
+
+    def _picture(self, i: int) -> np.ndarray:
+        """Frame ``i`` without the band: the rows of the picture (RGB)."""
+        return self.frame(i)[: self.size[1] - self.band]
 
     def __repr__(self) -> str:
         w, h = self.size
@@ -376,7 +396,12 @@ class Animation:
 
     # -- encoding -----------------------------------------------------------------------
     def _encode(
-        self, path: Path, options: Sequence[str], fps: float, order: Iterable[int] | None = None
+        self,
+        path: Path,
+        options: Sequence[str],
+        fps: float,
+        order: Iterable[int] | None = None,
+        band: bool = True,
     ) -> None:
         ffmpeg = find_ffmpeg()
         if ffmpeg is None:
@@ -384,7 +409,7 @@ class Animation:
                 "no ffmpeg found: install the imageio-ffmpeg package (or set "
                 "OSCILLATION_FFMPEG) to write videos, or save as .gif/.webp"
             )
-        w, h = self.size
+        w, h = self.size if band else self.picture_size
         cached = self._frames is not None
         cmd = [
             ffmpeg,
@@ -415,7 +440,8 @@ class Animation:
             assert proc.stderr is not None
             try:
                 for i in range(self.frame_count) if order is None else order:
-                    proc.stdin.write(self._frames[i] if cached else self._blit(i))
+                    data = self._frames[i] if cached else np.asarray(self._blit(i))
+                    proc.stdin.write(np.ascontiguousarray(data[:h]))
             except BrokenPipeError:
                 pass
             finally:
@@ -522,6 +548,10 @@ class Animation:
     ) -> Path:
         """Write the animation to ``path``: ``.mp4`` (H.264), ``.gif`` or ``.webp``.
 
+        A file holds the picture only (:attr:`picture_size`, for slides and players
+        of its own): the blank band for the browser's controls is the book's embedded
+        video's (:meth:`to_html5_video`), not the file's.
+
         Parameters
         ----------
         path : str or PathLike
@@ -545,6 +575,8 @@ class Animation:
         >>> with tempfile.TemporaryDirectory() as tmp:
         ...     anim.save(Path(tmp, "undamped.gif")).stat().st_size > 0
         True
+        >>> anim.size, anim.picture_size  # the file's frames: no band for the controls
+        ((192, 164), (192, 120))
         """
         path = Path(path)
         fps = float(fps or self.fps)
@@ -555,10 +587,10 @@ class Animation:
             )
         order = _progress(self.frame_count, progress, path.name)
         if suffix == ".mp4":
-            self._encode(path, VIDEO_OPTIONS, fps, order)
+            self._encode(path, VIDEO_OPTIONS, fps, order, band=False)
         else:
             Image = require("PIL.Image", purpose="writing .gif and .webp")
-            images = [Image.fromarray(self.frame(i)) for i in order]
+            images = [Image.fromarray(self._picture(i)) for i in order]
             duration = round(1000.0 / fps)
             if suffix == ".gif":
                 images = [im.convert("P", palette=Image.Palette.ADAPTIVE) for im in images]
@@ -571,21 +603,25 @@ class Animation:
         return path
 
 
-def _fix_layout(figure: Figure, moving: Sequence[Any]) -> None:
+def _fix_layout(figure: Figure, moving: Sequence[Any]) -> int:
     """Run the figure's layout engine once, in the current (frame 0) state, then drop it.
 
     Every frame then has the same layout, which blitting needs (the background is
     drawn once), and the moving artists (a clock above an Axes, say) get room too.
+    Returns the height (pixels) of the blank band the layout leaves at the bottom for
+    the video's controls (its ``rect``, see ``animation_figure``; 0 without one).
     """
-    from matplotlib.layout_engine import PlaceHolderLayoutEngine
+    from matplotlib.layout_engine import ConstrainedLayoutEngine, PlaceHolderLayoutEngine
 
     engine = figure.get_layout_engine()
     if engine is None or isinstance(engine, PlaceHolderLayoutEngine):
-        return  # no engine, or one fixed already
+        return 0  # no engine, or one fixed already
+    low = engine.get()["rect"][1] if isinstance(engine, ConstrainedLayoutEngine) else 0.0
     for artist in moving:
         artist.set_in_layout(True)
     figure.draw_without_rendering()
     figure.set_layout_engine("none")
+    return round(low * figure.canvas.get_width_height()[1])
 
 
 #: :meth:`Animation.save` shows a progress bar (on a terminal) above this many frames.
