@@ -344,7 +344,10 @@ def _static(n: int, dpi: float) -> PaperFigure:
         plots.plot_amplitude(PAPER_R, m=1, k=4, amplitude=2, omega=(1.0, 3.0), ax=ax)
     elif n == 17:
         plots.plot_phase(PAPER_R, m=1, k=4, omega=(1.0, 3.0), ax=ax)
-    ax.set_title(f"Fig. {n}. {FIGURES[n].title}", fontsize=text_size(1.1), wrap=True)
+    # the pad grows with the text, clear of the top tick label at every font size
+    ax.set_title(
+        f"Fig. {n}. {FIGURES[n].title}", fontsize=text_size(1.1), wrap=True, pad=text_size(0.6)
+    )
     # The constrained layout keeps every label inside the figure at any font size.
     fig.set_layout_engine("constrained")
     return fig

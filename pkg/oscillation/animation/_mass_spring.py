@@ -172,16 +172,20 @@ def _curve_panel(ax: Axes, motion: _Motion, *, xlabel: bool) -> Panel:
     """``x(t)`` over the whole span, the impulses marked; a square and a clock move."""
     ax.plot(motion.t, motion.x_curve, color=PALETTE["blue"], linewidth=1.6)
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
-    ax.set_xlim(0.0, motion.duration)
+    # a little room at both ends, so that the square is whole at t = 0 and at the end
+    ax.set_xlim(-0.02 * motion.duration, 1.02 * motion.duration)
     pad = 0.08 * (motion.amax or 1.0)
     ax.set_ylim(float(np.min(motion.x_curve)) - pad, float(np.max(motion.x_curve)) + pad)
     ax.set_ylabel("x(t) (m)")
     for blow in motion.impulses:
         ax.axvline(float(blow.at), color=PALETTE["orange"], linestyle="--", linewidth=1.2)
+        # before the blow, from rest, the curve is still: the label goes on that side
+        left = float(blow.at) > 0.15 * motion.duration
         ax.annotate(
             f"{describe_force(blow)}", (float(blow.at), 1.0),
-            xycoords=("data", "axes fraction"), xytext=(3, -3), textcoords="offset points",
-            ha="left", va="top", fontsize=text_size(0.8), color=PALETTE["vermillion"],
+            xycoords=("data", "axes fraction"), xytext=(-3 if left else 3, -3),
+            textcoords="offset points", ha="right" if left else "left", va="top",
+            fontsize=text_size(0.8), color=PALETTE["vermillion"],
         )  # fmt: skip
     times, x = motion.times, motion.x
     (marker,) = ax.plot(
@@ -354,7 +358,7 @@ def mass_spring(
     drawing, mechanism = _mechanism_panel(ax_m, motion, damped=float(system.r) > 0)
     under = f" under f(t) = {describe_force(force)}" if force is not None else ""
     title = title or f"{system_text(system)}{under}"
-    fig.suptitle(title, fontsize=text_size(1))
+    fig.suptitle(title, fontsize=text_size(1), wrap=True)
     curve = _curve_panel(ax_x, motion, xlabel=not forced)
     f_panel = _force_panel(fig.add_subplot(grid[-1], sharex=ax_x), motion) if forced else None
     e_panel = None

@@ -111,7 +111,7 @@ def pulse_convergence(
     ax_p = fig.add_subplot(grid[1], sharex=ax)
     default = f"Response to {fmt(strength)} δ_ε(t − {fmt(at)}) as ε → 0 ({system_text(system)})"
     title = title or default
-    fig.suptitle(title, fontsize=text_size(1))
+    fig.suptitle(title, fontsize=text_size(1), wrap=True)
     curves = _pulse_curves_panel(ax, data, widths, at, strength)
     whole = compose([curves, _pulse_shape_panel(ax_p, widths, at, strength)])
     if caption is None:

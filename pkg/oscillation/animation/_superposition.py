@@ -165,7 +165,7 @@ def blows(
     ax_f = fig.add_subplot(grid[0])
     ax_x = fig.add_subplot(grid[1], sharex=ax_f)
     title = title or f"The response as a sum of blows: {system_text(system)}"
-    fig.suptitle(title, fontsize=text_size(1))
+    fig.suptitle(title, fontsize=text_size(1), wrap=True)
     whole = compose(
         [
             _blows_force_panel(ax_f, force, train, t),
@@ -315,7 +315,7 @@ def beats_sweep(
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     default = f"Beats as ω → ω0 = {w0:.3g} rad/s ({system_text(system)}, F0 = {fmt(amplitude)})"
     title = title or default
-    ax.set_title(title, fontsize=text_size(1))
+    ax.set_title(title, fontsize=text_size(1), wrap=True, pad=text_size(0.6))
     panel = _beats_panel(ax, t, (responses, envelopes), omegas, w0)
     if caption is None:
         caption = (

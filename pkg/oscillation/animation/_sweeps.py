@@ -177,7 +177,7 @@ def _sweep(
     ax = fig.add_subplot()
     default = _sweep_axes(ax, data, background)
     title = title or default
-    ax.set_title(title, fontsize=text_size(1))
+    ax.set_title(title, fontsize=text_size(1), wrap=True, pad=text_size(0.6))
     panel = _sweep_panel(ax, data)
     return SweepAnimation(
         fig, panel.update, panel.moving, fps=frame_rate(fps, "sweep.fps"), parameter=data.r,

@@ -27,6 +27,7 @@ from .._docs import fill
 from .._inputs import as_systems, omega_grid
 from .._optional import require
 from ..model import Oscillator
+from ._fit import fit_legend
 from ._format import fmt, system_text
 from ._style import PALETTE, axes_or_new, line_style, phase_axis, text_size
 
@@ -157,7 +158,7 @@ def _frequency_curves(
         ax.plot(w, y, linewidth=1.8, label=_label(system, items), **line_style(i))
     ax.set_xlim(w[0], w[-1])
     ax.set_xlabel("ω (rad/s)")
-    ax.legend(fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
+    fit_legend(ax, fontsize=text_size(0.9), title="N s/m", title_fontsize=text_size(0.8))
     return ax
 
 
@@ -258,11 +259,13 @@ def _bode_axes(
         a.grid(True, which="both", linewidth=0.4, alpha=0.5)
     if not dB:
         mag_ax.set_yscale("log")
-    mag_ax.set_ylabel("magnitude (dB)" if dB else "|H(iω)| (m/N)")
+    # each label fits the height of its panel, half the figure's, at every font size
+    small = text_size(0.8)
+    mag_ax.set_ylabel("magnitude (dB)" if dB else "|H(iω)| (m/N)", fontsize=small)
     if deg:
         phase_ax.set_ylim(-185.0, 5.0)
         phase_ax.set_yticks([-180, -135, -90, -45, 0])
-        phase_ax.set_ylabel("phase (deg)")
+        phase_ax.set_ylabel("phase (deg)", fontsize=small)
     else:
         phase_axis(phase_ax)
     phase_ax.set_xlabel("frequency (Hz)" if Hz else "ω (rad/s)")
@@ -346,7 +349,7 @@ def plot_bode(
         _asymptotes(mag_ax, phase_ax, items, w, f, dB=dB, deg=deg)
     _bode_axes(mag_ax, phase_ax, f, dB=dB, Hz=Hz, deg=deg)
     if len(items) > 1 or asymptotes:
-        mag_ax.legend(fontsize=text_size(0.9))
+        fit_legend(mag_ax, fontsize=text_size(0.9))
     return mag_ax, phase_ax
 
 
@@ -438,5 +441,5 @@ def plot_transmissibility(
     ax.grid(True, which="both", linewidth=0.4, alpha=0.5)
     ax.set_xlabel("ω (rad/s)")
     ax.set_ylabel("|T(iω)| (dB)" if dB else "|T(iω)|")
-    ax.legend(fontsize=text_size(0.9))
+    fit_legend(ax, fontsize=text_size(0.9))
     return ax

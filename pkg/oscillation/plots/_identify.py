@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .._docs import fill
+from ._fit import fit_legend
 from ._style import PALETTE, axes_or_new, line_style, text_size
 
 if TYPE_CHECKING:
@@ -79,10 +80,11 @@ def plot_record(
         ax.plot(peaks.times, peaks.values, "o", color=PALETTE["vermillion"], markersize=5,
                 mfc="none", markeredgewidth=1.4, label="peaks")  # fmt: skip
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
-    ax.set_xlim(ta[0], ta[-1])
+    span = float(ta[-1] - ta[0])
+    ax.set_xlim(ta[0] - 0.02 * span, ta[-1] + 0.02 * span)  # each marker whole at the ends
     ax.set_xlabel("t (s)")
     ax.set_ylabel("x(t)")
-    ax.legend(fontsize=text_size(0.85), loc="upper right")
+    fit_legend(ax, fontsize=text_size(0.85), loc="upper right")
     return ax
 
 
@@ -121,5 +123,5 @@ def plot_decrement(estimate: DecrementEstimate, *, ax: Axes | None = None) -> Ax
     ax.set_xlabel("peak number n")
     ax.set_ylabel("ln x_n")
     ax.grid(True, linewidth=0.4, alpha=0.5)
-    ax.legend(fontsize=text_size(0.9))
+    fit_legend(ax, fontsize=text_size(0.9))
     return ax

@@ -19,6 +19,7 @@ from .._docs import fill
 from ..convergence import pulse_errors
 from ..forcing import Pulse
 from ..model import Oscillator, check_system
+from ._fit import fit_legend
 from ._format import fmt, system_text
 from ._style import PALETTE, axes_or_new, line_style, text_size
 
@@ -147,6 +148,7 @@ def plot_pulse_error(
     ax.set_title(
         f"{system_text(system)}: {fmt(strength)} δ_ε vs {fmt(strength)} δ at t = {fmt(at)}",
         fontsize=text_size(1),
+        wrap=True,
     )
-    ax.legend(fontsize=text_size(0.9))
+    fit_legend(ax, fontsize=text_size(0.9))
     return ax

@@ -21,6 +21,7 @@ from .._inputs import time_grid
 from .._optional import require
 from ..forcing import Step
 from ..model import Oscillator, check_system
+from ._fit import fit_legend
 from ._style import PALETTE, axes_or_new, line_style, text_size
 
 if TYPE_CHECKING:
@@ -94,7 +95,7 @@ def plot_step_info(
     ax.set_xlim(tt[0], tt[-1])
     ax.set_xlabel("t (s)")
     ax.set_ylabel("x(t) (m)")
-    ax.legend(fontsize=text_size(0.85), loc="lower right")
+    fit_legend(ax, fontsize=text_size(0.85), loc="lower right")
     return ax
 
 
@@ -179,10 +180,13 @@ def plot_step_specs(
     settle_ax.plot(z, np.log(1 / (band * root)) / z, label="envelope estimate",
                    linewidth=1.0, **line_style(1))  # fmt: skip
     settle_ax.set_yscale("log")
+    from matplotlib.ticker import NullFormatter
+
+    settle_ax.yaxis.set_minor_formatter(NullFormatter())  # the minor labels would collide
     settle_ax.set_ylabel(f"ω0 t_s ({100 * band:g} % band)")
     settle_ax.set_xlabel("damping ratio ζ")
     settle_ax.set_xlim(0.0, 1.0)
     for a in (over_ax, settle_ax):
         a.grid(True, which="both", linewidth=0.4, alpha=0.5)
-        a.legend(fontsize=text_size(0.85))
+        fit_legend(a, fontsize=text_size(0.85))
     return over_ax, settle_ax

@@ -31,6 +31,7 @@ from .._optional import require
 from ..forcing import Force, ForceSum, Harmonic
 from ..model import Oscillator, check_system
 from ..superposition import as_blows, beat_envelope
+from ._fit import fit_legend
 from ._style import PALETTE, axes_or_new, text_size
 
 if TYPE_CHECKING:
@@ -132,12 +133,12 @@ def plot_blows(
     taus = np.array([b.at for b in train.terms])
     ax_f.plot(taus, force(taus), "o", color=PALETTE["blue"], markersize=3.5,
               label=f"{count} blows at the midpoints τ_j")  # fmt: skip
-    ax_f.legend(loc="best", fontsize=text_size(0.8))
+    fit_legend(ax_f, fontsize=text_size(0.8))
     exact = system.response(t, force=force)
     total = system.response(t, force=train)
     draw_exact(ax_x, t, exact, total[None, :], zorder=3)  # dashed, on top of the sum
     ax_x.plot(t, total, color=PALETTE["blue"], linewidth=2.2, label=f"sum of {count} blows")
-    ax_x.legend(loc="best", fontsize=text_size(0.8))
+    fit_legend(ax_x, fontsize=text_size(0.8))
     return ax_f, ax_x
 
 
@@ -193,5 +194,5 @@ def plot_beats(
         ax.plot(tt, -line, color="black", linestyle=":", linewidth=1.4)
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set(xlim=(tt[0], tt[-1]), xlabel="t (s)", ylabel="x(t) (m)")
-    ax.legend(loc="upper left", fontsize=text_size(0.8))
+    fit_legend(ax, loc="upper left", fontsize=text_size(0.8))
     return ax

@@ -26,6 +26,7 @@ from .._inputs import as_systems, time_grid
 from ..energy import energies
 from ..forcing import Force, Harmonic
 from ..model import Oscillator, check_system
+from ._fit import fit_legend, place_label
 from ._format import fmt
 from ._style import PALETTE, axes_or_new, line_style, text_size
 
@@ -81,27 +82,34 @@ def plot_displacement(
     systems = as_systems(systems)
     ax = axes_or_new(ax)
     tt = time_grid(t, num)
+    names = [labels[i] if labels is not None else f"r = {fmt(s.r)}" for i, s in enumerate(systems)]
     for i, system in enumerate(systems):
-        label = labels[i] if labels is not None else f"r = {fmt(system.r)}"
         x = system.response(tt, x0=x0, v0=v0, force=force)
-        ax.plot(tt, x, linewidth=1.8, label=label, **line_style(i))
-        if label_at is not None:
-            xa = float(system.response([label_at], x0=x0, v0=v0, force=force)[0])
-            ax.annotate(
-                label,
-                (label_at, xa),
-                xytext=(4, 4),
-                textcoords="offset points",
-                fontsize=text_size(0.9),
-                color=line_style(i)["color"],
-            )
+        ax.plot(tt, x, linewidth=1.8, label=names[i], **line_style(i))
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlim(tt[0], tt[-1])
     ax.set_xlabel("t (s)")
     ax.set_ylabel("x(t) (m)")
+    if label_at is not None:
+        _label_curves(ax, systems, names, label_at, (x0, v0, force))
     if len(systems) > 1:
-        ax.legend(fontsize=text_size(0.9))
+        fit_legend(ax, fontsize=text_size(0.9))
     return ax
+
+
+def _label_curves(ax: Axes, systems: Any, names: list[str], at: float, state: Any) -> None:
+    """Each curve's name next to it, near ``t = at``, where no curve passes."""
+    x0, v0, force = state
+    lo, hi = ax.get_xlim()
+    near = np.linspace(lo, hi, 61)
+    placed: list[Any] = []
+    for i, system in enumerate(systems):
+        xs = system.response(near, x0=x0, v0=v0, force=force)
+        spots = list(zip(near.tolist(), np.asarray(xs, float).tolist(), strict=True))
+        spots.sort(key=lambda p: abs(p[0] - at))  # the nearest to ``at`` wins a tie
+        label = place_label(ax, names[i], spots, avoid=placed, fontsize=text_size(0.9),
+                            color=line_style(i)["color"])  # fmt: skip
+        placed.append(label)
 
 
 @fill()
@@ -181,7 +189,7 @@ def plot_forced_response(
     if steady:
         ss = system.steady_state(force)
         ax.plot(tt, ss(tt), linewidth=1.4, label="steady state", **line_style(1))
-        ax.legend(fontsize=text_size(0.9), loc="lower right")
+        fit_legend(ax, fontsize=text_size(0.9), loc="lower right")
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlim(tt[0], tt[-1])
     ax.set_xlabel("t (s)")
@@ -238,16 +246,20 @@ def plot_steady_state(
             (crest, y),
             arrowprops={"arrowstyle": "->", "color": PALETTE["black"]},
         )
-        ax.text(crest + lag / 2, y, f" φ = {arg_h:.3g} rad", ha="center", va="bottom")
-        for x_ in (crest, crest + lag):
-            ax.axvline(x_, color=PALETTE["grey"], linestyle=":", linewidth=0.8)
+        from matplotlib.transforms import offset_copy
+
+        above = offset_copy(ax.transData, fig=ax.figure, y=4, units="points")
+        ax.text(crest, y, f"φ = {arg_h:.3g} rad", ha="left", va="bottom", transform=above)
+        for x_ in (crest, crest + lag):  # up to the arrow, clear of its label
+            ax.plot([x_, x_], [-1.35 * y / 1.08, y], color=PALETTE["grey"], linestyle=":",
+                    linewidth=0.8)  # fmt: skip
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     top = 1.35 * max(float(ss.amplitude), abs(float(force.amplitude)))
     ax.set_ylim(-top, top)
     ax.set_xlim(tt[0], tt[-1])
     ax.set_xlabel("t (s)")
     ax.set_ylabel("x(t) (m),  f(t) (N)")
-    ax.legend(fontsize=text_size(0.9), loc="lower right")
+    fit_legend(ax, fontsize=text_size(0.9), loc="lower right")
     return ax
 
 
@@ -300,7 +312,7 @@ def plot_energy(
     ax.set_ylim(bottom=0.0)
     ax.set_xlabel("t (s)")
     ax.set_ylabel("energy (J)")
-    ax.legend(fontsize=text_size(0.8), loc="center right")
+    fit_legend(ax, fontsize=text_size(0.8), loc="center right")
     return ax
 
 
@@ -350,5 +362,5 @@ def plot_phase_portrait(
     ax.axvline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("v = x' (m/s)")
-    ax.legend(fontsize=text_size(0.9))
+    fit_legend(ax, fontsize=text_size(0.9))
     return ax
