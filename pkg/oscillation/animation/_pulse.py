@@ -160,7 +160,7 @@ def _pulse_curves_panel(
         transform=ax.transAxes,
         ha="right",
         va="top",
-        fontsize=text_size(1),
+        fontsize=text_size(0.85),
         zorder=10.1,
     )
 
