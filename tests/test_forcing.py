@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from oscillation import Force, ForceSum, Harmonic, Impulse, Oscillator, Pulse, Step
+from oscillation import Force, ForceSum, Harmonic, Impulse, Oscillator, Pulse, Ramp, Step
 from oscillation._force_check import check_force
 from oscillation.plots._format import describe_force
 
@@ -227,14 +227,12 @@ def test_describe_force_phase_and_differences():
     assert describe_force(Harmonic(2, 2, phase=sympy.pi / 3)) == "2 cos(2t + π/3)"
     assert describe_force(Harmonic(2, 2, kind="sin", phase=-0.5)) == "2 sin(2t − 0.5)"
     assert describe_force(Harmonic(2, 2)) == "2 cos(2t)"
-    assert describe_force(3 * Step() - Step(at=2)) == "3 u(t − 0) − 1 u(t − 2)"
+    assert describe_force(3 * Step() - Step(at=2)) == "3 u(t) − 1 u(t − 2)"
 
 
 # -- Ramp and forces as text --------------------------------------------------------------
 def test_ramp_fields_scaling_and_values():
     from fractions import Fraction
-
-    from oscillation.forcing import Ramp
 
     assert 3 * Ramp(Fraction(1, 3), at=2) == Ramp(1, at=2)
     assert (-Ramp(2)).slope == -2
@@ -261,8 +259,8 @@ def test_the_numeric_dispatch_covers_every_class():
         (Harmonic(2, 2, kind="sin"), "2 sin(2t)"),
         (Harmonic(1, 3, phase=-math.pi / 2), "1 cos(3t − 1.5708)"),
         (Harmonic(2, 2, phase=math.pi), "2 cos(2t + π)"),
-        (Step() - Step(at=2), "1 u(t − 0) − 1 u(t − 2)"),
-        (Step() + Impulse(at=2), "1 u(t − 0) + 1 δ(t − 2)"),
+        (Step() - Step(at=2), "1 u(t) − 1 u(t − 2)"),
+        (Step() + Impulse(at=2), "1 u(t) + 1 δ(t − 2)"),
         (Wind(), "Wind()"),
     ],
 )
@@ -277,7 +275,7 @@ def test_ramp_and_sampled_as_text_and_unknown_fields():
     from oscillation.forcing import Ramp, Sampled
 
     assert str(Ramp(2, at=1)) == "2 (t − 1) u(t − 1)"
-    assert str(Ramp(1) - Ramp(1, at=2)) == "1 (t − 0) u(t − 0) − 1 (t − 2) u(t − 2)"
+    assert str(Ramp(1) - Ramp(1, at=2)) == "1 (t) u(t) − 1 (t − 2) u(t − 2)"
     assert str(Sampled([0, 0.5, 2], [1, 2, 0])) == "sampled force (3 samples on [0, 2])"
 
     @dataclass(frozen=True)
@@ -335,3 +333,15 @@ def test_pulse_by_its_height():
         Pulse(height="a", width=1)
     with pytest.raises(ValueError, match="width must be positive, got 0"):
         Pulse(height=1, width=0)
+
+
+@pytest.mark.parametrize(
+    ("force", "text"),
+    [
+        (Step(4), "4 u(t)"),
+        (Impulse(), "1 δ(t)"),
+        (Ramp(2), "2 (t) u(t)"),
+    ],
+)
+def test_a_term_at_zero_is_written_without_the_shift(force, text):
+    assert str(force) == text

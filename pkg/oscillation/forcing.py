@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import KW_ONLY, dataclass
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from ._docs import fill
 from ._numbers import (
@@ -29,6 +29,26 @@ from ._numbers import (
     fmt,
     is_real_number,
 )
+
+
+def shifted(at: Any) -> str:
+    """The argument ``t − at`` as text: ``t`` at 0, ``t + 1`` for ``at = -1``.
+
+    Parameters
+    ----------
+    at : number
+        The time of the force.
+
+    Examples
+    --------
+    >>> shifted(0), shifted(2), shifted(-1)
+    ('t', 't − 2', 't + 1')
+    """
+    if at == 0:
+        return "t"
+    text = fmt(at)
+    return f"t + {text[1:]}" if text.startswith("-") else f"t − {text}"
+
 
 if TYPE_CHECKING:
     import numpy as np
@@ -236,7 +256,7 @@ class Force:
         >>> str(Wind())
         'Wind(speed=3)'
         >>> str(Step(2) + Wind(0.5))
-        '2 u(t − 0) + Wind(speed=0.5)'
+        '2 u(t) + Wind(speed=0.5)'
         """
         name = type(self).__name__
         if not dataclasses.is_dataclass(self):
@@ -280,7 +300,7 @@ class Impulse(Force):
         check_number("at", self.at, nonnegative=True)
 
     def __str__(self) -> str:
-        return f"{fmt(self.strength)} δ(t − {fmt(self.at)})"
+        return f"{fmt(self.strength)} δ({shifted(self.at)})"
 
     def _span(self) -> tuple[float, float]:
         return float(self.at), float(self.at)
@@ -377,7 +397,7 @@ class Pulse(Force):
         return float(self.strength) / float(self.width)
 
     def __str__(self) -> str:
-        return f"{fmt(self.strength)} δ_ε(t − {fmt(self.at)}), ε = {fmt(self.width)}"
+        return f"{fmt(self.strength)} δ_ε({shifted(self.at)}), ε = {fmt(self.width)}"
 
     def _span(self) -> tuple[float, float]:
         return float(self.at), float(self.at) + float(self.width)
@@ -414,7 +434,7 @@ class Step(Force):
     >>> (Step(2) - Step(2, at=1))([0.5, 1.5])
     array([2., 0.])
     >>> print(Step(2) - Step(2, at=1))
-    2 u(t − 0) − 2 u(t − 1)
+    2 u(t) − 2 u(t − 1)
     """
 
     _size: ClassVar[str] = "amplitude"
@@ -427,7 +447,7 @@ class Step(Force):
         check_number("at", self.at, nonnegative=True)
 
     def __str__(self) -> str:
-        return f"{fmt(self.amplitude)} u(t − {fmt(self.at)})"
+        return f"{fmt(self.amplitude)} u({shifted(self.at)})"
 
     def _knots(self) -> tuple[float, ...]:
         return (float(self.at),)
@@ -477,8 +497,8 @@ class Ramp(Force):
         check_number("at", self.at, nonnegative=True)
 
     def __str__(self) -> str:
-        at = fmt(self.at)
-        return f"{fmt(self.slope)} (t − {at}) u(t − {at})"
+        at = shifted(self.at)
+        return f"{fmt(self.slope)} ({at}) u({at})"
 
     def _knots(self) -> tuple[float, ...]:
         return (float(self.at),)
@@ -597,7 +617,7 @@ class ForceSum(Force):
     def __str__(self) -> str:
         texts = [str(term) for term in self.parts]
         text = texts[0]
-        for part in texts[1:]:  # a negative term is subtracted: "u(t − 0) − 1 u(t − 2)"
+        for part in texts[1:]:  # a negative term is subtracted: "u(t) − 1 u(t − 2)"
             text += f" − {part[1:]}" if part.startswith("-") else f" + {part}"
         return text
 
