@@ -129,7 +129,7 @@ def test_forced_response_and_steady_state():
     (t, f), (_, xs) = (line.get_data() for line in curves(ax)[:2])
     assert np.allclose(f, 2 * np.cos(2 * t))
     assert np.allclose(xs, 4 * np.cos(2 * t - math.pi / 2), atol=1e-12)
-    assert any("φ = -1.57" in text.get_text() for text in ax.texts)
+    assert any("φ = −1.57" in text.get_text() for text in ax.texts)
 
 
 def test_energy_plot_stacks_the_energies():

@@ -37,13 +37,13 @@ def test_step_info_plot_underdamped():
     tp, xp = (v[0] for v in _line(ax, "peak").get_data())
     assert tp == pytest.approx(math.pi / wd, rel=1e-14)
     assert xp == pytest.approx(F / k * (1 + math.exp(-zeta * math.pi / math.sqrt(1 - zeta**2))))
-    assert _line(ax, "peak").get_label() == "peak: t_p = 1.6 s, overshoot 52.7 %"
+    assert _line(ax, "peak").get_label() == "peak: $t_p$ = 1.6 s, overshoot 52.7 %"
     (t_lo, t_hi), levels = _line(ax, "rise").get_data()
     for level, at in zip((0.1, 0.9), (t_lo, t_hi), strict=True):
         root = brentq(lambda s, lv=level: closed_form(s, m, r, k) - lv / k, 0, math.pi / wd)
         assert at == pytest.approx(root, abs=2e-3)  # the lower crossing read off the grid
     assert levels == pytest.approx([0.1 * F / k, 0.9 * F / k])
-    assert _line(ax, "x_ss").get_label() == "x_ss = 0.5 m"
+    assert _line(ax, "$x_{ss}$").get_label() == "$x_{ss}$ = 0.5 m"
     assert t[-1] == pytest.approx(1.3 * osc.Oscillator(m, r, k).step_info().settling_time)
 
 

@@ -14,7 +14,8 @@ from oscillation.plots import _style as style
 def test_line_styles_differ_without_colour():
     dashes = [str(style.line_style(i)["linestyle"]) for i in range(len(style.STYLES))]
     assert len(set(dashes)) == len(style.STYLES)
-    assert style.line_style(len(style.STYLES)) == style.line_style(0)
+    cycle = math.lcm(len(style.STYLES), len(style.cycle_colours()))
+    assert style.line_style(cycle) == style.line_style(0)
 
 
 def test_omega_grid_holds_the_natural_frequency():

@@ -91,7 +91,7 @@ def test_plot_beats_draws_x_inside_the_envelope():
     t = lines["x(t)"].get_xdata()
     np.testing.assert_allclose(x, 2 * (np.cos(1.8 * t) - np.cos(2 * t)) / (4 - 1.8**2), atol=1e-10)
     assert np.all(np.abs(x) <= env + 1e-12)
-    np.testing.assert_allclose(lines["±F0 t/(2mω0)"].get_ydata(), t / 2)
+    np.testing.assert_allclose(lines[r"$\pm F_0 t/(2m\omega_0)$"].get_ydata(), t / 2)
 
 
 @pytest.mark.parametrize(

@@ -26,6 +26,7 @@ __all__ = [
     "fmt",
     "is_exact",
     "is_sympy",
+    "shifted",
     "sign",
     "to_exact_sympy",
     "to_sympy",
@@ -585,3 +586,22 @@ def check_series(times: Any, values: Any) -> tuple[np.ndarray, np.ndarray]:
             f"after times[{i - 1}] = {float(times[i - 1])!r}"
         )
     return times, values
+
+
+def shifted(at: Any) -> str:
+    """The argument ``t − at`` as text: ``t`` at 0, ``t + 1`` for ``at = -1``.
+
+    Parameters
+    ----------
+    at : number
+        The time of the force.
+
+    Examples
+    --------
+    >>> shifted(0), shifted(2), shifted(-1)
+    ('t', 't − 2', 't + 1')
+    """
+    if at == 0:
+        return "t"
+    text = fmt(at)
+    return f"t + {text[1:]}" if text.startswith("-") else f"t − {text}"

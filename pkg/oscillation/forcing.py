@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import KW_ONLY, dataclass
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 from ._docs import fill
 from ._numbers import (
@@ -28,27 +28,8 @@ from ._numbers import (
     exact,
     fmt,
     is_real_number,
+    shifted,
 )
-
-
-def shifted(at: Any) -> str:
-    """The argument ``t − at`` as text: ``t`` at 0, ``t + 1`` for ``at = -1``.
-
-    Parameters
-    ----------
-    at : number
-        The time of the force.
-
-    Examples
-    --------
-    >>> shifted(0), shifted(2), shifted(-1)
-    ('t', 't − 2', 't + 1')
-    """
-    if at == 0:
-        return "t"
-    text = fmt(at)
-    return f"t + {text[1:]}" if text.startswith("-") else f"t − {text}"
-
 
 if TYPE_CHECKING:
     import numpy as np

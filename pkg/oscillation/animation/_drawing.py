@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..plots._style import PALETTE
+from ..plots._style import PALETTE, foreground
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -315,7 +315,7 @@ class MassSpringDrawing:
         from matplotlib.patches import Rectangle
 
         rod = self._moving(self.ax.add_line(Line2D([], [], color="#555555", linewidth=2.5)))
-        piston = Rectangle((0, -0.42), 0.25, 0.84, facecolor="#555555", edgecolor="#222222")
+        piston = Rectangle((0, -0.42), 0.25, 0.84, facecolor="#555555", edgecolor=foreground())
         return rod, self._moving(self.ax.add_patch(piston))
 
     def _mass_block(self) -> Any:
@@ -323,7 +323,7 @@ class MassSpringDrawing:
 
         block = Rectangle(
             (self.rest_length, self._ground), self.mass_width, self.mass_height,
-            facecolor=PALETTE["vermillion"], edgecolor="#222222", linewidth=1.2,
+            facecolor=PALETTE["vermillion"], edgecolor=foreground(), linewidth=1.2,
         )  # fmt: skip
         return self.ax.add_patch(block)
 

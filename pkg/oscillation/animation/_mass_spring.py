@@ -28,7 +28,7 @@ from .._numbers import check_count
 from ..forcing import Force, Impulse
 from ..model import check_system
 from ..plots._format import describe_force, fmt, system_text
-from ..plots._style import PALETTE, text_size
+from ..plots._style import PALETTE, background, colour, foreground, text_size
 from ._defaults import defaults
 from ._frame import animation_figure
 from ._player import Animation, Panel, compose
@@ -170,7 +170,7 @@ def _mechanism_panel(
 
 def _curve_panel(ax: Axes, motion: _Motion, *, xlabel: bool) -> Panel:
     """``x(t)`` over the whole span, the impulses marked; a square and a clock move."""
-    ax.plot(motion.t, motion.x_curve, color=PALETTE["blue"], linewidth=1.6)
+    ax.plot(motion.t, motion.x_curve, color=colour(0), linewidth=1.6)
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlim(0.0, motion.duration)
     pad = 0.08 * (motion.amax or 1.0)
@@ -186,7 +186,7 @@ def _curve_panel(ax: Axes, motion: _Motion, *, xlabel: bool) -> Panel:
     times, x = motion.times, motion.x
     (marker,) = ax.plot(
         [times[0]], [x[0]], marker="s", markersize=7, linestyle="none",
-        color=PALETTE["vermillion"], markeredgecolor="black", zorder=20,
+        color=PALETTE["vermillion"], markeredgecolor=foreground(), zorder=20,
     )  # fmt: skip
     clock = ax.text(
         1.0,
@@ -214,7 +214,7 @@ def _force_panel(ax: Axes, motion: _Motion) -> Panel:
     """``f(t)`` (dashed) with a dot at the current time."""
     assert motion.f_curve is not None
     f_curve, f, times = motion.f_curve, motion.f, motion.times
-    ax.plot(motion.t, f_curve, color=PALETTE["green"], linestyle="--", linewidth=1.4)
+    ax.plot(motion.t, f_curve, color=colour(2), linestyle="--", linewidth=1.4)
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_ylabel("f(t) (N)")
     ax.set_xlabel("t (s)")
@@ -222,7 +222,7 @@ def _force_panel(ax: Axes, motion: _Motion) -> Panel:
     ax.set_ylim(float(np.min(f_curve)) - fpad, float(np.max(f_curve)) + fpad)
     (dot,) = ax.plot(
         [times[0]], [f[0]], marker="o", markersize=6, linestyle="none",
-        color=PALETTE["green"], markeredgecolor="black", zorder=20,
+        color=PALETTE["green"], markeredgecolor=foreground(), zorder=20,
     )  # fmt: skip
 
     def update(i: int) -> None:
@@ -247,9 +247,9 @@ def _energy_panel(ax: Axes, parts: Sequence[np.ndarray]) -> Panel:
         ("dissipated", "#bbbbbb", ".."),
     ]
     bars = []
-    for j, (name, colour, hatch) in enumerate(styles):
+    for j, (name, fill_colour, hatch) in enumerate(styles):
         bar = Rectangle(
-            (0.0, 0.15), 0.0, 0.7, facecolor=colour, hatch=hatch, edgecolor="white",
+            (0.0, 0.15), 0.0, 0.7, facecolor=fill_colour, hatch=hatch, edgecolor=background(),
             linewidth=0.3, label=name, zorder=10 + 0.01 * j,
         )  # fmt: skip
         ax.add_patch(bar)

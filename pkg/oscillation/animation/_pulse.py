@@ -17,9 +17,11 @@ import numpy as np
 
 from .._docs import fill
 from ..convergence import PulseResponses, pulse_responses
+from ..forcing import Impulse
 from ..model import check_system
-from ..plots._format import fmt, system_text
-from ..plots._style import PALETTE, text_size
+from ..plots._format import describe_force, fmt, pulse_text, system_text
+from ..plots._format import number as text_number
+from ..plots._style import PALETTE, colour, foreground, text_size
 from ._defaults import frame_rate
 from ._frame import animation_figure
 from ._player import Animation, Panel, compose
@@ -109,7 +111,7 @@ def pulse_convergence(
     grid = fig.add_gridspec(2, 1, height_ratios=[2.2, 1.0])
     ax = fig.add_subplot(grid[0])
     ax_p = fig.add_subplot(grid[1], sharex=ax)
-    default = f"Response to {fmt(strength)} δ_ε(t − {fmt(at)}) as ε → 0 ({system_text(system)})"
+    default = f"Response to {fmt(strength)} {pulse_text(at)} as ε → 0 ({system_text(system)})"
     title = title or default
     fig.suptitle(title, fontsize=text_size(1))
     curves = _pulse_curves_panel(ax, data, widths, at, strength)
@@ -128,7 +130,7 @@ def _pulse_caption(system: Oscillator, at: float, widths: np.ndarray, strength: 
         f"Animation: the response of {system_text(system)}, initially at rest, to a "
         f"rectangular pulse of area {fmt(strength)} starting at t = {fmt(at)}, as its "
         f"width ε shrinks from {widths[0]:g} to {widths[-1]:g}, approaching the response "
-        f"to {fmt(strength)} δ(t − {fmt(at)}); the pulse is drawn below."
+        f"to {describe_force(Impulse(strength, at=at))}; the pulse is drawn below."
     )
 
 
@@ -138,8 +140,8 @@ def _pulse_curves_panel(
     """The impulse's response (fixed) and the current pulse's (moving), with ε and the error."""
     t, x_pulses, errors = data.t, data.pulses, data.errors
     ax.plot(
-        t, data.impulse, color=PALETTE["blue"], linewidth=2.0,
-        label=f"{fmt(strength)} δ(t − {fmt(at)})",
+        t, data.impulse, color=colour(0), linewidth=2.0,
+        label=describe_force(Impulse(strength, at=at)),
     )  # fmt: skip
     lo = min(float(np.min(data.impulse)), min(float(np.min(xp)) for xp in x_pulses))
     hi = max(float(np.max(data.impulse)), max(float(np.max(xp)) for xp in x_pulses))
@@ -149,8 +151,8 @@ def _pulse_curves_panel(
     ax.set_ylabel("x(t)")
     ax.tick_params(labelbottom=False)
     (line,) = ax.plot(
-        t, x_pulses[0], color=PALETTE["vermillion"], linestyle="--", linewidth=2.0,
-        label=f"{fmt(strength)} δ_ε(t − {fmt(at)})", zorder=10,
+        t, x_pulses[0], color=colour(1), linestyle="--", linewidth=2.0,
+        label=f"{fmt(strength)} {pulse_text(at)}", zorder=10,
     )  # fmt: skip
     ax.legend(loc="upper right", fontsize=text_size(0.8))
     label = ax.text(
@@ -166,7 +168,9 @@ def _pulse_curves_panel(
 
     def update(i: int) -> None:
         line.set_ydata(x_pulses[i])
-        label.set_text(f"ε = {widths[i]:.3g}\nmax |difference| = {errors[i]:.3g}")
+        label.set_text(
+            f"ε = {text_number(widths[i])}\nmax |difference| = {text_number(errors[i])}"
+        )
 
     return Panel([line, label], update)
 
@@ -182,7 +186,7 @@ def _pulse_shape_panel(ax: Axes, widths: np.ndarray, at: float, strength: float)
     ax.set_ylabel("height")
     ax.set_xlabel("t")
     shape = Polygon(
-        np.full((4, 2), floor), closed=True, facecolor=PALETTE["orange"], edgecolor="black",
+        np.full((4, 2), floor), closed=True, facecolor=PALETTE["orange"], edgecolor=foreground(),
         alpha=0.8, zorder=10,
     )  # fmt: skip
     ax.add_patch(shape)

@@ -25,10 +25,12 @@ from .._numbers import check_number
 from ..forcing import Force, ForceSum, Harmonic
 from ..model import Oscillator, check_system
 from ..plots._format import describe_force, fmt, system_text
-from ..plots._style import PALETTE, text_size
+from ..plots._format import number as text_number
+from ..plots._style import PALETTE, colour, foreground, text_size
 from ..plots._superposition import (
-    BOX,
+    SECULAR,
     blow_curves,
+    box,
     draw_exact,
     draw_force,
     secular_growth,
@@ -74,8 +76,8 @@ def _blows_force_panel(ax: Axes, force: Force, train: ForceSum, t: np.ndarray) -
     draw_force(ax, force, train, t)
     taus = np.array([b.at for b in train.terms])
     heights = force(taus)
-    stems = ax.vlines([], [], [], color=PALETTE["blue"], linewidth=2.0, zorder=10)
-    (current,) = ax.plot([], [], "o", color=PALETTE["vermillion"], markeredgecolor="black",
+    stems = ax.vlines([], [], [], color=colour(0), linewidth=2.0, zorder=10)
+    (current,) = ax.plot([], [], "o", color=colour(1), markeredgecolor=foreground(),
                          zorder=10.1)  # fmt: skip
     ax.tick_params(labelbottom=False)
 
@@ -92,13 +94,13 @@ def _blows_response_panel(
 ) -> Panel:
     """The newest blow's response (thin), the running sum (thick) and the count."""
     draw_exact(ax, t, exact, sums)
-    (newest,) = ax.plot(t, sums[0], color=PALETTE["vermillion"], linewidth=1.0,
+    (newest,) = ax.plot(t, sums[0], color=colour(1), linewidth=1.0,
                         label="the newest blow's response", zorder=10)  # fmt: skip
-    (total,) = ax.plot(t, sums[0], color=PALETTE["blue"], linewidth=2.2,
+    (total,) = ax.plot(t, sums[0], color=colour(0), linewidth=2.2,
                        label="sum of the blows so far", zorder=10.1)  # fmt: skip
     ax.legend(loc="upper right", fontsize=text_size(0.8))
     label = ax.text(0.02, 0.95, "", transform=ax.transAxes, ha="left", va="top",
-                    fontsize=text_size(1), zorder=10.2, bbox=BOX)  # fmt: skip
+                    fontsize=text_size(1), zorder=10.2, bbox=box())  # fmt: skip
     n = len(train.terms)
 
     def update(i: int) -> None:
@@ -225,13 +227,13 @@ def _beats_panel(
     ax: Axes, t: np.ndarray, data: tuple[np.ndarray, np.ndarray], omegas: np.ndarray, w0: float
 ) -> Panel:
     responses, envelopes = data
-    (line,) = ax.plot(t, responses[0], color=PALETTE["blue"], linewidth=1.2, zorder=10)
-    style = {"color": PALETTE["vermillion"], "linestyle": "--", "linewidth": 1.6}
+    (line,) = ax.plot(t, responses[0], color=colour(0), linewidth=1.2, zorder=10)
+    style = {"color": colour(1), "linestyle": "--", "linewidth": 1.6}
     (upper,) = ax.plot(t, envelopes[0], zorder=10.1, label="envelope ±|Z(t)|", **style)
     (lower,) = ax.plot(t, -envelopes[0], zorder=10.2, **style)
     ax.legend(loc="upper left", fontsize=text_size(0.8))
     label = ax.text(0.98, 0.04, "", transform=ax.transAxes, ha="right", va="bottom",
-                    fontsize=text_size(1), zorder=10.3, bbox=BOX)  # fmt: skip
+                    fontsize=text_size(1), zorder=10.3, bbox=box())  # fmt: skip
 
     def update(i: int) -> None:
         line.set_ydata(responses[i])
@@ -308,12 +310,15 @@ def beats_sweep(
     width, height = defaults["figsize"]
     fig = animation_figure((width, 0.9 * height), dpi)
     ax = fig.add_subplot()
-    ax.plot(t, secular, color="black", linestyle=":", linewidth=1.4, label="±F0 t/(2mω0)")
-    ax.plot(t, -secular, color="black", linestyle=":", linewidth=1.4)
+    ax.plot(t, secular, color=colour(5), linestyle=":", linewidth=1.4, label=SECULAR)
+    ax.plot(t, -secular, color=colour(5), linestyle=":", linewidth=1.4)
     top = 1.05 * max(float(np.max(envelopes)), float(np.max(np.abs(responses))))
     ax.set(xlim=(0.0, t[-1]), ylim=(-top, top), xlabel="t (s)", ylabel="x(t) (m)")
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
-    default = f"Beats as ω → ω0 = {w0:.3g} rad/s ({system_text(system)}, F0 = {fmt(amplitude)})"
+    default = (
+        f"Beats as ω → $\\omega_0$ = {text_number(w0)} rad/s ({system_text(system)},"
+        f" $F_0$ = {fmt(amplitude)})"
+    )
     title = title or default
     ax.set_title(title, fontsize=text_size(1))
     panel = _beats_panel(ax, t, (responses, envelopes), omegas, w0)

@@ -26,7 +26,7 @@ from .._inputs import omega_grid
 from .._numbers import check_number
 from ..model import Oscillator, check_system
 from ..plots._format import fmt
-from ..plots._style import PALETTE, phase_axis, text_size
+from ..plots._style import PALETTE, colour, foreground, phase_axis, text_size
 from ._defaults import frame_rate
 from ._frame import animation_figure
 from ._player import Animation, Panel
@@ -140,10 +140,10 @@ def _sweep_axes(ax: Axes, data: _Sweep, background: Sequence[float]) -> str:
 
 def _sweep_panel(ax: Axes, data: _Sweep) -> Panel:
     """The current curve, its dot and the current r."""
-    (line,) = ax.plot(data.omega, data.curves[0], color=PALETTE["blue"], linewidth=2.2, zorder=10)
+    (line,) = ax.plot(data.omega, data.curves[0], color=colour(0), linewidth=2.2, zorder=10)
     (dot,) = ax.plot(
         [], [], marker="o", linestyle="none", color=PALETTE["vermillion"],
-        markeredgecolor="black", zorder=10.1,
+        markeredgecolor=foreground(), zorder=10.1,
     )  # fmt: skip
     label = ax.text(0.97, 0.95, "", transform=ax.transAxes, ha="right", va="top",
                     fontsize=text_size(1.1), zorder=10.2)  # fmt: skip

@@ -207,9 +207,8 @@ class Panels:
             )  # fmt: skip
 
     def _add_line(self, key: str, label: str, style: int, linewidth: float = 1.5) -> None:
-        color, dash = plots.STYLES[style]
         (line,) = self.ax_x.plot(
-            [], [], color=color, linestyle=dash, linewidth=linewidth, label=label
+            [], [], linewidth=linewidth, label=label, **plots.line_style(style)
         )
         self.lines[key] = line
         self.moving.append(line)

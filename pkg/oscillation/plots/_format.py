@@ -22,13 +22,48 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from .._docs import fill
-from .._numbers import fmt
+from .._numbers import fmt as plain_fmt
+from .._numbers import shifted
 
 if TYPE_CHECKING:
     from ..forcing import Force
     from ..model import Oscillator
 
-__all__ = ["describe_force", "fmt", "system_text"]
+__all__ = ["describe_force", "fmt", "number", "pulse_text", "system_text"]
+
+
+def fmt(value: object) -> str:
+    """A number as a reader writes it (``1/5``, ``0.25``, ``π``), with a true minus sign.
+
+    Parameters
+    ----------
+    value : int, float, Fraction or sympy number
+        The number.
+
+    Examples
+    --------
+    >>> fmt(-0.5), fmt(2)
+    ('−0.5', '2')
+    """
+    return plain_fmt(value).replace("-", "−")
+
+
+def number(value: float, spec: str = ".3g") -> str:
+    """``format(value, spec)`` with a true minus sign (U+2212), as on the ticks.
+
+    Parameters
+    ----------
+    value : float
+        The number.
+    spec : str
+        The format specification.
+
+    Examples
+    --------
+    >>> number(-1.23456), number(2e-5)
+    ('−1.23', '2e−05')
+    """
+    return format(float(value), spec).replace("-", "−")
 
 
 @fill()
@@ -76,4 +111,20 @@ def describe_force(force: Force | None) -> str:
     >>> describe_force(None)
     '0'
     """
-    return "0" if force is None else str(force)
+    return "0" if force is None else str(force).replace("-", "−")
+
+
+def pulse_text(at: object) -> str:
+    """The rectangular pulse at ``at`` in mathtext: ``$\\delta_\\varepsilon(t - 3)$``.
+
+    Parameters
+    ----------
+    at : number
+        Where the pulse starts.
+
+    Examples
+    --------
+    >>> pulse_text(3), pulse_text(0)
+    ('$\\\\delta_\\\\varepsilon(t - 3)$', '$\\\\delta_\\\\varepsilon(t)$')
+    """
+    return "$\\delta_\\varepsilon(" + shifted(at).replace("−", "-") + ")$"

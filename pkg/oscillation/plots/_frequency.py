@@ -345,8 +345,7 @@ def plot_bode(
     if asymptotes:
         _asymptotes(mag_ax, phase_ax, items, w, f, dB=dB, deg=deg)
     _bode_axes(mag_ax, phase_ax, f, dB=dB, Hz=Hz, deg=deg)
-    if len(items) > 1 or asymptotes:
-        mag_ax.legend(fontsize=text_size(0.9))
+    mag_ax.legend(fontsize=text_size(0.9))
     return mag_ax, phase_ax
 
 

@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .._docs import fill
+from ._format import number
 from ._style import PALETTE, axes_or_new, line_style, text_size
 
 if TYPE_CHECKING:
@@ -64,8 +65,8 @@ def plot_record(
     >>> fit = FreeFit(2.0, 0.1, 1.0, 0.0, {}, 0.0)
     >>> ax = new_figure((6, 4), 50).add_subplot()
     >>> ax = plot_record([0, 1, 2], [1.0, 0.2, -0.5], fit=fit, ax=ax)
-    >>> ax.get_lines()[1].get_label()
-    'fit: ω0 = 2, ζ = 0.1'
+    >>> print(ax.get_lines()[1].get_label())
+    fit: $\\omega_0$ = 2, ζ = 0.1
     """
     ta, xa = np.asarray(t, dtype=float), np.asarray(x, dtype=float)
     ax = axes_or_new(ax)
@@ -73,7 +74,8 @@ def plot_record(
     if fit is not None:
         fine = np.linspace(ta[0], ta[-1], max(4 * ta.size, 801))
         curve = fit.oscillator().response(fine, x0=fit.x0, v0=fit.v0)
-        label = f"fit: ω0 = {fit.natural_frequency:.4g}, ζ = {fit.damping_ratio:.4g}"
+        w0, zeta = number(fit.natural_frequency, ".4g"), number(fit.damping_ratio, ".4g")
+        label = f"fit: $\\omega_0$ = {w0}, ζ = {zeta}"
         ax.plot(fine, curve, linewidth=1.4, label=label, **line_style(0))
     if peaks is not None:
         ax.plot(peaks.times, peaks.values, "o", color=PALETTE["vermillion"], markersize=5,
@@ -112,14 +114,14 @@ def plot_decrement(estimate: DecrementEstimate, *, ax: Axes | None = None) -> Ax
     logs = np.log(estimate.peaks.values)
     n = np.arange(logs.size)
     ax = axes_or_new(ax)
-    ax.plot(n, logs, "o", color=PALETTE["vermillion"], label="ln x_n of the peaks")
+    ax.plot(n, logs, "o", color=PALETTE["vermillion"], label=r"$\ln x_n$ of the peaks")
     weight = estimate.peaks.values**2  # the weights of the estimate's line
     mean_n, mean_log = np.average(n, weights=weight), np.average(logs, weights=weight)
     line = mean_log - estimate.log_decrement * (n - mean_n)
-    label = f"slope −δ, δ = {estimate.log_decrement:.4g}"
+    label = f"slope −δ, δ = {number(estimate.log_decrement, '.4g')}"
     ax.plot(n, line, linewidth=1.4, label=label, **line_style(0))
     ax.set_xlabel("peak number n")
-    ax.set_ylabel("ln x_n")
+    ax.set_ylabel(r"$\ln x_n$")
     ax.grid(True, linewidth=0.4, alpha=0.5)
     ax.legend(fontsize=text_size(0.9))
     return ax

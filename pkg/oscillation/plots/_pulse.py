@@ -20,7 +20,7 @@ from ..convergence import pulse_errors
 from ..forcing import Pulse
 from ..model import Oscillator, check_system
 from ._format import fmt, system_text
-from ._style import PALETTE, axes_or_new, line_style, text_size
+from ._style import PALETTE, axes_or_new, foreground, line_style, text_size
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -64,13 +64,15 @@ def plot_pulse(
     t0, t1 = float(t[0]), float(t[1])
     xs = [t0, a, a, a + w, a + w, t1]
     ys = [0.0, 0.0, height, height, 0.0, 0.0]
-    ax.plot(xs, ys, color=PALETTE["blue"], linewidth=3, label="δ_ε(t − a)")
+    ax.plot(
+        xs, ys, color=line_style(0)["color"], linewidth=3, label=r"$\delta_\varepsilon(t - a)$"
+    )
     ax.fill_between([a, a + w], [height, height], color=PALETTE["sky"], alpha=0.35, linewidth=0)
     ax.annotate(
         "",
         (a, 0.5 * height),
         (a + w, 0.5 * height),
-        arrowprops={"arrowstyle": "<->", "color": PALETTE["black"]},
+        arrowprops={"arrowstyle": "<->", "color": foreground()},
     )
     ax.text(a + w / 2, 0.5 * height, f"ε = {fmt(pulse.width)}", ha="center", va="bottom")
     ax.text(
@@ -89,7 +91,7 @@ def plot_pulse(
     ax.set_xticks([t0, a, a + w, t1])
     ax.set_xticklabels([f"{t0:g}", f"a = {fmt(a)}", "a + ε", f"{t1:g}"])
     ax.set_xlabel("t")
-    ax.set_ylabel("δ_ε(t − a)")
+    ax.set_ylabel(r"$\delta_\varepsilon(t - a)$")
     return ax
 
 
@@ -137,7 +139,8 @@ def plot_pulse_error(
         widths = np.logspace(-3, math.log10(3), 20)
     widths = np.asarray(widths, dtype=float)
     err = pulse_errors(system, at, widths, strength, t_max)
-    ax.loglog(widths, err, marker="o", label="max |x_ε − x_δ|", **line_style(0))
+    measured = line_style(0) | {"marker": "o", "markevery": None}
+    ax.loglog(widths, err, label=r"max $|x_\varepsilon - x_\delta|$", **measured)
     i = int(np.argmin(widths))
     ax.loglog(
         widths, err[i] * widths / widths[i], label="slope 1 (∝ ε)", linewidth=1.0, **line_style(1)
@@ -145,7 +148,8 @@ def plot_pulse_error(
     ax.set_xlabel("pulse width ε")
     ax.set_ylabel("largest difference (m)")
     ax.set_title(
-        f"{system_text(system)}: {fmt(strength)} δ_ε vs {fmt(strength)} δ at t = {fmt(at)}",
+        f"{system_text(system)}: {fmt(strength)} $\\delta_\\varepsilon$ vs {fmt(strength)} δ"
+        f" at t = {fmt(at)}",
         fontsize=text_size(1),
     )
     ax.legend(fontsize=text_size(0.9))

@@ -21,6 +21,7 @@ from .._inputs import time_grid
 from .._optional import require
 from ..forcing import Step
 from ..model import Oscillator, check_system
+from ._format import number
 from ._style import PALETTE, axes_or_new, line_style, text_size
 
 if TYPE_CHECKING:
@@ -71,9 +72,9 @@ def plot_step_info(
     >>> from oscillation.plots import new_figure
     >>> ax = plot_step_info(osc.Oscillator(1, 0.4, 4), ax=new_figure((6, 4), 50).add_subplot())
     >>> [line.get_label() for line in ax.get_lines()][:2]
-    ['x(t)', 'x_ss = 0.25 m']
+    ['x(t)', '$x_{ss}$ = 0.25 m']
     >>> ax.get_lines()[3].get_label()
-    'peak: t_p = 1.58 s, overshoot 72.9 %'
+    'peak: $t_p$ = 1.58 s, overshoot 72.9 %'
     """
     system = check_system(system)
     info = system.step_info(amplitude, settling=settling, rise=rise)
@@ -86,7 +87,7 @@ def plot_step_info(
     ss, band, (lo, hi) = info.steady_state_value, float(settling), (float(v) for v in rise)
     ax.plot(tt, x, linewidth=1.8, label="x(t)", **line_style(0))
     grey = PALETTE["grey"]
-    ax.axhline(ss, color=grey, linestyle="--", linewidth=1.0, label=f"x_ss = {ss:.3g} m")
+    ax.axhline(ss, color=grey, linestyle="--", linewidth=1.0, label=f"$x_{{ss}}$ = {number(ss)} m")
     ax.axhspan(ss * (1 - band), ss * (1 + band), color=PALETTE["green"], alpha=0.18,
                label=f"±{100 * band:g} % band")  # fmt: skip
     _mark_step_info(ax, info, tt, x / ss, lo, hi)
@@ -110,16 +111,17 @@ def _mark_step_info(
     top = int(np.argmax(y)) + 1 if math.isfinite(info.peak_time) else y.size
     t_lo = float(np.interp(lo, y[:top], tt[:top]))
     t_hi = t_lo + info.rise_time
+    rise = f"rise {100 * lo:g}–{100 * hi:g} %: $t_r$ = {number(info.rise_time)} s"
     ax.plot([t_lo, t_hi], [lo * ss, hi * ss], "s", color=PALETTE["orange"], markersize=5,
-            label=f"rise {100 * lo:g}-{100 * hi:g} %: t_r = {info.rise_time:.3g} s")  # fmt: skip
+            label=rise)  # fmt: skip
     if math.isfinite(info.peak_time):
         peak = ss * (1 + info.overshoot / 100)
-        label = f"peak: t_p = {info.peak_time:.3g} s, overshoot {info.overshoot:.3g} %"
+        label = f"peak: $t_p$ = {number(info.peak_time)} s, overshoot {number(info.overshoot)} %"
         ax.plot([info.peak_time], [peak], "o", color=PALETTE["vermillion"], ms=6, label=label)
         ax.vlines(info.peak_time, ss, peak, color=PALETTE["vermillion"], linewidth=1.2)
     if math.isfinite(info.settling_time):
         ax.axvline(info.settling_time, color=PALETTE["purple"], linestyle=":", linewidth=1.4,
-                   label=f"settled: t_s = {info.settling_time:.3g} s")  # fmt: skip
+                   label=f"settled: $t_s$ = {number(info.settling_time)} s")  # fmt: skip
 
 
 def plot_step_specs(
@@ -171,7 +173,8 @@ def plot_step_specs(
         over_ax, settle_ax = ax
     root = np.sqrt(1 - z * z)
     over_ax.plot(z, [i.overshoot for i in infos], label="step_info()", **line_style(0))
-    over_ax.plot(z, 100 * np.exp(-z * np.pi / root), label="100 exp(-ζπ/√(1-ζ²))",
+    closed = r"$100\,e^{-\zeta\pi/\sqrt{1-\zeta^2}}$"
+    over_ax.plot(z, 100 * np.exp(-z * np.pi / root), label=closed,
                  linewidth=1.0, **line_style(1))  # fmt: skip
     over_ax.set_ylabel("overshoot (%)")
     over_ax.set_ylim(bottom=0.0)
@@ -179,7 +182,7 @@ def plot_step_specs(
     settle_ax.plot(z, np.log(1 / (band * root)) / z, label="envelope estimate",
                    linewidth=1.0, **line_style(1))  # fmt: skip
     settle_ax.set_yscale("log")
-    settle_ax.set_ylabel(f"ω0 t_s ({100 * band:g} % band)")
+    settle_ax.set_ylabel(f"$\\omega_0 t_s$ ({100 * band:g} % band)")
     settle_ax.set_xlabel("damping ratio ζ")
     settle_ax.set_xlim(0.0, 1.0)
     for a in (over_ax, settle_ax):

@@ -6,8 +6,8 @@ does for its plots. It loads matplotlib only inside the functions that make figu
 
 Examples
 --------
->>> PALETTE["blue"], line_style(1)
-('#0072B2', {'color': '#D55E00', 'linestyle': '--'})
+>>> PALETTE["blue"], line_style(1)["color"], line_style(1)["linestyle"]
+('#0072B2', '#D55E00', '--')
 """
 
 from __future__ import annotations
@@ -22,9 +22,14 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
 __all__ = [
+    "COLOURS",
     "PALETTE",
     "STYLES",
     "axes_or_new",
+    "background",
+    "colour",
+    "cycle_colours",
+    "foreground",
     "line_style",
     "new_figure",
     "phase_axis",
@@ -32,9 +37,10 @@ __all__ = [
 ]
 
 
-#: Okabe-Ito colours: distinguishable for the common colour-vision deficiencies.
+#: Okabe-Ito colours: distinguishable for the common colour-vision deficiencies. Black
+#: is not among them: the text and the marks that are black on paper take the style's
+#: foreground (:func:`foreground`), so that they stay visible on a dark background.
 PALETTE = {
-    "black": "#000000",
     "orange": "#E69F00",
     "sky": "#56B4E9",
     "green": "#009E73",
@@ -45,21 +51,111 @@ PALETTE = {
     "grey": "#7F7F7F",
 }
 
+#: The curves' colours under matplotlib's default colour cycle; ``None`` is the style's
+#: foreground, ``rcParams["text.color"]`` (black on white).
+COLOURS = [
+    PALETTE["blue"],
+    PALETTE["vermillion"],
+    PALETTE["green"],
+    PALETTE["purple"],
+    PALETTE["orange"],
+    None,
+    PALETTE["sky"],
+]
 
-#: (colour, line style) pairs, distinguishable without colour.
+#: (line style, marker) pairs: ten curves told apart without colour, on a handout.
 STYLES = [
-    (PALETTE["blue"], "-"),
-    (PALETTE["vermillion"], "--"),
-    (PALETTE["green"], "-."),
-    (PALETTE["purple"], ":"),
-    (PALETTE["orange"], (0, (5, 1.5, 1, 1.5, 1, 1.5))),
-    (PALETTE["black"], (0, (8, 2))),
-    (PALETTE["sky"], (0, (1, 1))),
+    ("-", "o"),
+    ("--", "s"),
+    ("-.", "^"),
+    (":", "D"),
+    ((0, (5, 1.5, 1, 1.5, 1, 1.5)), "v"),
+    ((0, (8, 2)), "x"),
+    ((0, (1, 1)), "P"),
+    ((0, (4, 1, 1, 1)), "*"),
+    ((0, (10, 3, 2, 3)), "<"),
+    ((0, (2, 2, 6, 2)), "h"),
 ]
 
 
+def foreground() -> str:
+    """The style's colour of text, ``rcParams["text.color"]``: the marks black on paper.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> with plt.style.context("dark_background"):
+    ...     foreground()
+    'white'
+    """
+    import matplotlib as mpl
+
+    return mpl.rcParams["text.color"]
+
+
+def background() -> str:
+    """The style's face colour of axes, ``rcParams["axes.facecolor"]``: boxes behind text.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> with plt.style.context("dark_background"):
+    ...     background()
+    'black'
+    """
+    import matplotlib as mpl
+
+    return mpl.rcParams["axes.facecolor"]
+
+
+def cycle_colours() -> list[str]:
+    """The curves' colours: the style's colour cycle, or :data:`COLOURS` under the default.
+
+    The rule: when ``rcParams["axes.prop_cycle"]`` is matplotlib's default cycle, the
+    curves take the Okabe-Ito colours of :data:`COLOURS`; when a style or the user set
+    another cycle (``plt.style.use("grayscale")``, ``"dark_background"``), they take its
+    colours, in its order.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> cycle_colours()[:2]
+    ['#0072B2', '#D55E00']
+    >>> with plt.style.context("grayscale"):
+    ...     cycle_colours()[:2]
+    ['0.00', '0.40']
+    """
+    import matplotlib as mpl
+
+    cycle = mpl.rcParams["axes.prop_cycle"]
+    if cycle == mpl.rcParamsDefault["axes.prop_cycle"] or "color" not in cycle.keys:
+        return [foreground() if c is None else c for c in COLOURS]
+    return list(cycle.by_key()["color"])
+
+
+def colour(i: int) -> str:
+    """The colour of curve ``i``: the ``i``-th of :func:`cycle_colours`, cycling.
+
+    Parameters
+    ----------
+    i : int
+        The curve's index (5 is the foreground under the default cycle).
+
+    Examples
+    --------
+    >>> colour(0), colour(5), colour(7) == colour(0)
+    ('#0072B2', 'black', True)
+    """
+    colours = cycle_colours()
+    return colours[i % len(colours)]
+
+
 def line_style(i: int) -> dict[str, Any]:
-    """The colour and line style of curve ``i`` (cycling through :data:`STYLES`).
+    """The colour, line style and sparse marker of curve ``i``.
+
+    The colour is the ``i``-th of :func:`cycle_colours` (cycling), the line style and the
+    marker the ``i``-th of :data:`STYLES`: ten curves differ in all three, so they are
+    told apart in black and white too.
 
     Parameters
     ----------
@@ -68,11 +164,23 @@ def line_style(i: int) -> dict[str, Any]:
 
     Examples
     --------
-    >>> line_style(0) == line_style(len(STYLES))
+    >>> line_style(1)["color"], line_style(1)["linestyle"], line_style(1)["marker"]
+    ('#D55E00', '--', 's')
+    >>> line_style(0) == line_style(70)
     True
     """
-    color, dash = STYLES[i % len(STYLES)]
-    return {"color": color, "linestyle": dash}
+    dash, marker = STYLES[i % len(STYLES)]
+    return {
+        "color": colour(i),
+        "linestyle": dash,
+        "marker": marker,
+        "markevery": MARK_EVERY,
+        "markersize": 4.0,
+    }
+
+
+#: The markers' spacing along a curve, a fraction of the axes' diagonal.
+MARK_EVERY = 0.1
 
 
 def text_size(scale: float = 1.0) -> float:

@@ -31,7 +31,7 @@ from .._optional import require
 from ..forcing import Force, ForceSum, Harmonic
 from ..model import Oscillator, check_system
 from ..superposition import as_blows, beat_envelope
-from ._style import PALETTE, axes_or_new, text_size
+from ._style import PALETTE, axes_or_new, background, colour, text_size
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -39,8 +39,14 @@ if TYPE_CHECKING:
 __all__ = ["plot_beats", "plot_blows"]
 
 
-#: The white box behind the moving labels, so that no curve runs through them.
-BOX = {"boxstyle": "round,pad=0.25", "facecolor": "white", "edgecolor": "none", "alpha": 0.85}
+def box() -> dict[str, Any]:
+    """The box behind the moving labels, in the axes' face colour: no curve runs through them."""
+    return {"boxstyle": "round,pad=0.25", "facecolor": background(), "edgecolor": "none",
+            "alpha": 0.85}  # fmt: skip
+
+
+#: The label of the undamped resonance's envelope.
+SECULAR = r"$\pm F_0 t/(2m\omega_0)$"
 
 
 def blow_curves(system: Oscillator, train: ForceSum, t: np.ndarray) -> np.ndarray:
@@ -61,7 +67,7 @@ def time_axis(system: Oscillator, train: ForceSum, t_max: Any) -> np.ndarray:
 def draw_force(ax: Axes, force: Force, train: ForceSum, t: np.ndarray) -> None:
     """The static force panel: f(t), and every blow as a grey stem of height f(τ_j)."""
     taus = np.array([b.at for b in train.terms])
-    ax.plot(t, force(t), color=PALETTE["orange"], linewidth=2.0, label="f(t)")
+    ax.plot(t, force(t), color=colour(4), linewidth=2.0, label="f(t)")
     ax.vlines(taus, 0.0, force(taus), color="#c8c8c8", linewidth=1.2, zorder=1)
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlim(t[0], t[-1])
@@ -71,7 +77,7 @@ def draw_force(ax: Axes, force: Force, train: ForceSum, t: np.ndarray) -> None:
 def draw_exact(
     ax: Axes, t: np.ndarray, exact: np.ndarray, curves: np.ndarray, zorder: float = 2
 ) -> None:
-    ax.plot(t, exact, color="black", linestyle="--", linewidth=1.4, label="exact response",
+    ax.plot(t, exact, color=colour(5), linestyle="--", linewidth=1.4, label="exact response",
             zorder=zorder)  # fmt: skip
     lo = min(float(exact.min()), float(curves.min()))
     hi = max(float(exact.max()), float(curves.max()))
@@ -130,13 +136,13 @@ def plot_blows(
     ax_f, ax_x = ax
     draw_force(ax_f, force, train, t)
     taus = np.array([b.at for b in train.terms])
-    ax_f.plot(taus, force(taus), "o", color=PALETTE["blue"], markersize=3.5,
-              label=f"{count} blows at the midpoints τ_j")  # fmt: skip
+    ax_f.plot(taus, force(taus), "o", color=colour(0), markersize=3.5,
+              label=f"{count} blows at the midpoints $\\tau_j$")  # fmt: skip
     ax_f.legend(loc="best", fontsize=text_size(0.8))
     exact = system.response(t, force=force)
     total = system.response(t, force=train)
     draw_exact(ax_x, t, exact, total[None, :], zorder=3)  # dashed, on top of the sum
-    ax_x.plot(t, total, color=PALETTE["blue"], linewidth=2.2, label=f"sum of {count} blows")
+    ax_x.plot(t, total, color=colour(0), linewidth=2.2, label=f"sum of {count} blows")
     ax_x.legend(loc="best", fontsize=text_size(0.8))
     return ax_f, ax_x
 
@@ -182,15 +188,15 @@ def plot_beats(
     ax = axes_or_new(ax)
     tt = np.linspace(float(t[0]), float(t[1]), check_count("num", num))
     env = beat_envelope(system, force, tt)
-    ax.plot(tt, system.response(tt, force=force), color=PALETTE["blue"], linewidth=1.2,
+    ax.plot(tt, system.response(tt, force=force), color=colour(0), linewidth=1.2,
             label="x(t)")  # fmt: skip
-    ax.plot(tt, env, color=PALETTE["vermillion"], linestyle="--", linewidth=1.6,
+    ax.plot(tt, env, color=colour(1), linestyle="--", linewidth=1.6,
             label="envelope ±|Z(t)|")  # fmt: skip
-    ax.plot(tt, -env, color=PALETTE["vermillion"], linestyle="--", linewidth=1.6)
+    ax.plot(tt, -env, color=colour(1), linestyle="--", linewidth=1.6)
     if secular:
         line = secular_growth(system, force.amplitude, tt)
-        ax.plot(tt, line, color="black", linestyle=":", linewidth=1.4, label="±F0 t/(2mω0)")
-        ax.plot(tt, -line, color="black", linestyle=":", linewidth=1.4)
+        ax.plot(tt, line, color=colour(5), linestyle=":", linewidth=1.4, label=SECULAR)
+        ax.plot(tt, -line, color=colour(5), linestyle=":", linewidth=1.4)
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set(xlim=(tt[0], tt[-1]), xlabel="t (s)", ylabel="x(t) (m)")
     ax.legend(loc="upper left", fontsize=text_size(0.8))

@@ -26,8 +26,8 @@ from .._inputs import as_systems, time_grid
 from ..energy import energies
 from ..forcing import Force, Harmonic
 from ..model import Oscillator, check_system
-from ._format import fmt
-from ._style import PALETTE, axes_or_new, line_style, text_size
+from ._format import fmt, number
+from ._style import PALETTE, axes_or_new, background, foreground, line_style, text_size
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -99,8 +99,7 @@ def plot_displacement(
     ax.set_xlim(tt[0], tt[-1])
     ax.set_xlabel("t (s)")
     ax.set_ylabel("x(t) (m)")
-    if len(systems) > 1:
-        ax.legend(fontsize=text_size(0.9))
+    ax.legend(fontsize=text_size(0.9))
     return ax
 
 
@@ -236,9 +235,9 @@ def plot_steady_state(
             "",
             (crest + lag, y),
             (crest, y),
-            arrowprops={"arrowstyle": "->", "color": PALETTE["black"]},
+            arrowprops={"arrowstyle": "->", "color": foreground()},
         )
-        ax.text(crest + lag / 2, y, f" φ = {arg_h:.3g} rad", ha="center", va="bottom")
+        ax.text(crest + lag / 2, y, f" φ = {number(arg_h)} rad", ha="center", va="bottom")
         for x_ in (crest, crest + lag):
             ax.axvline(x_, color=PALETTE["grey"], linestyle=":", linewidth=0.8)
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
@@ -291,11 +290,11 @@ def plot_energy(
         tt, e["kinetic"], e["potential"], e["dissipated"],
         labels=["kinetic m v²/2", "potential k x²/2", "dissipated ∫ r v² dt"],
         colors=[PALETTE["vermillion"], PALETTE["sky"], "#bbbbbb"],
-        hatch=["", "//", ".."], edgecolor="white", linewidth=0.3,
+        hatch=["", "//", ".."], edgecolor=background(), linewidth=0.3,
     )  # fmt: skip
     m, _, k = system.floats
     e0 = 0.5 * m * float(v0) ** 2 + 0.5 * k * float(x0) ** 2
-    ax.plot(tt, e0 + e["work"], color=PALETTE["black"], linestyle="--", label="initial + work")
+    ax.plot(tt, e0 + e["work"], color=foreground(), linestyle="--", label="initial + work")
     ax.set_xlim(tt[0], tt[-1])
     ax.set_ylim(bottom=0.0)
     ax.set_xlabel("t (s)")
@@ -345,7 +344,7 @@ def plot_phase_portrait(
         x = system.response(tt, x0=x0, v0=v0, force=force)
         v = system.velocity(tt, x0=x0, v0=v0, force=force)
         ax.plot(x, v, linewidth=1.5, label=label, **line_style(i))
-    ax.plot([float(x0)], [float(v0)], marker="o", color=PALETTE["black"], linestyle="none")
+    ax.plot([float(x0)], [float(v0)], marker="o", color=foreground(), linestyle="none")
     ax.axhline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.axvline(0.0, color=PALETTE["grey"], linewidth=0.6, zorder=0.5)
     ax.set_xlabel("x (m)")
