@@ -42,9 +42,10 @@ import numpy as np
 
 from .. import plots
 from ..animation import MassSpringDrawing
-from ..forcing import Force
+from ..forcing import Force, Impulse
 from ..model import Oscillator
 from ..plots import PALETTE
+from ..plots._format import describe_force
 from ._story import Story, readout
 
 if TYPE_CHECKING:
@@ -194,7 +195,8 @@ class Panels:
                 system, force=force, t=span, labels=[label], ax=ax, num=num, **init
             )
             if story.kind == "pulse":
-                self._add_line("blow", f"x_δ(t), blow {story.strength:g} δ(t − {story.at:.3g})", 1)
+                blow = describe_force(Impulse(story.strength, at=story.at))
+                self._add_line("blow", rf"$x_\delta(t)$, blow {blow}", 1)
                 self.span = ax.axvspan(story.at, story.at, color=PALETTE["sky"], alpha=0.35)
                 self.moving.append(self.span)
         self.lines["x"] = ax.get_lines()[0]
@@ -207,9 +209,9 @@ class Panels:
             )  # fmt: skip
 
     def _add_line(self, key: str, label: str, style: int, linewidth: float = 1.5) -> None:
-        (line,) = self.ax_x.plot(
-            [], [], linewidth=linewidth, label=label, **plots.line_style(style)
-        )
+        # Colour and dash only: a live line starts empty, and three need no markers.
+        shown = {k: plots.line_style(style)[k] for k in ("color", "linestyle")}
+        (line,) = self.ax_x.plot([], [], linewidth=linewidth, label=label, **shown)
         self.lines[key] = line
         self.moving.append(line)
 
