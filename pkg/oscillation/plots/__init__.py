@@ -2,8 +2,12 @@
 
 Every function takes its system or systems first and its options by keyword, draws on
 the given Axes or on a new pyplot figure with the constrained layout, and returns the
-Axes (or a tuple of them). Nothing here calls ``plt.show()``. Curves are told apart by
-line style as well as by colour (:data:`PALETTE`, the Okabe-Ito colours; :data:`STYLES`),
+Axes (or a tuple of them). Nothing here calls ``plt.show()``. The pictures follow the
+matplotlib style: curves take the colours of ``rcParams["axes.prop_cycle"]`` (the Okabe-Ito
+colours of :data:`PALETTE` under matplotlib's default cycle), other marks and text the
+style's ``text.color`` and ``axes.facecolor``, so ``plt.style.use("grayscale")`` or
+``"dark_background"`` works; curves are told apart by line style and a sparse marker as
+well as by colour (:data:`STYLES`, ten of them: :func:`line_style`),
 and every size of text is a multiple of ``rcParams["font.size"]`` (:func:`text_size`).
 
 The private modules hold one concept each: the motion in time (``_time``), the pulse
