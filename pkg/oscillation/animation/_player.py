@@ -378,6 +378,8 @@ class Animation:
     def _encode(
         self, path: Path, options: Sequence[str], fps: float, order: Iterable[int] | None = None
     ) -> None:
+        from matplotlib.colors import to_hex
+
         ffmpeg = find_ffmpeg()
         if ffmpeg is None:
             raise RuntimeError(
@@ -402,7 +404,7 @@ class Animation:
             "-i",
             "pipe:0",
             "-vf",
-            "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
+            f"pad=ceil(iw/2)*2:ceil(ih/2)*2:color=0x{to_hex(self.figure.get_facecolor())[1:]}",
             *options,
             "-movflags",
             "+faststart",
