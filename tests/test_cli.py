@@ -425,7 +425,7 @@ def test_bode_in_hertz_step_info_and_operating_point(monkeypatch):
     for kind in ("amplitude", "phase"):
         assert main(["plot", kind, *base, "--harmonic", "2", "1.5"]) == 0
         ax = drawn.pop()[0].axes[0]
-        dots = [line for line in ax.get_lines() if line.get_marker() == "o"]
+        dots = [line for line in ax.get_lines() if len(line.get_xdata()) == 1]  # one point
         assert len(dots) == 1
         (w,), (y,) = dots[0].get_data()
         h = 1 / (4 - 1.5**2 + 0.75j)  # H(i w) at w = 1.5

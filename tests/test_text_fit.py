@@ -123,7 +123,8 @@ def problems(fig) -> list[str]:
                 if _inside(box, points).any():
                     found.append(f"curve {line.get_label()!r} crosses {name}")
             marked = line.get_marker() not in ("None", "", " ", None) and len(line.get_xdata())
-            if marked and line.get_clip_on():  # a clipped marker must lie inside
+            dots = line.get_linestyle() in ("None", "", " ")  # markers only (a curve's are sparse)
+            if marked and dots and line.get_clip_on():  # a clipped marker must lie inside
                 marks = line.get_window_extent(renderer)
                 if not Bbox.intersection(marks, clip.padded(PAD)) or not (
                     clip.padded(PAD).contains(marks.x0, marks.y0)
