@@ -100,7 +100,7 @@ def animation_figure(
     """A figure for an animation: ``figsize`` above a blank band for the video's controls.
 
     The band is for the book's embedded video only: :meth:`Animation.save` writes the
-    picture without it (:attr:`Animation.band` is its height in pixels).
+    picture without it (``Animation.band`` is its height in pixels).
 
     The figure is ``controls_band`` taller than ``figsize``; its constrained layout
     places every Axes, label and title in the ``figsize`` part above the band, so no
@@ -117,7 +117,7 @@ def animation_figure(
     figure_class : type, optional
         A subclass of ``matplotlib.figure.Figure``.
     aspect : str, optional
-        ``"16:9"`` for slides (default ``defaults["aspect"]``), see :func:`picture_size`.
+        ``"16:9"`` for slides (default ``defaults["aspect"]``), see ``picture_size``.
 
     Examples
     --------

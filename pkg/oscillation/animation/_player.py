@@ -237,7 +237,7 @@ class Animation:
     def picture_size(self) -> tuple[int, int]:
         """``(width, height)`` in pixels of a saved file's frame: the picture, no band.
 
-        The blank band for the browser's controls (:attr:`band` pixels at the bottom)
+        The blank band for the browser's controls (``band`` pixels at the bottom)
         belongs to the book's embedded video only.
 
         %(animation_example)s

@@ -134,7 +134,7 @@ def cycle_colours() -> list[str]:
 
 
 def colour(i: int) -> str:
-    """The colour of curve ``i``: the ``i``-th of :func:`cycle_colours`, cycling.
+    """The colour of curve ``i``: the ``i``-th of ``cycle_colours``, cycling.
 
     Parameters
     ----------
@@ -153,7 +153,7 @@ def colour(i: int) -> str:
 def line_style(i: int) -> dict[str, Any]:
     """The colour, line style and sparse marker of curve ``i``.
 
-    The colour is the ``i``-th of :func:`cycle_colours` (cycling), the line style and the
+    The colour is the ``i``-th of ``cycle_colours`` (cycling), the line style and the
     marker the ``i``-th of :data:`STYLES`: ten curves differ in all three, so they are
     told apart in black and white too.
 
